@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(impactdem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Bitwise reproducibility: no fast-math, no FMA contraction that could differ
+# between code paths (the same expression must round the same way everywhere).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+option(IMPACTDEM_SANITIZE "Build with address + undefined-behaviour sanitizers" OFF)
+if(IMPACTDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+option(IMPACTDEM_NATIVE "Tune for this CPU (-march=native)" OFF)
+if(IMPACTDEM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(SUNDIALS REQUIRED COMPONENTS arkode nvecserial)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Version string recorded in provenance and checkpoints.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE IMPACTDEM_GIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT IMPACTDEM_GIT)
+  set(IMPACTDEM_GIT "unknown")
+endif()
+
+add_subdirectory(src)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Install impactdem's build and run dependencies (Debian 12 packages only).
+# Idempotent: apt-get is skipped when every package is already installed.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libsundials-dev      # ARKODE reference integrator
+  libeigen3-dev        # small fixed-size vectors at the edges
+  libgsl-dev           # least-squares fits
+  googletest libgtest-dev
+  libtomlplusplus-dev  # scene files
+  libcli11-dev         # command line
+  nlohmann-json3-dev   # summary/provenance JSON
+  libomp-dev           # OpenMP runtime headers (g++ uses libgomp)
+  gnuplot-nox          # report plots (pngcairo)
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,24 @@
+# One library with all the physics and I/O; the executable is only the CLI.
+file(GLOB_RECURSE IMPACTDEM_LIB_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fewbody/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bed/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
+add_library(impactdem_core STATIC ${IMPACTDEM_LIB_SOURCES})
+target_include_directories(impactdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(impactdem_core PUBLIC
+  IMPACTDEM_VERSION="${PROJECT_VERSION}"
+  IMPACTDEM_GIT="${IMPACTDEM_GIT}"
+  IMPACTDEM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
+  IMPACTDEM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+target_link_libraries(impactdem_core PUBLIC
+  SUNDIALS::arkode SUNDIALS::nvecserial Eigen3::Eigen GSL::gsl
+  tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
+  OpenMP::OpenMP_CXX)
+
+file(GLOB IMPACTDEM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(impactdem ${IMPACTDEM_CLI_SOURCES})
+target_link_libraries(impactdem PRIVATE impactdem_core)

@@ -1,0 +1,44 @@
+// impactdem run SCENE.toml -o DIR [--set section.key=value]... [--threads N] [--resume]
+#include <iostream>
+
+#include "bed/bed_run.hpp"
+#include "cli/commands.hpp"
+#include "fewbody/explicit_run.hpp"
+#include "io/run_options.hpp"
+#include "scene/scene.hpp"
+
+namespace impactdem::cli {
+
+void add_run_command(CLI::App& app) {
+  struct Args {
+    std::string scene;
+    std::string out;
+    std::vector<std::string> sets;
+    int threads = 0;
+    bool resume = false;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* run = app.add_subcommand("run", "Run a scene (explicit particles or a granular bed)");
+  run->add_option("scene", args->scene, "Scene TOML file")->required()->check(CLI::ExistingFile);
+  run->add_option("-o,--output", args->out, "Output directory")->required();
+  run->add_option("--set", args->sets, "Override a scene value: section.key=value (TOML syntax)");
+  run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_flag("--resume", args->resume, "Resume from the output directory's last checkpoint");
+  run->add_flag("-q,--quiet", args->quiet, "No progress lines");
+  run->callback([args] {
+    // The scene is validated before the output directory exists: bad input
+    // leaves nothing behind.
+    const Scene scene = load_scene(args->scene, args->sets);
+    RunOptions opt;
+    opt.out_dir = args->out;
+    opt.threads = args->threads;
+    opt.resume = args->resume;
+    opt.progress = !args->quiet;
+    opt.command_line = command_line();
+    const int rc = scene.is_explicit() ? run_explicit_scene(scene, opt) : run_bed_scene(scene, opt);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace impactdem::cli

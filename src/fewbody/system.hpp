@@ -1,0 +1,89 @@
+#pragma once
+// A few-particle system (explicit scene): constant properties, the state, and
+// what both integrators (Verlet and ARKODE) report. All pairs are checked by
+// brute force — no neighbour grid for a handful of spheres (SPEC §3).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/contact_params.hpp"
+#include "physics/vec3.hpp"
+#include "scene/scene.hpp"
+
+namespace impactdem {
+
+struct FewBodySystem {
+  ContactParams contact;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.8);
+  std::vector<WallSpec> walls;
+  std::vector<double> radius, mass, inertia;  // I = (2/5) m R²
+
+  std::size_t size() const { return radius.size(); }
+  // Lightest effective mass of any contact the scene can form (for Δt_crit).
+  double lightest_effective_mass() const;
+};
+
+struct FewBodyState {
+  std::vector<Vec3> x, v, w;  // position [m], velocity [m/s], angular velocity [1/s]
+};
+
+FewBodySystem make_system(const Scene& scene);
+FewBodyState make_initial_state(const Scene& scene);
+
+// Identity of a contact: particle i against particle j (j > i) or wall w.
+struct ContactId {
+  int i = -1;
+  int j = -1;     // −1 when a wall
+  int wall = -1;  // −1 when a particle pair
+  bool operator==(const ContactId&) const = default;
+};
+
+// One contact episode, from first touch (ξ_n crosses 0 upward) to separation.
+struct ContactEpisode {
+  ContactId id;
+  double t_start = 0.0;
+  double t_end = -1.0;          // < 0 while still in contact at the end of the run
+  double max_overlap = 0.0;     // [m]
+  double approach_speed = 0.0;  // ξ̇_n at first touch [m/s], > 0
+  double separation_speed = 0.0;// ξ̇_n at separation [m/s], < 0
+  bool ended() const { return t_end >= 0.0; }
+  // e = −ξ̇_n(separation)/ξ̇_n(touch)
+  double restitution() const { return -separation_speed / approach_speed; }
+};
+
+struct FewBodySample {
+  double t;
+  FewBodyState state;
+};
+
+// Why a run stopped early (NaN/Inf, overlap too deep, energy growth).
+struct RunFailure {
+  std::string message;
+  double t;
+};
+
+struct FewBodyResult {
+  std::vector<FewBodySample> samples;   // at the output interval, first and last included
+  std::vector<ContactEpisode> contacts;
+  std::int64_t steps = 0;               // Verlet steps, or ARKODE internal steps
+  double energy_initial = 0.0;          // E of mechanical_energy() [J]
+  double energy_final = 0.0;
+  double wall_seconds = 0.0;
+  std::optional<RunFailure> failure;    // set when the run stopped early; samples end at the last good state
+  FewBodyState final_state;
+  double final_time = 0.0;
+};
+
+// Mechanical energy [J], non-increasing in the continuous dissipative model:
+//   E = Σ ½ m v² + ½ I ω² − m g·x + Σ_contacts ½ (1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²
+// (the unloading branch stores ½(1−γ_n)k_n ξ_n²: loading loses 2γ_n k_n ξ_n ξ̇_n,
+// unloading loses nothing; a sticking spring is conservative, slip dissipates).
+// `springs` pairs a ContactId with its ξ_s; absent contacts have ξ_s = 0.
+double mechanical_energy(const FewBodySystem& sys, const FewBodyState& s,
+                         const std::vector<std::pair<ContactId, Vec3>>& springs);
+
+// Overlap guard: a run stops when any ξ_n exceeds this fraction of the
+// smaller radius — the linear law is meaningless that deep.
+inline constexpr double max_overlap_fraction = 0.5;
+
+}  // namespace impactdem

@@ -1,0 +1,16 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace impactdem {
+
+// What `impactdem run` passes to the scene runners.
+struct RunOptions {
+  std::filesystem::path out_dir;
+  int threads = 0;           // 0 = all cores
+  bool resume = false;       // continue from DIR's last checkpoint
+  bool progress = true;      // progress lines on stderr for long runs
+  std::string command_line;  // for provenance.json
+};
+
+}  // namespace impactdem

@@ -1,0 +1,33 @@
+#pragma once
+// Hysteretic linear normal law (He, Zhang & Zhou 2013, eqs. 5–6, SPEC §1).
+//
+//   F_n = k_n ξ_n (1 + γ_n sgn ξ̇_n) n̂      on particle i, sgn(0) = 0
+//
+// ξ_n  = R_i + R_j − |x_i − x_j|   overlap [m], contact iff ξ_n > 0
+// ξ̇_n  = −(v_i − v_j)·n̂           overlap rate [m/s], > 0 while approaching
+// n̂    = (x_i − x_j)/|x_i − x_j|  from j to i (for a wall: the wall normal)
+//
+// Sign convention: the paper prints F_dn = −γ_n |F_cn| sgn(ξ̇_n), which with
+// n̂ from j to i would add energy; we take the dissipative reading, so loading
+// (ξ̇ > 0) is stiffer, (1+γ_n)k_n, and unloading softer, (1−γ_n)k_n.
+// docs/model.md gives the argument.
+#include "physics/contact_params.hpp"
+
+namespace impactdem {
+
+inline double sign_or_zero(double x) { return (x > 0.0) - (x < 0.0); }
+
+// Scalar normal force along n̂ [N] for a damping branch s ∈ [−1, 1]:
+//   F_n = k_n ξ_n (1 + γ_n s).
+// s = sgn ξ̇_n on the smooth branches; ARKODE's Filippov (stuck) mode uses the
+// s in between that keeps ξ̇_n = 0.
+inline double normal_force_on_branch(const ContactParams& p, double overlap, double s) {
+  return p.kn * overlap * (1.0 + p.gamma_n * s);
+}
+
+// F_n = k_n ξ_n (1 + γ_n sgn ξ̇_n)  [N], positive = repulsive.
+inline double normal_force(const ContactParams& p, double overlap, double overlap_rate) {
+  return normal_force_on_branch(p, overlap, sign_or_zero(overlap_rate));
+}
+
+}  // namespace impactdem

@@ -1,0 +1,34 @@
+#pragma once
+// Critical time step of velocity Verlet for the stiffest contact mode
+// (SPEC §3). Verlet on a harmonic oscillator is stable for ω Δt < 2, so
+//   Δt_crit = 2/ω_max,  ω_max² = max((1+γ_n)k_n/m*, 3.5 k_s/m*)
+// with m* the lightest effective mass of any contact the scene can form. The
+// factor 3.5 = 1 + m*R²/I for solid spheres (I = 2/5 m R²): the tangential
+// spring moves the contact point through translation and rotation together.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "physics/contact_params.hpp"
+
+namespace impactdem {
+
+struct StabilityLimit {
+  double omega_max;   // [1/s]
+  double dt_critical; // 2/ω_max [s]
+  double dt_safe;     // recommended: Δt_crit/10, ≥ 30 steps per period [s]
+  std::string mode;   // "normal loading" or "tangential spring"
+};
+
+inline StabilityLimit stability_limit(const ContactParams& p, double lightest_m_eff) {
+  const double w2_normal = (1.0 + p.gamma_n) * p.kn / lightest_m_eff;
+  const double w2_tangential = p.mu > 0.0 ? 3.5 * p.ks / lightest_m_eff : 0.0;
+  StabilityLimit s;
+  s.omega_max = std::sqrt(std::max(w2_normal, w2_tangential));
+  s.dt_critical = 2.0 / s.omega_max;
+  s.dt_safe = 0.1 * s.dt_critical;
+  s.mode = w2_tangential > w2_normal ? "tangential spring" : "normal loading";
+  return s;
+}
+
+}  // namespace impactdem

@@ -1,0 +1,96 @@
+#pragma once
+// A scene: everything a run needs, as plain structs with their defaults in
+// place (SPEC §4). Filled by load_scene() from TOML; unknown keys, wrong
+// types and unphysical values are errors naming file, key and line.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/contact_params.hpp"
+#include "physics/vec3.hpp"
+
+namespace impactdem {
+
+enum class IntegratorMethod { verlet, arkode };
+
+struct IntegratorSettings {
+  IntegratorMethod method = IntegratorMethod::verlet;
+  double dt = 5e-6;                  // Verlet step [s]
+  double rtol = 1e-8;                // ARKODE relative tolerance
+  double atol = 1e-14;               // ARKODE absolute tolerance (SI state units)
+  std::string scheme = "explicit";   // ARKODE: "explicit" (ERKStep) or "implicit" (ARKStep DIRK)
+  bool allow_unstable_dt = false;    // override of the stability refusal
+};
+
+struct RunSettings {
+  double duration = 0.0;             // simulated time [s] (explicit scenes)
+};
+
+struct OutputSettings {
+  double interval = 1e-5;            // simulated seconds between rows; 0 = every step
+  std::int64_t checkpoint_every = 0; // steps between checkpoints (bed scenes); 0 = off
+  std::int64_t vtk_every = 0;        // steps between VTK snapshots; 0 = off
+};
+
+struct WallSpec {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();       // unit; particles live on the +normal side
+};
+
+struct ParticleSpec {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  double radius = 0.0;               // [m]
+  double density = 0.0;              // [kg/m³]
+};
+
+// Bed scenes (SPEC §2): a periodic box filled by growth then settling.
+struct BedSettings {
+  std::int64_t count = 0;
+  double radius = 1e-3;              // [m]
+  double density = 200.0;            // [kg/m³]
+  Vec3 size = Vec3(0.075, 0.075, 0.25);  // Lx, Ly, H [m]
+  std::uint64_t seed = 1;
+  double skin = 0.2e-3;              // Verlet-list skin [m]
+};
+
+struct PhaseSettings {
+  std::int64_t steps = 0;
+};
+
+struct ProjectileSettings {
+  double diameter = 0.015;           // [m]
+  double density = 6394.0;           // [kg/m³]
+  double speed = 0.0;                // u₀, downward [m/s]
+  double lateral_x = -1.0;           // < 0: centred
+  double lateral_y = -1.0;
+};
+
+struct Scene {
+  std::string path;                  // file it came from
+  std::string resolved_toml;         // the scene after --set overrides (provenance)
+  ContactParams contact;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.8);
+  IntegratorSettings integrator;
+  RunSettings run;
+  OutputSettings output;
+  std::vector<WallSpec> walls;
+  std::vector<ParticleSpec> particles;
+  std::optional<BedSettings> bed;
+  PhaseSettings growth;
+  PhaseSettings settle;
+  std::optional<ProjectileSettings> projectile;
+  PhaseSettings impact;
+
+  bool is_explicit() const { return !bed.has_value(); }
+};
+
+// Parse and validate. `overrides` are "section.key=value" strings (--set),
+// where value is TOML syntax (numbers, strings, arrays).
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene load_scene_from_string(const std::string& text, const std::string& name,
+                             const std::vector<std::string>& overrides = {});
+
+}  // namespace impactdem

@@ -1,0 +1,229 @@
+// TOML → Scene (SPEC §4). Sections are read in the order of the SPEC; each
+// value is range-checked where it is read so the error cites its line.
+#include <fstream>
+#include <sstream>
+
+#include "scene/scene.hpp"
+#include "scene/toml_section.hpp"
+
+namespace impactdem {
+namespace {
+
+const toml::table* sub_table(const toml::table& root, std::string_view name, const std::string& file) {
+  const toml::node* n = root.get(name);
+  if (!n) return nullptr;
+  if (!n->is_table())
+    throw SceneError(file + ":" + std::to_string(n->source().begin.line) + ": [" + std::string(name) +
+                     "]: expected a table");
+  return n->as_table();
+}
+
+void read_contact(const toml::table& t, const std::string& file, ContactParams& c) {
+  TomlSection s(t, "[contact]", file);
+  if (s.read("kn", c.kn)) s.check_positive("kn", c.kn);
+  if (s.read("ks", c.ks)) s.check_non_negative("ks", c.ks);
+  if (s.read("gamma_n", c.gamma_n)) s.check_range_half_open("gamma_n", c.gamma_n, 0.0, 1.0);
+  if (s.read("mu", c.mu)) s.check_non_negative("mu", c.mu);
+  s.finish();
+}
+
+void read_integrator(const toml::table& t, const std::string& file, IntegratorSettings& in) {
+  TomlSection s(t, "[integrator]", file);
+  std::string method = "verlet";
+  if (s.read("method", method)) {
+    if (method == "verlet") in.method = IntegratorMethod::verlet;
+    else if (method == "arkode") in.method = IntegratorMethod::arkode;
+    else s.fail("method", "expected \"verlet\" or \"arkode\" (got \"" + method + "\")");
+  }
+  if (s.read("dt", in.dt)) s.check_positive("dt", in.dt);
+  if (s.read("rtol", in.rtol)) s.check_positive("rtol", in.rtol);
+  if (s.read("atol", in.atol)) s.check_positive("atol", in.atol);
+  if (s.read("scheme", in.scheme) && in.scheme != "explicit" && in.scheme != "implicit")
+    s.fail("scheme", "expected \"explicit\" or \"implicit\" (got \"" + in.scheme + "\")");
+  s.read("allow_unstable_dt", in.allow_unstable_dt);
+  s.finish();
+}
+
+void read_particle(const toml::table& t, const std::string& name, const std::string& file,
+                   ParticleSpec& p) {
+  TomlSection s(t, name, file);
+  s.require("position", p.position);
+  s.read("velocity", p.velocity);
+  s.read("angular_velocity", p.angular_velocity);
+  s.require("radius", p.radius);
+  s.check_positive("radius", p.radius);
+  s.require("density", p.density);
+  s.check_positive("density", p.density);
+  s.finish();
+}
+
+void read_wall(const toml::table& t, const std::string& name, const std::string& file, WallSpec& w) {
+  TomlSection s(t, name, file);
+  s.require("point", w.point);
+  s.require("normal", w.normal);
+  if (!(w.normal.norm() > 0.0)) s.fail("normal", "must be a non-zero vector");
+  w.normal.normalize();
+  s.finish();
+}
+
+template <class Spec, class Reader>
+void read_array_of_tables(const toml::table& root, std::string_view key, const std::string& file,
+                          std::vector<Spec>& out, Reader reader) {
+  const toml::node* n = root.get(key);
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables())
+    throw SceneError(file + ":" + std::to_string(n->source().begin.line) + ": [[" + std::string(key) +
+                     "]]: expected an array of tables");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    Spec spec;
+    reader(*a->get(i)->as_table(), "[[" + std::string(key) + "]] #" + std::to_string(i), file, spec);
+    out.push_back(spec);
+  }
+}
+
+void read_bed(const toml::table& t, const std::string& file, BedSettings& b) {
+  TomlSection s(t, "[bed]", file);
+  s.require("count", b.count);
+  if (b.count <= 0) s.fail("count", "must be > 0");
+  if (s.read("radius", b.radius)) s.check_positive("radius", b.radius);
+  if (s.read("density", b.density)) s.check_positive("density", b.density);
+  if (s.read("size", b.size))
+    for (int c = 0; c < 3; ++c)
+      if (!(b.size[c] > 0.0)) s.fail("size", "every extent must be > 0");
+  s.read("seed", b.seed);
+  if (s.read("skin", b.skin)) s.check_positive("skin", b.skin);
+  s.finish();
+}
+
+void read_phase(const toml::table& t, const std::string& name, const std::string& file, PhaseSettings& p) {
+  TomlSection s(t, "[" + name + "]", file);
+  s.read("steps", p.steps);
+  if (p.steps < 0) s.fail("steps", "must be ≥ 0");
+  s.finish();
+}
+
+void read_projectile(const toml::table& t, const std::string& file, ProjectileSettings& p) {
+  TomlSection s(t, "[projectile]", file);
+  if (s.read("diameter", p.diameter)) s.check_positive("diameter", p.diameter);
+  if (s.read("density", p.density)) s.check_positive("density", p.density);
+  if (s.read("speed", p.speed)) s.check_non_negative("speed", p.speed);
+  s.read_pair("lateral_position", p.lateral_x, p.lateral_y);
+  s.finish();
+}
+
+// "section.key=value" (value in TOML syntax) → root[section][key] = value.
+void apply_override(toml::table& root, const std::string& text, const std::string& file) {
+  const auto eq = text.find('=');
+  const auto dot = text.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw SceneError(file + ": --set " + text + ": expected section.key=value");
+  const std::string section = text.substr(0, dot);
+  const std::string key = text.substr(dot + 1, eq - dot - 1);
+  const std::string value = text.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error& e) {
+    // Bare words are taken as strings: --set integrator.method=arkode
+    try {
+      parsed = toml::parse("v = \"" + value + "\"");
+    } catch (const toml::parse_error&) {
+      throw SceneError(file + ": --set " + text + ": value is not valid TOML: " +
+                       std::string(e.description()));
+    }
+  }
+  toml::node* sec = root.get(section);
+  if (!sec) sec = &root.insert_or_assign(section, toml::table{}).first->second;
+  if (!sec->is_table())
+    throw SceneError(file + ": --set " + text + ": [" + section + "] is not a table");
+  sec->as_table()->insert_or_assign(key, *parsed.get("v"));
+}
+
+Scene build_scene(toml::table& root, const std::string& file, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) apply_override(root, o, file);
+  Scene scene;
+  scene.path = file;
+  {
+    std::ostringstream s;
+    s << root;
+    scene.resolved_toml = s.str();
+  }
+  static const std::set<std::string, std::less<>> known = {
+      "contact", "gravity", "integrator", "run", "output", "wall", "particle",
+      "bed", "growth", "settle", "projectile", "impact"};
+  for (auto&& [key, node] : root)
+    if (!known.contains(key.str()))
+      throw SceneError(file + ":" + std::to_string(node.source().begin.line) + ": unknown section or key '" +
+                       std::string(key.str()) + "'");
+
+  if (auto* t = sub_table(root, "contact", file)) read_contact(*t, file, scene.contact);
+  if (auto* t = sub_table(root, "gravity", file)) {
+    TomlSection s(*t, "[gravity]", file);
+    s.read("g", scene.gravity);
+    s.finish();
+  }
+  if (auto* t = sub_table(root, "integrator", file)) read_integrator(*t, file, scene.integrator);
+  if (auto* t = sub_table(root, "run", file)) {
+    TomlSection s(*t, "[run]", file);
+    if (s.read("duration", scene.run.duration)) s.check_positive("duration", scene.run.duration);
+    s.finish();
+  }
+  if (auto* t = sub_table(root, "output", file)) {
+    TomlSection s(*t, "[output]", file);
+    if (s.read("interval", scene.output.interval)) s.check_non_negative("interval", scene.output.interval);
+    if (s.read("checkpoint_every", scene.output.checkpoint_every) && scene.output.checkpoint_every < 0)
+      s.fail("checkpoint_every", "must be ≥ 0");
+    if (s.read("vtk_every", scene.output.vtk_every) && scene.output.vtk_every < 0)
+      s.fail("vtk_every", "must be ≥ 0");
+    s.finish();
+  }
+  read_array_of_tables(root, "wall", file, scene.walls, read_wall);
+  read_array_of_tables(root, "particle", file, scene.particles, read_particle);
+  if (auto* t = sub_table(root, "bed", file)) read_bed(*t, file, scene.bed.emplace());
+  if (auto* t = sub_table(root, "growth", file)) read_phase(*t, "growth", file, scene.growth);
+  if (auto* t = sub_table(root, "settle", file)) read_phase(*t, "settle", file, scene.settle);
+  if (auto* t = sub_table(root, "projectile", file)) read_projectile(*t, file, scene.projectile.emplace());
+  if (auto* t = sub_table(root, "impact", file)) read_phase(*t, "impact", file, scene.impact);
+
+  if (scene.is_explicit()) {
+    if (scene.particles.empty())
+      throw SceneError(file + ": the scene has neither [[particle]] entries nor a [bed]");
+    if (!root.get("run") || !root["run"]["duration"])
+      throw SceneError(file + ": [run] duration: required value is missing");
+  } else if (!scene.particles.empty()) {
+    throw SceneError(file + ": a scene has either [[particle]] entries or a [bed], not both");
+  }
+  return scene;
+}
+
+Scene parse_and_build(const std::string& text, const std::string& file,
+                      const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << file << ':' << e.source().begin.line << ':' << e.source().begin.column
+      << ": malformed TOML: " << e.description();
+    throw SceneError(s.str());
+  }
+  return build_scene(root, file, overrides);
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_and_build(text.str(), path, overrides);
+}
+
+Scene load_scene_from_string(const std::string& text, const std::string& name,
+                             const std::vector<std::string>& overrides) {
+  return parse_and_build(text, name, overrides);
+}
+
+}  // namespace impactdem

@@ -1,0 +1,271 @@
+// Setups and closed forms of the contact validation cases. Conventions as in
+// physics/: n̂ from j to i, SI units, Table 1 contact parameters unless said.
+#include "validation/contact_cases.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "physics/closed_forms.hpp"
+
+namespace impactdem {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double sphere_mass(double r, double rho) { return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho; }
+
+void add_particle(ContactCase& c, double r, double rho, Vec3 x, Vec3 v, Vec3 w = Vec3::Zero()) {
+  const double m = sphere_mass(r, rho);
+  c.system.radius.push_back(r);
+  c.system.mass.push_back(m);
+  c.system.inertia.push_back(0.4 * m * r * r);
+  c.initial.x.push_back(x);
+  c.initial.v.push_back(v);
+  c.initial.w.push_back(w);
+}
+
+const ContactEpisode* first_contact(const FewBodyResult& r) {
+  return r.contacts.empty() ? nullptr : &r.contacts.front();
+}
+
+// Restitution, duration and maximum overlap of the first (and only) episode.
+void add_binary_observables(ContactCase& c, double v0, double m_eff) {
+  const ContactParams& p = c.system.contact;
+  c.observables.push_back({"restitution", "", closed_form::restitution(p), [](const FewBodyResult& r) {
+                             const auto* e = first_contact(r);
+                             return e && e->ended() ? e->restitution() : nan;
+                           }});
+  c.observables.push_back({"contact duration", "s", closed_form::contact_duration(p, m_eff),
+                           [](const FewBodyResult& r) {
+                             const auto* e = first_contact(r);
+                             return e && e->ended() ? e->t_end - e->t_start : nan;
+                           }});
+  c.observables.push_back({"max overlap", "m", closed_form::max_overlap(p, v0, m_eff),
+                           [](const FewBodyResult& r) {
+                             const auto* e = first_contact(r);
+                             return e ? e->max_overlap : nan;
+                           }});
+}
+
+ContactCase binary_equal() {
+  ContactCase c;
+  c.name = "binary_equal";
+  c.title = "Binary normal impact, equal grains";
+  c.description =
+      "Two paper grains (R = 1 mm, ρ = 200 kg/m³) approach head-on at 0.5 m/s relative speed, gravity off. "
+      "Closed forms with m* = m/2: e = sqrt((1−γ)/(1+γ)), T = (π/2)[sqrt(m*/((1+γ)k)) + sqrt(m*/((1−γ)k))], "
+      "ξ_max = v₀ sqrt(m*/((1+γ)k)).";
+  c.system.gravity = Vec3::Zero();
+  const double v0 = 0.5;
+  add_particle(c, grain_radius, grain_density, Vec3(-1.0005e-3, 0, 0), Vec3(0.5 * v0, 0, 0));
+  add_particle(c, grain_radius, grain_density, Vec3(1.0005e-3, 0, 0), Vec3(-0.5 * v0, 0, 0));
+  const double m = c.system.mass[0];
+  c.duration = 2e-6 / v0 + 2.0 * closed_form::contact_duration(c.system.contact, 0.5 * m);
+  add_binary_observables(c, v0, 0.5 * m);
+  return c;
+}
+
+ContactCase binary_unequal() {
+  ContactCase c;
+  c.name = "binary_unequal";
+  c.title = "Binary normal impact, grain vs 11.3 g projectile";
+  c.description =
+      "A paper grain hit by the paper's projectile (D = 1.5 cm, ρ = 6394 kg/m³, 11.3 g) at 1 m/s, gravity off; "
+      "mass ratio ≈ 1.3×10⁴, m* ≈ m_grain. Same closed forms with m* = m_i m_j/(m_i + m_j).";
+  c.system.gravity = Vec3::Zero();
+  const double v0 = 1.0;
+  add_particle(c, grain_radius, grain_density, Vec3(0, 0, 0), Vec3::Zero());
+  add_particle(c, projectile_radius, projectile_density, Vec3(0, 0, grain_radius + projectile_radius + 1e-6),
+               Vec3(0, 0, -v0));
+  const double m_eff = closed_form::effective_mass(c.system.mass[0], c.system.mass[1]);
+  c.duration = 1e-6 / v0 + 2.0 * closed_form::contact_duration(c.system.contact, m_eff);
+  add_binary_observables(c, v0, m_eff);
+  return c;
+}
+
+ContactCase wall_impact() {
+  ContactCase c;
+  c.name = "wall_impact";
+  c.title = "Sphere–wall normal impact";
+  c.description =
+      "A paper grain strikes a flat wall (z = 0) at 0.5 m/s, gravity off; the wall has infinite mass, so m* = m.";
+  c.system.gravity = Vec3::Zero();
+  c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
+  const double v0 = 0.5;
+  add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius + 1e-6), Vec3(0, 0, -v0));
+  const double m = c.system.mass[0];
+  c.duration = 1e-6 / v0 + 2.0 * closed_form::contact_duration(c.system.contact, m);
+  add_binary_observables(c, v0, m);
+  return c;
+}
+
+ContactCase bounce_to_rest() {
+  ContactCase c;
+  c.name = "bounce_to_rest";
+  c.title = "Sphere dropped on a floor bounces to rest";
+  c.description =
+      "A paper grain released 0.2 mm above the floor under gravity. Each bounce has e = 0.5, so the flights "
+      "shrink geometrically and the grain comes to rest in finite time; the rest overlap is a Filippov "
+      "equilibrium anywhere in [W/((1+γ)k), W/((1−γ)k)] with W = m g, not at W/k. Judged on the first "
+      "bounce's restitution (closed form), and on the final overlap (against the tightest ARKODE run; its "
+      "band membership is checked separately).";
+  c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
+  add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius + 2e-4), Vec3::Zero());
+  c.duration = 0.05;
+  c.observables.push_back({"first-bounce restitution", "", closed_form::restitution(c.system.contact),
+                           [](const FewBodyResult& r) {
+                             const auto* e = first_contact(r);
+                             return e && e->ended() ? e->restitution() : nan;
+                           }});
+  const double band_width = closed_form::rest_band(c.system.contact, c.system.mass[0] * 9.8).hi;
+  c.observables.push_back({"rest overlap", "m", std::nullopt,
+                           [](const FewBodyResult& r) { return grain_radius - r.final_state.x[0].z(); },
+                           band_width});
+  return c;
+}
+
+ContactCase oblique(bool sliding) {
+  ContactCase c;
+  c.system.gravity = Vec3::Zero();
+  c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
+  const double vn = 0.5;
+  const ContactParams& p = c.system.contact;
+  if (sliding) {
+    c.name = "oblique_sliding";
+    c.title = "Oblique wall impact, gross sliding";
+    c.description =
+        "A paper grain hits the floor at v_n = 0.5 m/s, v_t = 1.0 m/s (v_t/v_n = 2, above the gross-sliding "
+        "threshold (7/2)μ(1+e) = 0.525), no spin, gravity off. Friction stays at its Coulomb cap, so the "
+        "rigid-body result is exact for this model: v_t' = v_t − μ(1+e)v_n, ω'R = (5/2)μ(1+e)v_n.";
+  } else {
+    c.name = "oblique_sticking";
+    c.title = "Oblique wall impact, sticking regime (μ = 10)";
+    c.description =
+        "v_n = 0.5 m/s, v_t = 0.1 m/s, μ = 10: far below gross sliding. The rigid-body Coulomb results that "
+        "hold for any tangential compliance are checked: normal restitution e, and ω'R = (5/2)(v_t − v_t') "
+        "(angular and linear impulse come from one force at lever arm R); the tangential outcome itself "
+        "depends on the spring and is judged against the tightest ARKODE run.";
+    c.system.contact.mu = 10.0;
+  }
+  const double vt = sliding ? 1.0 : 0.1;
+  add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius + 1e-6), Vec3(vt, 0, -vn));
+  c.duration = 1e-6 / vn + 2.0 * closed_form::contact_duration(p, c.system.mass[0]);
+  c.observables.push_back({"normal restitution", "", closed_form::restitution(c.system.contact),
+                           [vn](const FewBodyResult& r) { return r.final_state.v[0].z() / vn; }});
+  if (sliding) {
+    c.observables.push_back({"tangential speed after", "m/s",
+                             closed_form::sliding_impact_tangential_speed(p, vt, vn),
+                             [](const FewBodyResult& r) { return r.final_state.v[0].x(); }});
+    // ω about −y for motion along +x: rolling direction ω_y > 0 (v = ω × r_c gives +x at the top)
+    c.observables.push_back({"spin × radius after", "m/s", closed_form::sliding_impact_spin_times_radius(p, vn),
+                             [](const FewBodyResult& r) { return r.final_state.w[0].y() * grain_radius; }});
+  } else {
+    c.observables.push_back({"tangential speed after", "m/s", std::nullopt,
+                             [](const FewBodyResult& r) { return r.final_state.v[0].x(); }, vt});
+    c.observables.push_back({"ω'R − (5/2)(v_t − v_t')", "m/s", 0.0,
+                             [vt](const FewBodyResult& r) {
+                               return r.final_state.w[0].y() * grain_radius - 2.5 * (vt - r.final_state.v[0].x());
+                             },
+                             vt});
+  }
+  return c;
+}
+
+ContactCase sliding_to_rolling() {
+  ContactCase c;
+  c.name = "sliding_to_rolling";
+  c.title = "Sliding → rolling on a floor";
+  c.description =
+      "A paper grain resting on the floor (overlap m g/k_n) is launched at v₀ = 0.1 m/s without spin. "
+      "Friction μ m g decelerates it and spins it up: v = v₀ − μ g t until t* = 2v₀/(7μg) ≈ 29 ms, then it "
+      "rolls at 5v₀/7.";
+  c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
+  const double v0 = 0.1, g = 9.8, mu = c.system.contact.mu;
+  const double m = sphere_mass(grain_radius, grain_density);
+  add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius - m * g / c.system.contact.kn),
+               Vec3(v0, 0, 0));
+  const double t_star = closed_form::rolling_onset_time(v0, mu, g);
+  c.duration = 1.5 * t_star;
+  c.output_interval = t_star / 200.0;  // t*/2 is a sample time
+  c.observables.push_back({"speed at t*/2", "m/s", v0 - mu * g * 0.5 * t_star, [t_star](const FewBodyResult& r) {
+                             for (const auto& s : r.samples)
+                               if (s.t >= 0.5 * t_star) return s.state.v[0].x();
+                             return nan;
+                           }});
+  c.observables.push_back({"final speed", "m/s", closed_form::rolling_speed(v0),
+                           [](const FewBodyResult& r) { return r.final_state.v[0].x(); }});
+  c.observables.push_back({"final spin × radius", "m/s", closed_form::rolling_speed(v0),
+                           [](const FewBodyResult& r) { return r.final_state.w[0].y() * grain_radius; }});
+  return c;
+}
+
+ContactCase spinning_pair(bool opposite) {
+  ContactCase c;
+  c.system.gravity = Vec3::Zero();
+  const double v0 = 0.5, w0 = 500.0;
+  const double m = sphere_mass(grain_radius, grain_density);
+  const ContactParams& p = c.system.contact;
+  if (opposite) {
+    c.name = "opposite_spin";
+    c.title = "Two spheres with equal and opposite spin";
+    c.description =
+        "Two grains collide head-on along x at 0.5 m/s with spins ±500 rad/s about z. Their surface velocities "
+        "match at the contact (v_c = 0), so no tangential force acts: spins are unchanged, e is the normal one.";
+  } else {
+    c.name = "same_spin";
+    c.title = "Two spheres with equal spin (gross sliding)";
+    c.description =
+        "As opposite_spin but both spin +500 rad/s about z: the surfaces slip at 2ωR = 1 m/s, far above the "
+        "slip the friction impulse can remove ((7/2)μ(1+e)v₀ ≈ 0.26 m/s), so friction stays at μ|F_n|: each spin "
+        "drops by R μ J_n / I with J_n = m*(1+e)v₀.";
+  }
+  add_particle(c, grain_radius, grain_density, Vec3(-1.0005e-3, 0, 0), Vec3(0.5 * v0, 0, 0), Vec3(0, 0, w0));
+  add_particle(c, grain_radius, grain_density, Vec3(1.0005e-3, 0, 0), Vec3(-0.5 * v0, 0, 0),
+               Vec3(0, 0, opposite ? -w0 : w0));
+  c.duration = 2e-6 / v0 + 2.0 * closed_form::contact_duration(p, 0.5 * m);
+  const double e = closed_form::restitution(p);
+  c.observables.push_back({"restitution", "", e, [v0](const FewBodyResult& r) {
+                             return (r.final_state.v[1].x() - r.final_state.v[0].x()) / v0;
+                           }});
+  const double inertia = 0.4 * m * grain_radius * grain_radius;
+  const double jn = 0.5 * m * (1.0 + e) * v0;
+  const double w_after = opposite ? w0 : w0 - grain_radius * p.mu * jn / inertia;
+  c.observables.push_back({"spin of sphere 0 after", "1/s", w_after,
+                           [](const FewBodyResult& r) { return r.final_state.w[0].z(); }});
+  c.observables.push_back({"spin of sphere 1 after", "1/s", opposite ? -w0 : w_after,
+                           [](const FewBodyResult& r) { return r.final_state.w[1].z(); }});
+  return c;
+}
+
+ContactCase elastic() {
+  ContactCase c;
+  c.name = "elastic";
+  c.title = "Elastic contact (γ_n = 0, μ = 0)";
+  c.description =
+      "binary_equal with γ_n = 0 and μ = 0: the contact is a linear spring, e = 1 and energy is conserved to "
+      "the integrator's accuracy; T = π sqrt(m*/k).";
+  c.system.gravity = Vec3::Zero();
+  c.system.contact.gamma_n = 0.0;
+  c.system.contact.mu = 0.0;
+  const double v0 = 0.5;
+  add_particle(c, grain_radius, grain_density, Vec3(-1.0005e-3, 0, 0), Vec3(0.5 * v0, 0, 0));
+  add_particle(c, grain_radius, grain_density, Vec3(1.0005e-3, 0, 0), Vec3(-0.5 * v0, 0, 0));
+  const double m = c.system.mass[0];
+  c.duration = 2e-6 / v0 + 2.0 * closed_form::contact_duration(c.system.contact, 0.5 * m);
+  add_binary_observables(c, v0, 0.5 * m);
+  c.observables.push_back({"energy final/initial", "", 1.0, [](const FewBodyResult& r) {
+                             return r.energy_final / r.energy_initial;
+                           }});
+  return c;
+}
+
+}  // namespace
+
+std::vector<ContactCase> contact_cases() {
+  return {binary_equal(),       binary_unequal(),     wall_impact(),        bounce_to_rest(),
+          oblique(true),        oblique(false),       sliding_to_rolling(), spinning_pair(true),
+          spinning_pair(false), elastic()};
+}
+
+}  // namespace impactdem

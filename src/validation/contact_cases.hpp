@@ -1,0 +1,45 @@
+#pragma once
+// The single-contact validation cases of `impactdem contact` (issue 2 §6).
+// Each case is a few-particle scene plus the observables it is judged on,
+// each with its closed form where one exists (physics/closed_forms.hpp);
+// observables without one are judged against the tightest ARKODE run.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fewbody/system.hpp"
+
+namespace impactdem {
+
+struct Observable {
+  std::string name;
+  std::string unit;
+  std::optional<double> closed_form;
+  // Value from a finished run; NaN if the run does not show it.
+  std::function<double(const FewBodyResult&)> measure;
+  // Errors are |x − ref| / max(|ref|, scale): relative, with an absolute floor
+  // for references that are (close to) zero.
+  double scale = 0.0;
+};
+
+struct ContactCase {
+  std::string name;         // file-name safe
+  std::string title;
+  std::string description;  // the setup and the closed form, in words
+  FewBodySystem system;
+  FewBodyState initial;
+  double duration = 0.0;
+  double output_interval = 0.0;  // > 0 when an observable reads a sample at a set time
+  std::vector<Observable> observables;
+};
+
+std::vector<ContactCase> contact_cases();
+
+// Paper grain (R = 1 mm, ρ = 200 kg/m³) and projectile (D = 1.5 cm, 11.3 g).
+inline constexpr double grain_radius = 1e-3;
+inline constexpr double grain_density = 200.0;
+inline constexpr double projectile_radius = 7.5e-3;
+inline constexpr double projectile_density = 6394.0;
+
+}  // namespace impactdem

@@ -1,0 +1,17 @@
+#pragma once
+#include <filesystem>
+
+namespace impactdem {
+
+struct ContactSuiteOptions {
+  std::filesystem::path out_dir = "contact-report";
+  bool fast = false;  // 4 Δt and 4 tolerance points instead of 10 each
+};
+
+// Runs every case of contact_cases() with ARKODE over rtol 1e-3…1e-12 and
+// Verlet over Δt 0.05 µs…Δt_crit, writes DIR/report.md, DIR/contact_suite.json,
+// DIR/<case>.png (error against wall time) and DIR/verlet_convergence.png.
+// Returns 0 when every acceptance check holds, 1 otherwise.
+int run_contact_suite(const ContactSuiteOptions& options);
+
+}  // namespace impactdem

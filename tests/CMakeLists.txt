@@ -1,0 +1,19 @@
+# Test tiers (CTest labels): unit (fast), validation (physics against closed
+# forms / ARKODE). Each file unit_*.cpp or validation_*.cpp is one executable.
+include(GoogleTest)
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit_*.cpp)
+file(GLOB VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation_*.cpp)
+foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE impactdem_core GTest::gtest_main)
+  if(name MATCHES "^unit_")
+    set(label unit)
+  else()
+    set(label validation)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endforeach()
+# The CLI end to end (bad input, outputs) is tested through the built executable.
+set(IMPACTDEM_EXE $<TARGET_FILE:impactdem>)
