@@ -15,5 +15,9 @@ foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
-# The CLI end to end (bad input, outputs) is tested through the built executable.
-set(IMPACTDEM_EXE $<TARGET_FILE:impactdem>)
+
+# CLI end-to-end tests drive the built executable.
+if(TARGET unit_cli)
+  target_compile_definitions(unit_cli PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
+  add_dependencies(unit_cli impactdem)
+endif()

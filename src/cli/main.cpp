@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // the command has already said why
   } catch (const std::exception& e) {
     std::cerr << "impactdem: error: " << e.what() << "\n";
     return 1;

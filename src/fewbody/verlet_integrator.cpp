@@ -124,13 +124,15 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
 
   const std::int64_t steps = static_cast<std::int64_t>(std::ceil(options.duration / dt - 1e-9));
   double next_output = 0.0;
-  // Energy guard (dissipative scenes): E may not rise above its lowest value
-  // so far by more than a tolerance of the motion's energy scale — 1e-9 when
-  // no contact is active (free flight under constant gravity is exact in
-  // Verlet), 10% inside contacts (Verlet's bounded O((ωΔt)²) oscillation of
-  // the discrete energy; an instability grows past that within a few steps).
-  double e_min = 0.0, e_scale = 0.0;
-  std::string last_contact_state;
+  // Energy guard (dissipative scenes). Between contacts the energy may not
+  // rise above its value at the previous contact-free step by more than
+  // rounding (1e-9 of the energy scale: free flight under constant gravity
+  // is exact in Verlet); inside contacts it may not rise above the energy
+  // the contacts started with by more than 10% of the scale (Verlet's
+  // bounded O((ωΔt)²) oscillation of the discrete energy; an instability
+  // grows past that within a few steps). Scale: the largest kinetic energy
+  // seen and |E| itself.
+  double e_free = 0.0, e_scale = 0.0;
 
   auto observe = [&](double t, bool& any_contact, double& deepest) {
     any_contact = false;
@@ -148,7 +150,8 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
   double deepest = 0.0;
   observe(0.0, any_contact, deepest);
   result.energy_initial = mechanical_energy(sys, s, springs_of(cand));
-  e_min = result.energy_initial;
+  e_free = result.energy_initial;
+  e_scale = std::abs(result.energy_initial);
   for (std::size_t i = 0; i < n; ++i)
     e_scale = std::max(e_scale, 0.5 * sys.mass[i] * s.v[i].squaredNorm() +
                                     0.5 * sys.inertia[i] * s.w[i].squaredNorm());
@@ -187,14 +190,15 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
       const double e = mechanical_energy(sys, s, springs_of(cand));
       for (std::size_t i = 0; i < n; ++i)
         e_scale = std::max(e_scale, 0.5 * sys.mass[i] * s.v[i].squaredNorm());
-      const double tol = (any_contact ? 0.1 : 1e-9) * e_scale + 1e-300;
-      if (e > e_min + tol) {
+      const double tol = (any_contact ? 0.1 : 1e-9) * e_scale;
+      if (e > e_free + tol) {
         std::ostringstream m;
-        m << "energy grew in a dissipative scene: E = " << e << " J > lowest so far " << e_min
-          << " J (+" << tol << " J tolerance); Δt = " << dt << " s is too large for this scene";
+        m << "energy grew in a dissipative scene: E = " << e << " J > " << e_free
+          << " J (+" << tol << " J tolerance) " << (any_contact ? "during a contact" : "between contacts")
+          << "; Δt = " << dt << " s is too large for this scene";
         failure = m.str();
       }
-      e_min = std::min(e_min, e);
+      if (!any_contact) e_free = e;
     }
     if (!failure.empty()) {
       std::ostringstream m;

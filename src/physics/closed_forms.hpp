@@ -45,6 +45,22 @@ inline Band rest_band(const ContactParams& p, double load) {
   return {load / ((1.0 + p.gamma_n) * p.kn), load / ((1.0 - p.gamma_n) * p.kn)};
 }
 
+// Restitution of an impact at speed v₀ while a steady load W presses the
+// contact (a sphere bouncing on a floor: W = m g). Loading oscillates about
+// c+ = W/((1+γ)k_n) at ω+, unloading about c− = W/((1−γ)k_n) at ω−:
+//   ξ_max = c+ + sqrt(c+² + (v₀/ω+)²)
+//   v_sep = ω− sqrt((ξ_max − c−)² − c−²)     (separation iff ξ_max > 2c−)
+// e_W = v_sep/v₀ → e as W → 0. Returns 0 when the sphere does not separate.
+inline double restitution_under_load(const ContactParams& p, double m_eff, double load, double v0) {
+  const double c_plus = load / ((1.0 + p.gamma_n) * p.kn);
+  const double c_minus = load / ((1.0 - p.gamma_n) * p.kn);
+  const double v_over_w = v0 / loading_frequency(p, m_eff);
+  const double xi_max = c_plus + std::sqrt(c_plus * c_plus + v_over_w * v_over_w);
+  const double a = xi_max - c_minus;
+  if (a <= c_minus) return 0.0;
+  return unloading_frequency(p, m_eff) * std::sqrt(a * a - c_minus * c_minus) / v0;
+}
+
 // Solid sphere sliding on a floor (no spin at t=0, friction μ, gravity g):
 // v(t) = v₀ − μ g t until t* = 2v₀/(7μg), then rolling at 5v₀/7.
 inline double rolling_onset_time(double v0, double mu, double g) { return 2.0 * v0 / (7.0 * mu * g); }

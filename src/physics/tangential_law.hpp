@@ -53,6 +53,14 @@ inline TangentialResult tangential_force_step(const ContactParams& p, Vec3& spri
   return {force, false};
 }
 
+// Coulomb cap on the spring force [N] (eq. 8): |F_s| ≤ μ|F_n|. The cap on the
+// spring length is then μ|F_n|/k_s. (The ARKODE path's slip mode and its
+// stick→slip root use this; tangential_force_step inlines the same product.)
+inline double coulomb_cap(const ContactParams& p, double normal_force_abs) {
+  // F_cap = μ |F_n|
+  return p.mu * normal_force_abs;
+}
+
 // Continuous-time rate of the spring for the ARKODE reference path.
 //   sticking:  dξ_s/dt = v_s − (ξ_s·dn̂/dt) n̂
 //   slipping:  |ξ_s| = c(t) = μ|F_n|/k_s is held, so the radial part of v_s

@@ -106,14 +106,19 @@ ContactCase bounce_to_rest() {
   c.title = "Sphere dropped on a floor bounces to rest";
   c.description =
       "A paper grain released 0.2 mm above the floor under gravity. Each bounce has e = 0.5, so the flights "
-      "shrink geometrically and the grain comes to rest in finite time; the rest overlap is a Filippov "
+      "shrink geometrically and the grain comes to rest in finite time (the first bounce's restitution is "
+      "e_W = v_sep/v₀ of closed_form::restitution_under_load, slightly below e because gravity presses the "
+      "contact: loading about W/((1+γ)k), unloading about W/((1−γ)k)); the rest overlap is a Filippov "
       "equilibrium anywhere in [W/((1+γ)k), W/((1−γ)k)] with W = m g, not at W/k. Judged on the first "
       "bounce's restitution (closed form), and on the final overlap (against the tightest ARKODE run; its "
       "band membership is checked separately).";
   c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
-  add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius + 2e-4), Vec3::Zero());
+  const double drop = 2e-4, g = 9.8;
+  add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius + drop), Vec3::Zero());
   c.duration = 0.05;
-  c.observables.push_back({"first-bounce restitution", "", closed_form::restitution(c.system.contact),
+  const double m = c.system.mass[0];
+  const double e_w = closed_form::restitution_under_load(c.system.contact, m, m * g, std::sqrt(2.0 * g * drop));
+  c.observables.push_back({"first-bounce restitution", "", e_w,
                            [](const FewBodyResult& r) {
                              const auto* e = first_contact(r);
                              return e && e->ended() ? e->restitution() : nan;
@@ -225,8 +230,13 @@ ContactCase spinning_pair(bool opposite) {
                Vec3(0, 0, opposite ? -w0 : w0));
   c.duration = 2e-6 / v0 + 2.0 * closed_form::contact_duration(p, 0.5 * m);
   const double e = closed_form::restitution(p);
-  c.observables.push_back({"restitution", "", e, [v0](const FewBodyResult& r) {
-                             return (r.final_state.v[1].x() - r.final_state.v[0].x()) / v0;
+  // Normal restitution of the episode (along the normal at touch and at
+  // separation). With friction the normal turns slightly during the contact
+  // (the tangential impulse moves the spheres apart sideways), which the
+  // fixed-normal rigid-body forms ignore: an O(10⁻⁴) effect here.
+  c.observables.push_back({"restitution", "", e, [](const FewBodyResult& r) {
+                             const auto* ep = first_contact(r);
+                             return ep && ep->ended() ? ep->restitution() : nan;
                            }});
   const double inertia = 0.4 * m * grain_radius * grain_radius;
   const double jn = 0.5 * m * (1.0 + e) * v0;

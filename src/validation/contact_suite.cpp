@@ -192,7 +192,7 @@ int run_contact_suite(const ContactSuiteOptions& options) {
       if (p.parameter == paper_dt) ver5 = &p;
     if (ver5 && paper_dt < lim.dt_critical) {
       for (std::size_t k = 0; k < c.observables.size(); ++k) {
-        if (c.observables[k].name != "restitution" && c.observables[k].name != "first-bounce restitution")
+        if (c.observables[k].name != "restitution")  // the band is derived for an unloaded contact
           continue;
         const VerletBand band = verlet_restitution_band(c.system.contact, m_eff, paper_dt);
         const double e = ver5->values[k];

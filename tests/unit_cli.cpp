@@ -1,0 +1,168 @@
+// `impactdem run` end to end on explicit scenes: outputs and their fields,
+// bad input (non-zero exit, one message naming file, key and line, nothing
+// written), and byte-identical reruns.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result sh(const std::string& cmd) {
+  Result r{0, ""};
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("impactdem_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write_scene(const std::string& text) {
+    const fs::path p = dir_ / "scene.toml";
+    std::ofstream(p) << text;
+    return p;
+  }
+  Result run(const fs::path& scene, const fs::path& out, const std::string& extra = "") {
+    return sh(std::string(IMPACTDEM_EXE) + " run " + scene.string() + " -o " + out.string() + " " + extra);
+  }
+  fs::path dir_;
+};
+
+// A grain dropped onto the floor at 0.5 m/s (SPEC §4 example).
+const std::string kDrop = R"([contact]
+kn = 1000.0
+ks = 1000.0
+gamma_n = 0.6
+mu = 0.1
+[gravity]
+g = [0.0, 0.0, -9.8]
+[integrator]
+method = "verlet"
+dt = 5e-6
+[run]
+duration = 0.002
+[output]
+interval = 1e-5
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+[[particle]]
+position = [0.0, 0.0, 0.0011]
+velocity = [0.0, 0.0, -0.5]
+angular_velocity = [0.0, 0.0, 0.0]
+radius = 1e-3
+density = 200.0
+)";
+
+}  // namespace
+
+TEST_F(Cli, RunWritesTrajectorySummaryProvenance) {
+  const fs::path out = dir_ / "out";
+  const Result r = run(write_scene(kDrop), out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string traj = slurp(out / "trajectory.csv");
+  EXPECT_EQ(traj.substr(0, traj.find('\n')), "t,id,x,y,z,vx,vy,vz,wx,wy,wz");
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  for (const char* key : {"steps", "wall_seconds", "energy_initial", "energy_final", "contacts",
+                          "particle_steps_per_second"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["steps"].get<long>(), 400);  // 2 ms / 5 µs
+  ASSERT_GE(summary["contacts"].size(), 1u);
+  const auto& c = summary["contacts"][0];
+  EXPECT_EQ(c["i"], 0);
+  EXPECT_TRUE(c["j"].is_null());
+  EXPECT_EQ(c["wall"], 0);
+  for (const char* key : {"t_start", "t_end", "max_overlap", "restitution"}) EXPECT_TRUE(c.contains(key)) << key;
+  // The first touch comes after the 0.1 mm gap closes at ≈ 0.5 m/s: t ≈ 2e-4 s.
+  EXPECT_NEAR(c["t_start"].get<double>(), 1e-4 / 0.5, 1e-5);
+  EXPECT_LT(summary["energy_final"].get<double>(), summary["energy_initial"].get<double>());
+  const auto prov = nlohmann::json::parse(slurp(out / "provenance.json"));
+  for (const char* key : {"git_commit", "compiler", "compiler_flags", "scene_resolved", "start_time", "end_time"})
+    EXPECT_TRUE(prov.contains(key)) << key;
+}
+
+TEST_F(Cli, RerunsAreByteIdentical) {
+  const fs::path scene = write_scene(kDrop);
+  ASSERT_EQ(run(scene, dir_ / "a").code, 0);
+  ASSERT_EQ(run(scene, dir_ / "b").code, 0);
+  EXPECT_EQ(slurp(dir_ / "a" / "trajectory.csv"), slurp(dir_ / "b" / "trajectory.csv"));
+}
+
+TEST_F(Cli, SetOverridesAScalar) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run(write_scene(kDrop), out, "--set run.duration=0.001").code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "summary.json"))["steps"].get<long>(), 200);
+}
+
+struct Bad {
+  const char* name;
+  std::string from, to;
+  std::string key;
+  int line;
+};
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<Bad> {};
+
+TEST_P(CliBadInput, FailsWithOneMessageAndWritesNothing) {
+  const Bad& b = GetParam();
+  std::string text = kDrop;
+  text.replace(text.find(b.from), b.from.size(), b.to);
+  const fs::path scene = write_scene(text);
+  const fs::path out = dir_ / "out";
+  const Result r = run(scene, out);
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ":" + std::to_string(b.line) + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(b.key), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "output directory was created";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, CliBadInput,
+    ::testing::Values(Bad{"malformed", "kn = 1000.0", "kn = [1000.0", "malformed", 2},
+                      Bad{"unknown_key", "ks = 1000.0", "kappa = 1000.0", "kappa", 3},
+                      Bad{"wrong_type", "mu = 0.1", "mu = \"low\"", "mu", 5},
+                      Bad{"negative_radius", "radius = 1e-3", "radius = -1e-3", "radius", 22},
+                      Bad{"negative_density", "density = 200.0", "density = -1.0", "density", 23},
+                      Bad{"negative_stiffness", "ks = 1000.0", "ks = -5.0", "ks", 3},
+                      Bad{"negative_mu", "mu = 0.1", "mu = -0.1", "mu", 5},
+                      Bad{"gamma_out_of_range", "gamma_n = 0.6", "gamma_n = 1.5", "gamma_n", 4},
+                      Bad{"missing_required", "density = 200.0\n", "", "density", 18}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST_F(Cli, UnstableStepIsRefusedWithTheLimitAndASafeValue) {
+  std::string text = kDrop;
+  text.replace(text.find("dt = 5e-6"), 9, "dt = 1e-4");
+  const fs::path out = dir_ / "out";
+  const Result r = run(write_scene(text), out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("stability limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("use dt ≤"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -1,0 +1,126 @@
+// Scene files: the SPEC §4 keys, defaults, overrides, and bad input naming
+// file, key and line.
+#include <gtest/gtest.h>
+
+#include "scene/scene.hpp"
+#include "scene/scene_error.hpp"
+
+using namespace impactdem;
+
+namespace {
+
+const char* kSpecExample = R"(
+[contact]
+kn = 1000.0
+ks = 1000.0
+gamma_n = 0.6
+mu = 0.1
+[gravity]
+g = [0.0, 0.0, -9.8]
+[integrator]
+method = "verlet"
+dt = 5e-6
+[run]
+duration = 0.01
+[output]
+interval = 1e-5
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+[[particle]]
+position = [0.0, 0.0, 0.0011]
+velocity = [0.0, 0.0, -0.5]
+angular_velocity = [0.0, 0.0, 0.0]
+radius = 1e-3
+density = 200.0
+)";
+
+// The message of the SceneError thrown by loading `text`, or "" if none.
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene_from_string(text, "bad.toml", sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(Scene, SpecExampleLoads) {
+  const Scene s = load_scene_from_string(kSpecExample, "spec.toml");
+  EXPECT_TRUE(s.is_explicit());
+  ASSERT_EQ(s.particles.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.particles[0].velocity.z(), -0.5);
+  EXPECT_DOUBLE_EQ(s.run.duration, 0.01);
+  ASSERT_EQ(s.walls.size(), 1u);
+  EXPECT_EQ(s.integrator.method, IntegratorMethod::verlet);
+}
+
+TEST(Scene, DefaultsAreTable1) {
+  const Scene s = load_scene_from_string(
+      "[run]\nduration = 1e-3\n[[particle]]\nposition = [0,0,0]\nradius = 1e-3\ndensity = 200\n", "d.toml");
+  EXPECT_DOUBLE_EQ(s.contact.kn, 1000.0);
+  EXPECT_DOUBLE_EQ(s.contact.ks, 1000.0);
+  EXPECT_DOUBLE_EQ(s.contact.gamma_n, 0.6);
+  EXPECT_DOUBLE_EQ(s.contact.mu, 0.1);
+  EXPECT_DOUBLE_EQ(s.gravity.z(), -9.8);
+  EXPECT_DOUBLE_EQ(s.integrator.dt, 5e-6);
+}
+
+TEST(Scene, SetOverridesScalarsArraysAndStrings) {
+  const Scene s = load_scene_from_string(kSpecExample, "spec.toml",
+                                         {"contact.kn=2e4", "gravity.g=[0,0,0]", "integrator.method=arkode",
+                                          "integrator.rtol=1e-9"});
+  EXPECT_DOUBLE_EQ(s.contact.kn, 2e4);
+  EXPECT_DOUBLE_EQ(s.gravity.z(), 0.0);
+  EXPECT_EQ(s.integrator.method, IntegratorMethod::arkode);
+  EXPECT_DOUBLE_EQ(s.integrator.rtol, 1e-9);
+  // An override is validated like a file value.
+  EXPECT_NE(error_of(kSpecExample, {"contact.mu=-1"}).find("mu"), std::string::npos);
+}
+
+struct BadCase {
+  const char* what;
+  std::string from, to;
+  const char* key;  // must appear in the message
+  int line;         // line the message must cite (1-based, in kSpecExample after the edit)
+};
+
+class BadScene : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScene, MessageNamesFileKeyAndLine) {
+  const BadCase& c = GetParam();
+  const std::string msg = error_of(replace(kSpecExample, c.from, c.to));
+  ASSERT_FALSE(msg.empty()) << c.what << ": accepted";
+  EXPECT_NE(msg.find("bad.toml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(c.key), std::string::npos) << msg;
+  EXPECT_NE(msg.find("bad.toml:" + std::to_string(c.line) + ":"), std::string::npos) << msg;
+}
+
+// Line numbers count from the leading newline of kSpecExample (line 1 is empty).
+INSTANTIATE_TEST_SUITE_P(
+    Scene, BadScene,
+    ::testing::Values(BadCase{"malformed", "kn = 1000.0", "kn = = 1000.0", "malformed", 3},
+                      BadCase{"unknown key", "ks = 1000.0", "kss = 1000.0", "kss", 4},
+                      BadCase{"wrong type", "gamma_n = 0.6", "gamma_n = \"big\"", "gamma_n", 5},
+                      BadCase{"negative radius", "radius = 1e-3", "radius = -1e-3", "radius", 23},
+                      BadCase{"negative density", "density = 200.0", "density = -200.0", "density", 24},
+                      BadCase{"negative stiffness", "kn = 1000.0", "kn = -1000.0", "kn", 3},
+                      BadCase{"negative mu", "mu = 0.1", "mu = -0.1", "mu", 6},
+                      BadCase{"gamma too big", "gamma_n = 0.6", "gamma_n = 1.0", "gamma_n", 5},
+                      BadCase{"gamma negative", "gamma_n = 0.6", "gamma_n = -0.1", "gamma_n", 5},
+                      BadCase{"array length", "g = [0.0, 0.0, -9.8]", "g = [0.0, -9.8]", "g", 8},
+                      BadCase{"bad method", "method = \"verlet\"", "method = \"euler\"", "method", 10},
+                      BadCase{"missing required", "radius = 1e-3\n", "", "radius", 19}));
+
+TEST(Scene, MissingDurationIsNamed) {
+  const std::string msg = error_of(replace(kSpecExample, "duration = 0.01", ""));
+  EXPECT_NE(msg.find("duration"), std::string::npos) << msg;
+}
