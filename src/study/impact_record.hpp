@@ -1,0 +1,37 @@
+#pragma once
+// What the fit and the report read back from one finished impact run
+// directory (summary.json + series.csv written by the impact phase).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace impactdem {
+
+struct ImpactRecord {
+  std::filesystem::path dir;
+  std::string id;                 // directory name
+  double projectile_mass = 0.0;   // kg
+  double projectile_density = 0.0;
+  double speed = 0.0;             // u₀ [m/s]
+  double grain_density = 0.0;     // kg/m³
+  double dt = 0.0;                // s
+  double surface_height = 0.0;    // m
+  double final_depth = 0.0;       // m
+  double max_depth = 0.0;         // m
+  double time_to_rest = -1.0;     // s after first touch; < 0: not at rest by the end
+  bool at_rest = false;
+  double wall_seconds = 0.0;
+  // z(t), v(t) of the projectile from series.csv, t from the start of impact.
+  std::vector<double> t, depth, vz;
+};
+
+// Reads DIR/summary.json and DIR/series.csv; nullopt if DIR holds no
+// completed impact run (status != "completed" or no projectile).
+std::optional<ImpactRecord> read_impact_record(const std::filesystem::path& dir);
+
+// Every completed impact run under ROOT (ROOT itself, ROOT/*, ROOT/runs/*),
+// sorted by grain density, mass, speed, Δt.
+std::vector<ImpactRecord> find_impact_records(const std::filesystem::path& root);
+
+}  // namespace impactdem

@@ -1,0 +1,52 @@
+#pragma once
+// A sweep file: impact cases as the union of grids
+//   projectile_density × speed × grain_density
+// over one base bed scene, plus `set` overrides applied to every case.
+//
+//   [sweep]
+//   scene = "../scenes/paper.toml"      # relative to the sweep file
+//   set = ["impact.steps=150000"]        # optional, --set syntax
+//   [[grid]]
+//   projectile_density = [2999.0, 6394.0]   # kg/m³ (D from the scene's [projectile])
+//   speed = [0.0, 1.73]                     # m/s, downward
+//   grain_density = [200.0]                 # kg/m³
+//
+// One settled bed is prepared per grain density and reused by every impact
+// on it. Case ids spell the physics: "rho0200-m11.30g-u1.73".
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace impactdem {
+
+struct SweepCase {
+  std::string id;              // e.g. rho0200-m11.30g-u1.73
+  std::string bed_id;          // e.g. rho0200
+  double grain_density = 0.0;  // kg/m³
+  double projectile_density = 0.0;
+  double projectile_mass = 0.0;  // kg, from the scene's projectile diameter
+  double speed = 0.0;            // m/s
+  std::vector<std::string> overrides;  // --set strings that make the case's scene
+};
+
+struct SweepSpec {
+  std::filesystem::path file;
+  std::filesystem::path scene;         // resolved base scene path
+  std::vector<std::string> set;        // common overrides
+  std::vector<SweepCase> cases;        // sorted by bed, then mass, then speed
+  std::vector<std::string> bed_ids() const;
+  // The overrides that make the bed scene of `bed_id` (no projectile phase).
+  std::vector<std::string> bed_overrides(const std::string& bed_id) const;
+  const SweepCase& find(const std::string& id) const;  // throws with the known ids
+};
+
+// Parses and validates (errors name file, key, line; the base scene is
+// loaded once with every case's overrides so a bad case fails here, before
+// anything runs).
+SweepSpec load_sweep(const std::filesystem::path& file);
+
+std::string bed_id_for(double grain_density);
+
+}  // namespace impactdem
