@@ -145,7 +145,7 @@ TEST_P(CliBadInput, FailsWithOneMessageAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cli, CliBadInput,
-    ::testing::Values(Bad{"malformed", "kn = 1000.0", "kn = [1000.0", "malformed", 2},
+    ::testing::Values(Bad{"malformed", "kn = 1000.0", "kn = = 1000.0", "malformed", 2},
                       Bad{"unknown_key", "ks = 1000.0", "kappa = 1000.0", "kappa", 3},
                       Bad{"wrong_type", "mu = 0.1", "mu = \"low\"", "mu", 5},
                       Bad{"negative_radius", "radius = 1e-3", "radius = -1e-3", "radius", 22},

@@ -21,12 +21,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::add_run_command(app);
   cli::add_contact_command(app);
+  cli::add_bench_command(app);
+  cli::add_export_lammps_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const CLI::RuntimeError& e) {
-    return e.get_exit_code();  // the command has already said why
+    return app.exit(e);  // CLI::RuntimeError(code) from a command: its exit code, no message
   } catch (const std::exception& e) {
     std::cerr << "impactdem: error: " << e.what() << "\n";
     return 1;

@@ -9,6 +9,16 @@ namespace impactdem {
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
+std::string gnuplot_text(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&') out += '\\';
+    if (c == '\'') out += '\'';  // '' is a quote inside single quotes
+    out += c;
+  }
+  return out;
+}
+
 namespace {
 std::string shell_quote(const std::string& s) {
   std::string q = "'";

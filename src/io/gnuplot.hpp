@@ -8,6 +8,9 @@ namespace impactdem {
 
 bool gnuplot_available();
 
+// `text` for a single-quoted gnuplot string in enhanced mode: _ ^ { } @ & escaped.
+std::string gnuplot_text(const std::string& text);
+
 // Writes DIR/NAME.gp (prefixed with the PNG terminal and output lines) and
 // runs gnuplot in DIR. Returns false (and says why on stderr) if it failed.
 bool render_png(const std::filesystem::path& dir, const std::string& name, const std::string& body,

@@ -18,7 +18,8 @@ struct IntegratorSettings {
   IntegratorMethod method = IntegratorMethod::verlet;
   double dt = 5e-6;                  // Verlet step [s]
   double rtol = 1e-8;                // ARKODE relative tolerance
-  double atol = 1e-14;               // ARKODE absolute tolerance (SI state units)
+  double atol = 1e-8;                // ARKODE absolute tolerance, dimensionless: scaled per component by
+                                     // the contact length and time scales (docs/arkode.md)
   std::string scheme = "explicit";   // ARKODE: "explicit" (ERKStep) or "implicit" (ARKStep DIRK)
   bool allow_unstable_dt = false;    // override of the stability refusal
 };
@@ -54,6 +55,7 @@ struct BedSettings {
   Vec3 size = Vec3(0.075, 0.075, 0.25);  // Lx, Ly, H [m]
   std::uint64_t seed = 1;
   double skin = 0.2e-3;              // Verlet-list skin [m]
+  std::int64_t sort_every = 1;       // spatial sort every k-th neighbour-list build; 0 = never
 };
 
 struct PhaseSettings {

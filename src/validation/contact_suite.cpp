@@ -33,6 +33,7 @@ struct RunPoint {
   double wall_seconds = 0.0;
   double error = 0.0;
   std::vector<double> values;
+  std::vector<double> errors;  // per observable
   std::string failure;
   double energy_initial = 0.0, energy_final = 0.0;
 };
@@ -69,13 +70,15 @@ RunPoint run_point(const ContactCase& c, const IntegratorSettings& settings, dou
   return p;
 }
 
-double point_error(const ContactCase& c, const RunPoint& p, const std::vector<double>& ref) {
+// Sets p.errors (per observable) and returns the largest.
+double point_error(const ContactCase& c, RunPoint& p, const std::vector<double>& ref) {
   double err = 0.0;
+  p.errors.clear();
   for (std::size_t k = 0; k < c.observables.size(); ++k) {
     const double denom = std::max(std::abs(ref[k]), c.observables[k].scale);
     const double e = std::abs(p.values[k] - ref[k]) / denom;
-    if (!std::isfinite(e)) return std::numeric_limits<double>::infinity();
-    err = std::max(err, e);
+    p.errors.push_back(std::isfinite(e) ? std::max(e, error_floor) : std::numeric_limits<double>::infinity());
+    err = std::max(err, p.errors.back());
   }
   return std::max(err, error_floor);
 }
@@ -92,14 +95,16 @@ struct OrderFit {
   double order = std::nan(""), stderr_ = std::nan("");
   int n = 0;
 };
-OrderFit fit_order(const std::vector<RunPoint>& pts, double dt_crit) {
+// `observable` < 0: the run's largest error; else that observable's.
+OrderFit fit_order(const std::vector<RunPoint>& pts, double dt_crit, int observable = -1) {
   std::vector<double> lx, ly;
-  for (const auto& p : pts)
-    if (p.failure.empty() && p.parameter <= 0.25 * dt_crit && p.error > 1e3 * error_floor &&
-        std::isfinite(p.error)) {
+  for (const auto& p : pts) {
+    const double err = observable < 0 ? p.error : p.errors[observable];
+    if (p.failure.empty() && p.parameter <= 0.25 * dt_crit && err > 1e3 * error_floor && std::isfinite(err)) {
       lx.push_back(std::log(p.parameter));
-      ly.push_back(std::log(p.error));
+      ly.push_back(std::log(err));
     }
+  }
   OrderFit f;
   f.n = static_cast<int>(lx.size());
   if (f.n < 3) return f;
@@ -170,6 +175,9 @@ int run_contact_suite(const ContactSuiteOptions& options) {
     for (auto& p : ark) p.error = point_error(c, p, ref);
     for (auto& p : ver) p.error = point_error(c, p, ref);
     const OrderFit order = fit_order(ver, lim.dt_critical);
+    std::vector<OrderFit> orders;
+    for (std::size_t k = 0; k < c.observables.size(); ++k)
+      orders.push_back(fit_order(ver, lim.dt_critical, static_cast<int>(k)));
 
     // Acceptance checks (issue 2): ARKODE at rtol 1e-10 within 1e-6 for the
     // binary and wall cases, within 1% elsewhere; Verlet at 5 µs within its
@@ -215,8 +223,13 @@ int run_contact_suite(const ContactSuiteOptions& options) {
     }
     md << "\nStability limit Δt_crit = " << fmt(lim.dt_critical) << " s (" << lim.mode
        << "). Fitted Verlet order (log error vs log Δt, Δt ≤ Δt_crit/4, " << order.n << " points): ";
-    if (std::isfinite(order.order)) md << fmt(order.order, "%.2f") << " ± " << fmt(order.stderr_, "%.2f") << ".\n\n";
-    else md << "not fitted (errors at rounding level).\n\n";
+    if (std::isfinite(order.order)) md << fmt(order.order, "%.2f") << " ± " << fmt(order.stderr_, "%.2f") << "; per observable: ";
+    else md << "not fitted (errors at rounding level); per observable: ";
+    for (std::size_t k = 0; k < c.observables.size(); ++k)
+      md << (k ? ", " : "") << c.observables[k].name << " "
+         << (std::isfinite(orders[k].order) ? fmt(orders[k].order, "%.2f") + " ± " + fmt(orders[k].stderr_, "%.2f")
+                                            : std::string("(at rounding)"));
+    md << ".\n\n";
     md << "| method | parameter | steps | wall time [s] | error |\n|---|---|---|---|---|\n";
     for (const auto& p : ark)
       md << "| ARKODE | rtol " << fmt(p.parameter) << " | " << p.steps << " | " << fmt(p.wall_seconds) << " | "
@@ -234,18 +247,23 @@ int run_contact_suite(const ContactSuiteOptions& options) {
       const std::string body =
           "set title '" + c.title + ": error against wall time'\nset logscale xy\nset format x '10^{%L}'\n"
           "set format y '10^{%L}'\nset xlabel 'wall time per run [s]'\nset ylabel 'max relative error'\n"
-          "set grid\nset key outside right\n"
+          "set grid\nset key below\n"
           "plot '" + c.name + "_arkode.dat' using 2:3 with linespoints pt 7 title 'ARKODE (rtol 1e-3 … 1e-12)', '" +
           c.name + "_verlet.dat' using 2:3 with linespoints pt 5 title 'Verlet (Δt 0.05 µs … Δt_{crit})'";
       if (render_png(dir.path(), c.name, body)) md << "\n![" << c.title << "](" << c.name << ".png)\n";
     }
     md << "\n";
-    convergence_plot += (convergence_plot.empty() ? "plot " : ", ") + ("'" + c.name + "_verlet.dat' using 1:3 with linespoints title '" + c.name + "'");
+    convergence_plot += (convergence_plot.empty() ? "plot " : ", ") +
+                        ("'" + c.name + "_verlet.dat' using 1:3 with linespoints title '" + gnuplot_text(c.name) + "'");
 
     nlohmann::json jc;
     jc["name"] = c.name;
     jc["dt_critical"] = lim.dt_critical;
     jc["verlet_order"] = std::isfinite(order.order) ? nlohmann::json(order.order) : nlohmann::json(nullptr);
+    nlohmann::json per = nlohmann::json::object();
+    for (std::size_t k = 0; k < c.observables.size(); ++k)
+      per[c.observables[k].name] = std::isfinite(orders[k].order) ? nlohmann::json(orders[k].order) : nlohmann::json(nullptr);
+    jc["verlet_order_per_observable"] = per;
     jc["checks"] = checks;
     auto points = [&](const std::vector<RunPoint>& pts, const char* key) {
       nlohmann::json a = nlohmann::json::array();
@@ -264,7 +282,7 @@ int run_contact_suite(const ContactSuiteOptions& options) {
     const std::string body =
         "set title 'Velocity Verlet: error against Δt'\nset logscale xy\nset format x '10^{%L}'\n"
         "set format y '10^{%L}'\nset xlabel 'Δt [s]'\nset ylabel 'max relative error'\nset grid\n"
-        "set key outside right\nf(x) = 1e6*x**2\n" + convergence_plot + ", f(x) dt 2 lc 'black' title 'slope 2'";
+        "set key outside right\nf(x) = 1e8*x**2\n" + convergence_plot + ", f(x) dt 2 lc 'black' title 'slope 2'";
     if (render_png(dir.path(), "verlet_convergence", body, 1000, 650))
       md << "## Verlet convergence, all cases\n\n![Verlet convergence](verlet_convergence.png)\n";
   }

@@ -1,0 +1,310 @@
+#include "fewbody/arkode_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "physics/tangential_law.hpp"
+
+namespace impactdem {
+
+const char* to_string(ArkodeEventKind kind) {
+  switch (kind) {
+    case ArkodeEventKind::touch: return "touch";
+    case ArkodeEventKind::separation: return "separation";
+    case ArkodeEventKind::loading_to_unloading: return "loading_to_unloading";
+    case ArkodeEventKind::unloading_to_loading: return "unloading_to_loading";
+    case ArkodeEventKind::enter_stuck: return "enter_stuck";
+    case ArkodeEventKind::stuck_to_loading: return "stuck_to_loading";
+    case ArkodeEventKind::stuck_to_unloading: return "stuck_to_unloading";
+    case ArkodeEventKind::stick_to_slip: return "stick_to_slip";
+    case ArkodeEventKind::slip_to_stick: return "slip_to_stick";
+    case ArkodeEventKind::spring_cut: return "spring_cut";
+    case ArkodeEventKind::overlap_guard: return "overlap_guard";
+  }
+  return "unknown";
+}
+
+}  // namespace impactdem
+
+namespace impactdem::arkode {
+namespace {
+
+void log_event(EventSink sink, double t, const Contact& c, const ContactEval& ce,
+               ArkodeEventKind kind) {
+  sink.log->push_back(ArkodeEvent{t, c.id, kind, ce.kin.overlap, ce.kin.overlap_rate});
+}
+
+std::string guard_message(const Contact& c, const ContactEval& ce, double t) {
+  std::ostringstream msg;
+  msg << "overlap guard: contact (i=" << c.id.i << ", "
+      << (c.id.j >= 0 ? "j=" + std::to_string(c.id.j) : "wall=" + std::to_string(c.id.wall))
+      << ") reached xi_n = " << ce.kin.overlap << " m, the limit " << max_overlap_fraction
+      << " x smaller radius = " << c.guard_overlap << " m, at t = " << t
+      << " s; the linear law is meaningless that deep (lower the impact speed or raise k_n)";
+  return msg.str();
+}
+
+void open_episode(EventSink sink, double t, Contact& c, const ContactEval& ce) {
+  ContactEpisode ep;
+  ep.id = c.id;
+  ep.t_start = t;
+  ep.approach_speed = ce.kin.overlap_rate;
+  ep.max_overlap = std::max(0.0, ce.kin.overlap);
+  c.episode = static_cast<int>(sink.episodes->size());
+  sink.episodes->push_back(ep);
+  log_event(sink, t, c, ce, ArkodeEventKind::touch);
+}
+
+// Releases stuck contacts whose solved s is outside [−1, 1] (the one with
+// the largest violation first, then re-solves) until the stuck set is
+// consistent. A released contact listed in `fallback` (the branch roots of
+// this event) takes that mode; any other goes to loading if s > 1, to
+// unloading if s < −1. Returns the released contacts in order.
+std::vector<int> resolve_stuck(Model& model, Evaluation& e,
+                               const std::vector<std::pair<int, NormalMode>>& fallback) {
+  std::vector<int> released;
+  auto& contacts = model.contacts();
+  for (std::size_t iter = 0; iter <= contacts.size(); ++iter) {
+    model.evaluate(e);
+    int worst = -1;
+    double violation = 0.0;
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      if (contacts[k].normal != NormalMode::stuck) continue;
+      // distance of s outside [−1, 1]; an unsolvable set releases everything in turn
+      const double v = e.stuck_solved ? std::abs(e.c[k].s) - 1.0 : 1.0;
+      if (v > violation) {
+        violation = v;
+        worst = static_cast<int>(k);
+      }
+    }
+    if (worst < 0) break;
+    NormalMode mode = e.c[worst].s > 0.0 ? NormalMode::loading : NormalMode::unloading;
+    for (const auto& [k, m] : fallback)
+      if (k == worst) mode = m;
+    contacts[worst].normal = mode;
+    released.push_back(worst);
+  }
+  model.evaluate(e);
+  return released;
+}
+
+}  // namespace
+
+std::vector<Root> build_roots(const Model& model) {
+  std::vector<Root> roots;
+  const auto& contacts = model.contacts();
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Contact& c = contacts[k];
+    const int ki = static_cast<int>(k);
+    if (!c.active()) {
+      roots.push_back({ki, RootKind::touch, +1});
+      continue;
+    }
+    roots.push_back({ki, RootKind::separation, -1});
+    roots.push_back({ki, RootKind::overlap_guard, -1});
+    switch (c.normal) {
+      case NormalMode::loading: roots.push_back({ki, RootKind::branch, -1}); break;
+      case NormalMode::unloading: roots.push_back({ki, RootKind::branch, +1}); break;
+      case NormalMode::stuck:
+        roots.push_back({ki, RootKind::stuck_high, -1});
+        roots.push_back({ki, RootKind::stuck_low, -1});
+        break;
+      case NormalMode::open: break;
+    }
+    if (c.tangential == TangentialMode::stick) roots.push_back({ki, RootKind::cap_reached, -1});
+    if (c.tangential == TangentialMode::slip) roots.push_back({ki, RootKind::slip_ends, -1});
+  }
+  return roots;
+}
+
+void evaluate_roots(const Model& model, const std::vector<Root>& roots, const Evaluation& e,
+                    double* g) {
+  const ContactParams& p = model.system().contact;
+  for (std::size_t r = 0; r < roots.size(); ++r) {
+    const Contact& c = model.contacts()[roots[r].contact];
+    const ContactEval& ce = e.c[roots[r].contact];
+    switch (roots[r].kind) {
+      case RootKind::touch:
+      case RootKind::separation: g[r] = ce.kin.overlap; break;  // ξ_n
+      case RootKind::overlap_guard: g[r] = c.guard_overlap - ce.kin.overlap; break;
+      case RootKind::branch: g[r] = ce.kin.overlap_rate; break;  // ξ̇_n
+      case RootKind::stuck_high: g[r] = 1.0 - ce.s; break;
+      case RootKind::stuck_low: g[r] = 1.0 + ce.s; break;
+      // μ F_n − k_s|ξ_s| (F_n signed, as in the slip force)
+      case RootKind::cap_reached: g[r] = coulomb_cap(p, ce.fn) - p.ks * ce.spring.norm(); break;
+      case RootKind::slip_ends: g[r] = Model::slip_indicator(ce); break;  // λ
+    }
+  }
+}
+
+void track_max_overlap(const Model& model, const Evaluation& e,
+                       std::vector<ContactEpisode>& episodes) {
+  const auto& contacts = model.contacts();
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (contacts[k].active() && contacts[k].episode >= 0) {
+      double& m = episodes[contacts[k].episode].max_overlap;
+      m = std::max(m, e.c[k].kin.overlap);
+    }
+}
+
+std::optional<std::string> initialise_modes(Model& model, double t, Evaluation& e, EventSink sink) {
+  auto& contacts = model.contacts();
+  model.evaluate(e);  // every contact open: kinematics only
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    Contact& c = contacts[k];
+    const ContactEval& ce = e.c[k];
+    if (ce.kin.overlap <= 0.0) continue;
+    if (ce.kin.overlap >= c.guard_overlap) return guard_message(c, ce, t);
+    const double rate = ce.kin.overlap_rate;
+    c.normal = rate > 0.0 ? NormalMode::loading : rate < 0.0 ? NormalMode::unloading : NormalMode::stuck;
+    c.tangential = model.friction() ? TangentialMode::stick : TangentialMode::none;
+    e.c[k].spring.setZero();
+    open_episode(sink, t, c, ce);
+  }
+  resolve_stuck(model, e, {});
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (contacts[k].normal == NormalMode::stuck)
+      log_event(sink, t, contacts[k], e.c[k], ArkodeEventKind::enter_stuck);
+  model.assign_springs();
+  model.evaluate(e);
+  return std::nullopt;
+}
+
+std::optional<std::string> handle_events(Model& model, const std::vector<Root>& roots,
+                                         const std::vector<int>& fired, double t, Evaluation& e,
+                                         EventSink sink) {
+  const ContactParams& p = model.system().contact;
+  auto& contacts = model.contacts();
+  const std::size_t nc = contacts.size();
+  model.evaluate(e);
+  track_max_overlap(model, e, *sink.episodes);
+  // the guard first: the run stops in the state the roots found, modes untouched
+  for (std::size_t r = 0; r < roots.size(); ++r)
+    if (fired[r] != 0 && roots[r].kind == RootKind::overlap_guard) {
+      const Contact& c = contacts[roots[r].contact];
+      log_event(sink, t, c, e.c[roots[r].contact], ArkodeEventKind::overlap_guard);
+      return guard_message(c, e.c[roots[r].contact], t);
+    }
+  // caps before any change, to tell a dropped cap from a raised one
+  std::vector<double> cap_before(nc, 0.0);
+  for (std::size_t k = 0; k < nc; ++k)
+    cap_before[k] = coulomb_cap(p, std::max(e.c[k].fn, 0.0)) / p.ks;
+
+  std::vector<char> touched(nc, 0), normal_changed(nc, 0), cap_root(nc, 0), slip_end_root(nc, 0);
+  std::vector<std::pair<int, NormalMode>> branch;  // contact, mode if it cannot stick
+  for (std::size_t r = 0; r < roots.size(); ++r) {
+    if (fired[r] == 0) continue;
+    const int k = roots[r].contact;
+    Contact& c = contacts[k];
+    ContactEval& ce = e.c[k];
+    switch (roots[r].kind) {
+      case RootKind::touch: {
+        c.normal = NormalMode::loading;
+        ce.spring.setZero();
+        open_episode(sink, t, c, ce);
+        if (model.friction()) {
+          // slip from the start iff d(k_s|ξ_s|)/dt = k_s|v_s| exceeds
+          // d(μ F_n)/dt = μ k_n (1+γ_n) ξ̇_n at ξ_n = ξ_s = 0
+          const bool slip = p.ks * ce.kin.v_slip.norm() >
+                            p.mu * p.kn * (1.0 + p.gamma_n) * ce.kin.overlap_rate;
+          c.tangential = slip ? TangentialMode::slip : TangentialMode::stick;
+          if (slip) log_event(sink, t, c, ce, ArkodeEventKind::stick_to_slip);
+        }
+        touched[k] = 1;
+        break;
+      }
+      case RootKind::separation: {
+        ContactEpisode& ep = (*sink.episodes)[c.episode];
+        ep.t_end = t;
+        ep.separation_speed = ce.kin.overlap_rate;
+        log_event(sink, t, c, ce, ArkodeEventKind::separation);
+        c.normal = NormalMode::open;
+        c.tangential = TangentialMode::none;
+        c.episode = -1;
+        ce.spring.setZero();
+        break;
+      }
+      case RootKind::overlap_guard: break;  // handled above
+      case RootKind::branch:
+        branch.emplace_back(k, c.normal == NormalMode::loading ? NormalMode::unloading
+                                                               : NormalMode::loading);
+        c.normal = NormalMode::stuck;  // tentative: kept if the stuck solve allows it
+        break;
+      case RootKind::stuck_high:
+        c.normal = NormalMode::loading;
+        log_event(sink, t, c, ce, ArkodeEventKind::stuck_to_loading);
+        normal_changed[k] = 1;
+        break;
+      case RootKind::stuck_low:
+        c.normal = NormalMode::unloading;
+        log_event(sink, t, c, ce, ArkodeEventKind::stuck_to_unloading);
+        normal_changed[k] = 1;
+        break;
+      case RootKind::cap_reached: cap_root[k] = 1; break;
+      case RootKind::slip_ends: slip_end_root[k] = 1; break;
+    }
+  }
+
+  const std::vector<int> released = resolve_stuck(model, e, branch);
+  for (const auto& [k, other] : branch) {
+    const Contact& c = contacts[k];
+    const ArkodeEventKind kind =
+        c.normal == NormalMode::stuck ? ArkodeEventKind::enter_stuck
+        : c.normal == NormalMode::unloading ? ArkodeEventKind::loading_to_unloading
+                                            : ArkodeEventKind::unloading_to_loading;
+    log_event(sink, t, c, e.c[k], kind);
+    normal_changed[k] = 1;
+  }
+  for (const int k : released) {
+    if (std::any_of(branch.begin(), branch.end(), [k](const auto& b) { return b.first == k; }))
+      continue;
+    log_event(sink, t, contacts[k], e.c[k],
+              contacts[k].normal == NormalMode::loading ? ArkodeEventKind::stuck_to_loading
+                                                        : ArkodeEventKind::stuck_to_unloading);
+    normal_changed[k] = 1;
+  }
+
+  if (model.friction()) {
+    for (std::size_t k = 0; k < nc; ++k) {
+      Contact& c = contacts[k];
+      if (!c.active() || touched[k]) continue;
+      ContactEval& ce = e.c[k];
+      // cap on the spring length: c = μ|F_n|/k_s (with the new modes)
+      const double cap = coulomb_cap(p, std::max(ce.fn, 0.0)) / p.ks;
+      const double len = ce.spring.norm();
+      const double lambda = Model::slip_indicator(ce);
+      const TangentialMode before = c.tangential;
+      if (c.tangential == TangentialMode::stick) {
+        if (cap_root[k] || len > cap) {
+          // on the cap (its root fired) or past a cap that dropped: cut to
+          // the cap; it slips while the trial spring would grow, λ > 0
+          if (len > cap) {
+            ce.spring *= cap / len;
+            if (normal_changed[k]) log_event(sink, t, c, ce, ArkodeEventKind::spring_cut);
+          }
+          if (lambda > 0.0) c.tangential = TangentialMode::slip;
+        }
+      } else if (slip_end_root[k] || (normal_changed[k] && cap > cap_before[k])) {
+        // λ reached 0, or the cap rose past the spring: stick
+        c.tangential = TangentialMode::stick;
+        if (slip_end_root[k] && len > 0.0) ce.spring *= cap / len;
+      } else if (len > 0.0) {
+        // still slipping: back on the (possibly dropped) cap
+        if (normal_changed[k] && len > cap) log_event(sink, t, c, ce, ArkodeEventKind::spring_cut);
+        ce.spring *= cap / len;
+      }
+      if (before != c.tangential)
+        log_event(sink, t, c, ce,
+                  c.tangential == TangentialMode::slip ? ArkodeEventKind::stick_to_slip
+                                                       : ArkodeEventKind::slip_to_stick);
+      // keep ξ_s in the tangent plane (removes the integration drift)
+      rotate_spring_into_plane(ce.spring, ce.kin.normal);
+    }
+  }
+  model.assign_springs();
+  model.evaluate(e);
+  return std::nullopt;
+}
+
+}  // namespace impactdem::arkode
