@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   cli::add_contact_command(app);
   cli::add_bench_command(app);
   cli::add_export_lammps_command(app);
+  cli::add_sweep_command(app);
+  cli::add_fit_command(app);
+  cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -77,7 +77,8 @@ void Stepper::create(double t, int n) {
     // fully implicit: fe = NULL, fi = f
     mem_ = sundials_check_ptr(ARKStepCreate(nullptr, rhs_callback, t, y_, ctx_), "ARKStepCreate");
     // order 5: ARK548L2SA_DIRK_8_4_5 (L-stable, stiffly accurate)
-    sundials_check(ARKStepSetOrder(mem_, 5), "ARKStepSetOrder");
+    // Pin the table (not just the order): ARK5(4)8L[2]SA, the DIRK half of ARK548L2SA.
+    sundials_check(ARKStepSetTableNum(mem_, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE), "ARKStepSetTableNum");
     jac_ = sundials_check_ptr(SUNDenseMatrix(n, n, ctx_), "SUNDenseMatrix");
     ls_ = sundials_check_ptr(SUNLinSol_Dense(y_, jac_, ctx_), "SUNLinSol_Dense");
     // no Jacobian function: ARKODE's difference-quotient dense Jacobian

@@ -62,6 +62,12 @@ struct PhaseSettings {
   std::int64_t steps = 0;
 };
 
+struct ImpactSettings {
+  std::int64_t steps = 0;
+  double splash_time = 0.02;         // s after the start: splash.csv snapshot
+  bool stop_at_rest = true;          // end the phase once the projectile is at rest
+};
+
 struct ProjectileSettings {
   double diameter = 0.015;           // [m]
   double density = 6394.0;           // [kg/m³]
@@ -84,7 +90,7 @@ struct Scene {
   PhaseSettings growth;
   PhaseSettings settle;
   std::optional<ProjectileSettings> projectile;
-  PhaseSettings impact;
+  ImpactSettings impact;
 
   bool is_explicit() const { return !bed.has_value(); }
 };

@@ -93,6 +93,7 @@ void read_bed(const toml::table& t, const std::string& file, BedSettings& b) {
       if (!(b.size[c] > 0.0)) s.fail("size", "every extent must be > 0");
   s.read("seed", b.seed);
   if (s.read("skin", b.skin)) s.check_positive("skin", b.skin);
+  if (s.read("sort_every", b.sort_every) && b.sort_every < 0) s.fail("sort_every", "must be ≥ 0");
   s.finish();
 }
 
@@ -184,7 +185,14 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
   if (auto* t = sub_table(root, "growth", file)) read_phase(*t, "growth", file, scene.growth);
   if (auto* t = sub_table(root, "settle", file)) read_phase(*t, "settle", file, scene.settle);
   if (auto* t = sub_table(root, "projectile", file)) read_projectile(*t, file, scene.projectile.emplace());
-  if (auto* t = sub_table(root, "impact", file)) read_phase(*t, "impact", file, scene.impact);
+  if (auto* t = sub_table(root, "impact", file)) {
+    TomlSection s(*t, "[impact]", file);
+    s.read("steps", scene.impact.steps);
+    if (scene.impact.steps < 0) s.fail("steps", "must be ≥ 0");
+    if (s.read("splash_time", scene.impact.splash_time)) s.check_non_negative("splash_time", scene.impact.splash_time);
+    s.read("stop_at_rest", scene.impact.stop_at_rest);
+    s.finish();
+  }
 
   if (scene.is_explicit()) {
     if (scene.particles.empty())

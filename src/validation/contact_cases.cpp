@@ -113,7 +113,7 @@ ContactCase bounce_to_rest() {
       "bounce's restitution (closed form), and on the final overlap (against the tightest ARKODE run; its "
       "band membership is checked separately).";
   c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
-  const double drop = 2e-4, g = 9.8;
+  const double drop = 2e-4, g = c.system.gravity.norm();
   add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius + drop), Vec3::Zero());
   c.duration = 0.05;
   const double m = c.system.mass[0];
@@ -123,7 +123,7 @@ ContactCase bounce_to_rest() {
                              const auto* e = first_contact(r);
                              return e && e->ended() ? e->restitution() : nan;
                            }});
-  const double band_width = closed_form::rest_band(c.system.contact, c.system.mass[0] * 9.8).hi;
+  const double band_width = closed_form::rest_band(c.system.contact, c.system.mass[0] * g).hi;
   c.observables.push_back({"rest overlap", "m", std::nullopt,
                            [](const FewBodyResult& r) { return grain_radius - r.final_state.x[0].z(); },
                            band_width});
@@ -162,7 +162,7 @@ ContactCase oblique(bool sliding) {
     c.observables.push_back({"tangential speed after", "m/s",
                              closed_form::sliding_impact_tangential_speed(p, vt, vn),
                              [](const FewBodyResult& r) { return r.final_state.v[0].x(); }});
-    // ω about −y for motion along +x: rolling direction ω_y > 0 (v = ω × r_c gives +x at the top)
+    // Friction −x at the contact r_c = −R ẑ gives τ = r_c × F along +ŷ: ω_y > 0, and rolling is ω_y R = v_x
     c.observables.push_back({"spin × radius after", "m/s", closed_form::sliding_impact_spin_times_radius(p, vn),
                              [](const FewBodyResult& r) { return r.final_state.w[0].y() * grain_radius; }});
   } else {
@@ -186,7 +186,7 @@ ContactCase sliding_to_rolling() {
       "Friction μ m g decelerates it and spins it up: v = v₀ − μ g t until t* = 2v₀/(7μg) ≈ 29 ms, then it "
       "rolls at 5v₀/7.";
   c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
-  const double v0 = 0.1, g = 9.8, mu = c.system.contact.mu;
+  const double v0 = 0.1, g = c.system.gravity.norm(), mu = c.system.contact.mu;
   const double m = sphere_mass(grain_radius, grain_density);
   add_particle(c, grain_radius, grain_density, Vec3(0, 0, grain_radius - m * g / c.system.contact.kn),
                Vec3(v0, 0, 0));

@@ -1,0 +1,105 @@
+#include "bed/bed_observables.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace impactdem::bed {
+namespace {
+
+constexpr Index kBlock = 4096;  // fixed reduction blocks (not per thread)
+
+void add_wall_energy(const ContactParams& p, const FlatWall& wall, const Vec3& x, double r,
+                     const Vec3& spring, BedObservables& o) {
+  const double xi = r - (x - wall.point).dot(wall.normal);
+  if (xi <= 0.0) return;
+  o.elastic += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi + 0.5 * p.ks * spring.squaredNorm();
+  o.max_overlap = std::max(o.max_overlap, xi);
+}
+
+}  // namespace
+
+BedObservables observe(const BedState& s, const NeighborList& list, const ForceField& field,
+                       const Vec3& gravity, int threads) {
+  const Index n = s.size();
+  const Index blocks = (n + kBlock - 1) / kBlock;
+  std::vector<BedObservables> part(blocks);
+  const ContactParams& p = field.contact;
+  const FlatWall floor = floor_wall(), lid = lid_wall(field.box.height);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (Index b = 0; b < blocks; ++b) {
+    BedObservables o;
+    for (Index i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      // ½ m v², ½ I ω², −m g·x
+      o.kinetic_translational += 0.5 * s.mass[i] * s.v[i].squaredNorm();
+      o.kinetic_rotational += 0.5 * s.inertia[i] * s.w[i].squaredNorm();
+      o.potential += -s.mass[i] * gravity.dot(s.x[i]);
+      o.max_speed = std::max(o.max_speed, s.v[i].norm());
+      if (field.floor_on && s.floor_touch[i]) {
+        ++o.wall_contacts;
+        add_wall_energy(p, floor, s.x[i], s.radius[i], s.floor_spring[i], o);
+      }
+      if (field.lid_on && s.lid_touch[i]) {
+        ++o.wall_contacts;
+        add_wall_energy(p, lid, s.x[i], s.radius[i], s.lid_spring[i], o);
+      }
+      for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+        if (!list.touching[q]) continue;
+        const Index j = list.partner[q];
+        const double xi = s.radius[i] + s.radius[j] - field.box.separation(s.x[i], s.x[j]).norm();
+        ++o.contacts;
+        if (xi <= 0.0) continue;
+        // ½(1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²
+        o.elastic += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi + 0.5 * p.ks * list.spring[q].squaredNorm();
+        o.max_overlap = std::max(o.max_overlap, xi);
+      }
+    }
+    part[b] = o;
+  }
+  BedObservables total;
+  for (const BedObservables& o : part) {
+    total.kinetic_translational += o.kinetic_translational;
+    total.kinetic_rotational += o.kinetic_rotational;
+    total.potential += o.potential;
+    total.elastic += o.elastic;
+    total.contacts += o.contacts;
+    total.wall_contacts += o.wall_contacts;
+    total.max_overlap = std::max(total.max_overlap, o.max_overlap);
+    total.max_speed = std::max(total.max_speed, o.max_speed);
+  }
+  return total;
+}
+
+std::vector<std::int32_t> contact_counts(const BedState& s, const NeighborList& list) {
+  const Index n = s.size();
+  std::vector<std::int32_t> c(n, 0);
+  for (Index i = 0; i < n; ++i) {
+    c[i] += s.floor_touch[i] + s.lid_touch[i];
+    for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+      if (!list.touching[q]) continue;
+      ++c[i];
+      ++c[list.partner[q]];
+    }
+  }
+  return c;
+}
+
+std::uint64_t state_hash(const BedState& s, const NeighborList& list) {
+  std::uint64_t h = fnv1a(nullptr, 0);
+  const Index n = s.size();
+  for (Index id = 0; id < n; ++id) {
+    const Index i = s.index_of_id[id];
+    for (const Vec3* a : {&s.x[i], &s.v[i], &s.w[i], &s.f[i], &s.t[i], &s.x_ref[i], &s.floor_spring[i],
+                          &s.lid_spring[i]})
+      h = fnv1a(a->data(), 3 * sizeof(double), h);
+    h = fnv1a(&s.radius[i], sizeof(double), h);
+    h = fnv1a(&s.floor_touch[i], 1, h);
+    h = fnv1a(&s.lid_touch[i], 1, h);
+  }
+  const ContactHistory c = list.history(s.id);
+  h = fnv1a(c.offset.data(), c.offset.size() * sizeof(Index), h);
+  h = fnv1a(c.partner_id.data(), c.partner_id.size() * sizeof(Index), h);
+  h = fnv1a(c.spring.data(), c.spring.size() * sizeof(Vec3), h);
+  return h;
+}
+
+}  // namespace impactdem::bed

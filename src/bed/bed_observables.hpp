@@ -1,0 +1,46 @@
+#pragma once
+// Whole-bed observables at a step boundary. Sums are taken over fixed blocks
+// of particles (each block summed in index order, the block sums in block
+// order), so they are bitwise the same for any thread count.
+#include <cstdint>
+#include <vector>
+
+#include "bed/bed_state.hpp"
+#include "bed/neighbor_list.hpp"
+#include "bed/pair_forces.hpp"
+
+namespace impactdem::bed {
+
+struct BedObservables {
+  double kinetic_translational = 0.0;  // Σ ½ m v² [J]
+  double kinetic_rotational = 0.0;     // Σ ½ I ω² [J]
+  double potential = 0.0;              // Σ −m g·x, g of the scene even while gravity is off [J]
+  double elastic = 0.0;                // Σ ½(1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|² (grains and walls) [J]
+  std::int64_t contacts = 0;           // grain–grain contacts
+  std::int64_t wall_contacts = 0;      // grain–floor and grain–lid contacts
+  double max_overlap = 0.0;            // largest ξ_n of any contact [m]
+  double max_speed = 0.0;              // largest |v| [m/s]
+  double kinetic() const { return kinetic_translational + kinetic_rotational; }
+};
+
+BedObservables observe(const BedState& s, const NeighborList& list, const ForceField& field,
+                       const Vec3& gravity, int threads);
+
+// Contacts per particle (grain–grain and wall), by index.
+std::vector<std::int32_t> contact_counts(const BedState& s, const NeighborList& list);
+
+// FNV-1a 64 of the full dynamic state in id order: x, v, ω, F, τ, x_ref, radii,
+// wall springs and flags, and the contact history (owner id, partner id, ξ_s).
+std::uint64_t state_hash(const BedState& s, const NeighborList& list);
+
+// FNV-1a 64 over raw bytes, chained from `h`.
+inline std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    h ^= p[k];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+}  // namespace impactdem::bed

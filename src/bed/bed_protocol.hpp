@@ -1,0 +1,47 @@
+#pragma once
+// The bed preparation protocol (SPEC §2):
+//   growth   grains at seeded random positions in the whole box, radius
+//            0 → R linearly over the growth steps, masses and inertias from
+//            R, gravity off, lid at z = H, floor at z = 0;
+//   settling gravity on, lid removed; energy drains to a resting bed.
+// A phase is a range of global step numbers (begin, end]; its start
+// evaluates forces with Δt = 0 for the springs.
+#include <string>
+#include <vector>
+
+#include "bed/bed_engine.hpp"
+#include "scene/scene.hpp"
+
+namespace impactdem::bed {
+
+struct BedPhase {
+  std::string name;          // "growth", "settle"
+  std::int64_t begin = 0;    // global step at which the phase starts
+  std::int64_t end = 0;      // global step at which it ends
+  bool gravity = false;
+  bool lid = false;
+  bool growth = false;
+};
+
+std::vector<BedPhase> bed_phases(const BedSettings& bed, std::int64_t growth_steps,
+                                 std::int64_t settle_steps);
+
+// N grains with ids 0..N−1 at the project's random positions (bed_random.hpp),
+// radius 0, zero velocities, m = (4/3)πR³ρ and I = (2/5)mR² from the target R.
+BedState random_bed(const BedSettings& bed);
+
+// Engine settings of a bed scene (contact law, box, Δt, skin, threads).
+EngineConfig engine_config(const Scene& scene, int threads);
+EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact, const Vec3& gravity,
+                           double dt, int threads);
+
+// Switches the engine to `phase` (gravity, lid, growth schedule). A lid
+// that goes away takes its springs with it.
+void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& bed);
+
+// Refuses an unstable Δt (SPEC §3) with the limit and a safe value, unless
+// allowed; returns a note when Δt is stable but coarse (empty otherwise).
+std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,
+                                bool allow_unstable);
+
+}  // namespace impactdem::bed

@@ -1,0 +1,59 @@
+#pragma once
+// Broad search, step 2: a half Verlet list with a skin. Every pair closer
+// than the cutoff r_c = 2 R_max + skin appears once, owned by the particle
+// with the lower *id* (so the pair's orientation — which particle is "i" in
+// the contact evaluator — never depends on the particles' order in memory).
+// The list stays valid until some particle has moved more than skin/2 since
+// the build (two particles approach by at most twice that).
+//
+// Per pair slot p (CSR over owners):
+//   partner[p]   index of the other particle j
+//   spring[p]    tangential spring ξ_s of the contact (i = owner), history
+//   touching[p]  1 if the pair was in contact at the last force evaluation
+#include <cstdint>
+#include <vector>
+
+#include "bed/bed_state.hpp"
+#include "bed/cell_grid.hpp"
+#include "bed/periodic_box.hpp"
+
+namespace impactdem::bed {
+
+// Contact history by particle id, independent of indices: for each owner id
+// the (partner id, spring) of every pair that was touching. It is what a
+// rebuild, a spatial sort and a checkpoint carry.
+struct ContactHistory {
+  std::vector<Index> offset;      // by owner id, size N+1
+  std::vector<Index> partner_id;
+  std::vector<Vec3> spring;
+  std::size_t size() const { return partner_id.size(); }
+};
+
+class NeighborList {
+ public:
+  // Builds the list from positions `x` (wrapped into the box) and the ids.
+  // Springs start at zero; call restore() to bring the history back.
+  void build(const std::vector<Vec3>& x, const std::vector<Index>& id, const CellGrid& grid,
+             const PeriodicBox& box, double cutoff, int threads);
+
+  ContactHistory history(const std::vector<Index>& id) const;
+  // Attaches `h` (keyed by ids) to the current slots. Returns the number of
+  // history entries that found no slot (0 when the list is valid).
+  std::size_t restore(const ContactHistory& h, const std::vector<Index>& id, int threads);
+
+  Index owners() const { return static_cast<Index>(offset.size()) - 1; }
+  std::size_t pairs() const { return partner.size(); }
+  std::size_t bytes() const;
+
+  double cutoff = 0.0;
+  std::vector<Index> offset;  // owners()+1
+  std::vector<Index> partner;
+  std::vector<Vec3> spring;
+  std::vector<std::uint8_t> touching;
+
+ private:
+  std::vector<std::vector<Index>> scratch_;  // per-thread partner buffers
+  std::vector<Index> scratch_count_;
+};
+
+}  // namespace impactdem::bed

@@ -1,0 +1,30 @@
+#pragma once
+// The per-particle parts of the velocity-Verlet step (the project's scheme,
+// the same as the few-body path):
+//   kick   v += Δt/2 · F/m,  ω += Δt/2 · τ/I     (as v += [Δt/(2m)] F)
+//   drift  x += Δt v
+// After its opening kick a particle's F and τ are free, so the drift pass
+// also starts the next force sum (F = m g or 0, τ = 0; pair_forces.hpp).
+// The engine fuses "kick (end of step n), kick (start of n+1), drift" into
+// one pass when nothing is sampled in between; the fused and the split
+// forms run the same expressions in the same order, so they give the same
+// bits (tests/unit_bed_determinism.cpp checks it).
+#include "bed/bed_state.hpp"
+#include "bed/pair_forces.hpp"
+
+namespace impactdem::bed {
+
+struct DriftResult {
+  double max_displacement2 = 0.0;  // max |x − x_ref|² [m²]
+  bool finite = true;              // no NaN/Inf in the positions
+};
+
+// The closing half kick of a step.
+void kick(BedState& s, int threads);
+// Opening half kick and drift, then F, τ reset for the next force pass;
+// `new_radius` ≥ 0 sets every radius (growth).
+DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads);
+// Closing kick, opening kick and drift (and the reset) in one pass.
+DriftResult kick_kick_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads);
+
+}  // namespace impactdem::bed

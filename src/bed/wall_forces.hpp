@@ -1,0 +1,44 @@
+#pragma once
+// Particle–wall contacts of the bed: the floor (z = 0, normal +z) always, the
+// lid (z = H, normal −z) during growth only. Flat, infinite mass, no
+// rotation — the same evaluator as every other contact (R_j → ∞,
+// physics/contact_kinematics.hpp), with one spring per particle and wall.
+#include <cstdint>
+
+#include "physics/contact_force.hpp"
+#include "physics/contact_kinematics.hpp"
+
+namespace impactdem::bed {
+
+struct FlatWall {
+  Vec3 point;
+  Vec3 normal;  // unit, into the side where the grains live
+};
+
+inline FlatWall floor_wall() { return {Vec3::Zero(), Vec3::UnitZ()}; }
+inline FlatWall lid_wall(double height) { return {Vec3(0.0, 0.0, height), -Vec3::UnitZ()}; }
+
+// Adds the wall's force and torque on particle i to (f, t). The spring is
+// the contact's history; `touch` records whether the contact exists, and a
+// contact that ends deletes its spring (SPEC §1).
+inline void add_wall_contact(const ContactParams& p, const FlatWall& wall, const Vec3& x, double r,
+                             const Vec3& v, const Vec3& w, double dt, Vec3& spring,
+                             std::uint8_t& touch, Vec3& f, Vec3& t) {
+  // ξ_n = R − (x − p)·n̂ > 0: in contact (the same expression as the kinematics)
+  if ((x - wall.point).dot(wall.normal) < r) {
+    const ContactKinematics k = sphere_wall_kinematics(x, r, v, w, wall.point, wall.normal);
+    if (k.overlap > 0.0) {
+      const ContactForce c = evaluate_contact(p, k, spring, dt);
+      f += c.force_i;
+      t += c.torque_i;
+      touch = 1;
+      return;
+    }
+  }
+  if (touch) {
+    spring.setZero();
+    touch = 0;
+  }
+}
+
+}  // namespace impactdem::bed

@@ -1,0 +1,41 @@
+// impactdem bench --grains N --steps S --threads T -o DIR
+// Times the bed engine on a dense settled bed and writes the same bed for
+// the LAMMPS peer benchmark (src/bed/bench.hpp, docs/performance.md).
+#include "bed/bench.hpp"
+#include "cli/commands.hpp"
+
+namespace impactdem::cli {
+
+void add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<bed::BenchOptions>();
+  auto out = std::make_shared<std::string>();
+  auto bed_file = std::make_shared<std::string>();
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* b = app.add_subcommand("bench", "Time the bed engine on a dense settled bed (and write it for LAMMPS)");
+  b->add_option("--grains", o->grains, "Grains in the bed (r = 1 mm, 7.5 x 7.5 cm periodic box)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  b->add_option("--steps", o->steps, "Timed steps after settling")->check(CLI::PositiveNumber)->capture_default_str();
+  b->add_option("--threads", o->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  b->add_option("-o,--output", *out, "Output directory (bench.json, bed.lammps.data, the cached bed)")->required();
+  b->add_option("--warmup", o->warmup, "Untimed steps before timing (as peer-bench.sh)")->capture_default_str();
+  b->add_option("--repeats", o->repeats, "Timed repeats; the median is reported")->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  b->add_option("--prep-growth", o->prep_growth, "Growth steps when preparing the bed")->capture_default_str();
+  b->add_option("--prep-settle", o->prep_settle, "Settling steps when preparing the bed")->capture_default_str();
+  b->add_option("--seed", o->seed, "Seed of the bed")->capture_default_str();
+  b->add_option("--skin", o->skin, "Verlet-list skin [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  b->add_option("--sort-every", o->sort_every, "Spatial sort every k-th list build (0 = never)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  b->add_option("--bed", *bed_file, "Use this settled bed (a run's checkpoint.bin) instead of preparing one")
+      ->check(CLI::ExistingFile);
+  b->add_flag("-q,--quiet", *quiet, "No progress lines");
+  b->callback([o, out, bed_file, quiet] {
+    o->out_dir = *out;
+    o->bed_file = *bed_file;
+    o->progress = !*quiet;
+    const int rc = bed::run_bench(*o, command_line());
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace impactdem::cli

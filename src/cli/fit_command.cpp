@@ -1,0 +1,33 @@
+// impactdem fit DIR [-o OUT]: GSL fits and the report over every finished
+// impact run under DIR (DIR/runs/*, or a merged directory of run folders).
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "study/study_report.hpp"
+
+namespace impactdem::cli {
+
+void add_fit_command(CLI::App& app) {
+  struct Args {
+    std::string dir, out;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = app.add_subcommand("fit", "Fits (depth vs mass, vs 1/ρ, Katsuragi–Durian) and the report");
+  c->add_option("dir", a->dir, "Sweep or merged directory of impact runs")->required()->check(CLI::ExistingDirectory);
+  c->add_option("-o,--output", a->out, "Where fits.json and report.md go (default: DIR)");
+  c->callback([a] {
+    ReportInputs in;
+    in.out_dir = a->out.empty() ? a->dir : a->out;
+    in.runs = find_impact_records(a->dir);
+    if (in.runs.empty())
+      throw std::runtime_error(a->dir + ": no finished impact runs here (looked in DIR, DIR/*, DIR/runs/*)");
+    in.dt_study = find_impact_records(std::filesystem::path(a->dir) / "dt-study");
+    for (const auto& r : in.runs)
+      if (std::filesystem::exists(r.dir / "splash.csv")) in.splash_run = r.dir;
+    write_study_report(in);
+    std::cerr << "fit: " << in.runs.size() << " runs → " << (std::filesystem::path(in.out_dir) / "report.md").string()
+              << ", fits.json\n";
+  });
+}
+
+}  // namespace impactdem::cli

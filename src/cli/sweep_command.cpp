@@ -1,0 +1,46 @@
+// impactdem sweep SWEEP.toml -o DIR [--jobs N] [--threads T] [--list] [--case ID]
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "study/sweep_runner.hpp"
+
+namespace impactdem::cli {
+
+void add_sweep_command(CLI::App& app) {
+  struct Args {
+    std::string file, out, case_id, bed_id;
+    int jobs = 1, threads = 0;
+    bool list = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = app.add_subcommand("sweep", "Mass × speed grids and grain-density series, one settled bed per density");
+  c->add_option("sweep", a->file, "Sweep TOML file")->required()->check(CLI::ExistingFile);
+  c->add_option("-o,--output", a->out, "Sweep directory (beds/, runs/, logs/)");
+  c->add_option("--jobs", a->jobs, "Independent runs in parallel (child processes)")->check(CLI::PositiveNumber);
+  c->add_option("--threads", a->threads, "Threads per run (default: cores / jobs)")->check(CLI::NonNegativeNumber);
+  c->add_flag("--list", a->list, "Print the case ids, one per line, and exit");
+  c->add_option("--case", a->case_id, "Run one case (preparing or waiting for its bed): for job arrays");
+  c->add_option("--bed", a->bed_id, "Prepare one bed only");
+  c->add_flag("-q,--quiet", a->quiet, "No progress lines");
+  c->callback([a] {
+    const SweepSpec spec = load_sweep(a->file);
+    if (a->list) {
+      for (const auto& k : spec.cases) std::cout << k.id << "\n";
+      return;
+    }
+    if (a->out.empty()) throw CLI::RequiredError("-o,--output");
+    SweepOptions o;
+    o.out_dir = a->out;
+    o.jobs = a->jobs;
+    o.threads = a->threads;
+    o.progress = !a->quiet;
+    o.command_line = command_line();
+    int rc = 0;
+    if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
+    else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);
+    else rc = run_sweep(spec, o);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace impactdem::cli

@@ -1,0 +1,22 @@
+#pragma once
+// The study report (issue 4 §4): Markdown with PNG plots beside it.
+#include <filesystem>
+#include <vector>
+
+#include "study/impact_record.hpp"
+#include "study/study_fits.hpp"
+
+namespace impactdem {
+
+struct ReportInputs {
+  std::filesystem::path out_dir;               // report.md, fits.json, *.png go here
+  std::vector<ImpactRecord> runs;              // the sweep's impact runs
+  std::vector<ImpactRecord> dt_study;          // one impact at several Δt (may be empty)
+  std::filesystem::path splash_run;            // run dir with splash.csv (may be empty)
+  std::string scale;                           // "quick", "paper" or "" (fit of a merged dir)
+};
+
+// Writes OUT/fits.json and OUT/report.md with its plots. Returns the fits.
+StudyFits write_study_report(const ReportInputs& in);
+
+}  // namespace impactdem

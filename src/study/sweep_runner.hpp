@@ -1,0 +1,40 @@
+#pragma once
+// Running a sweep (issue 4 §2). Layout of the sweep directory DIR:
+//   DIR/sweep.json                 the cases (ids, parameters, overrides)
+//   DIR/beds/<bed_id>/             one settled bed per grain density (a bed
+//                                  run: checkpoint, summary, provenance)
+//   DIR/runs/<case_id>/            one impact per case, its own provenance
+// A case is finished when its summary.json says "completed"; a killed sweep
+// re-run with the same command skips finished cases and resumes the rest.
+// Beds are prepared under a lock file (DIR/beds/<bed_id>.lock, created with
+// O_EXCL) so that several processes — `--jobs`, or cluster jobs through
+// `--case` — prepare each bed once and the others wait for it.
+#include <filesystem>
+#include <string>
+
+#include "study/sweep_spec.hpp"
+
+namespace impactdem {
+
+struct SweepOptions {
+  std::filesystem::path out_dir;
+  int jobs = 1;          // independent cases in parallel (child processes)
+  int threads = 0;       // per process; 0 = cores / jobs
+  bool progress = true;
+  std::string command_line;
+};
+
+// All cases (beds first, then impacts, `jobs` at a time). Returns 0 when
+// every case finished, 1 if some failed (their messages are printed; the
+// finished ones stay).
+int run_sweep(const SweepSpec& spec, const SweepOptions& options);
+
+// One case by id: prepares (or waits for) its bed, then the impact.
+int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const SweepOptions& options);
+
+// Prepares (or waits for) one bed; returns its directory.
+std::filesystem::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& options);
+
+bool case_finished(const std::filesystem::path& case_dir);
+
+}  // namespace impactdem

@@ -1,0 +1,191 @@
+// Checkpoint and resume (issue 3 §5): a run killed at any moment resumes
+// from its last checkpoint and ends with files identical to an
+// uninterrupted run — also across thread counts — and a checkpoint of
+// another scene, build or a damaged file is refused with a clear message.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "bed/bed_run.hpp"
+#include "bed/checkpoint.hpp"
+#include "scene/scene.hpp"
+
+using namespace impactdem;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kScene = R"(
+[bed]
+count = 1000
+radius = 1e-3
+density = 200.0
+size = [0.015, 0.015, 0.045]
+seed = 5
+[growth]
+steps = 300
+[settle]
+steps = 300
+[output]
+interval = 1e-4
+checkpoint_every = 100
+vtk_every = 150
+)";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("impactdem-bed-resume-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const Scene& scene, const fs::path& dir, int threads, bool resume, std::int64_t kill_after = -1) {
+  RunOptions o;
+  o.out_dir = dir;
+  o.threads = threads;
+  o.resume = resume;
+  o.progress = false;
+  bed::BedRunHooks h;
+  h.kill_after_step = kill_after;
+  return bed::run_bed(scene, o, h);
+}
+
+// Every file of `a` equals its twin in `b`: bytes, except summary.json
+// without its two timing fields; provenance.json records times and threads.
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  std::vector<std::string> fa, fb;
+  for (const auto& e : fs::recursive_directory_iterator(a))
+    if (e.is_regular_file()) fa.push_back(fs::relative(e.path(), a).string());
+  for (const auto& e : fs::recursive_directory_iterator(b))
+    if (e.is_regular_file()) fb.push_back(fs::relative(e.path(), b).string());
+  std::sort(fa.begin(), fa.end());
+  std::sort(fb.begin(), fb.end());
+  ASSERT_EQ(fa, fb);
+  EXPECT_GT(fa.size(), 8u);
+  for (const auto& f : fa) {
+    SCOPED_TRACE(f);
+    if (f == "provenance.json") continue;
+    if (f == "summary.json") {
+      auto ja = nlohmann::json::parse(slurp(a / f)), jb = nlohmann::json::parse(slurp(b / f));
+      for (auto* j : {&ja, &jb}) {
+        j->erase("wall_seconds");
+        j->erase("particle_steps_per_second");
+      }
+      EXPECT_EQ(ja, jb);
+      continue;
+    }
+    EXPECT_TRUE(slurp(a / f) == slurp(b / f));
+  }
+}
+
+}  // namespace
+
+TEST(BedResume, KilledRunsResumeToIdenticalOutputs) {
+  const Scene scene = load_scene_from_string(kScene, "resume.toml");
+  const fs::path full = fresh_dir("full");
+  ASSERT_EQ(run(scene, full, 2, false), 0);
+  // killed between checkpoints, right on one, and on the growth/settle boundary
+  for (const std::int64_t kill : {250, 400, 300, 599}) {
+    SCOPED_TRACE(kill);
+    const fs::path d = fresh_dir("kill" + std::to_string(kill));
+    ASSERT_EQ(run(scene, d, 1, false, kill), bed::kKilledExitCode);
+    ASSERT_EQ(run(scene, d, 2, true), 0);  // and another thread count
+    expect_same_outputs(full, d);
+    fs::remove_all(d);
+  }
+  // a finished run resumes to the same files too
+  ASSERT_EQ(run(scene, full, 2, true), 0);
+  const fs::path again = fresh_dir("again");
+  ASSERT_EQ(run(scene, again, 1, false), 0);
+  expect_same_outputs(full, again);
+  fs::remove_all(again);
+  fs::remove_all(full);
+}
+
+TEST(BedResume, SigkillAtAnyMomentResumesIdentically) {
+  // A real kill: a child process runs the scene and is SIGKILLed at a
+  // moment after its first checkpoint; the parent resumes.
+  const std::string text = std::string(kScene) + "\n";
+  Scene scene = load_scene_from_string(text, "resume.toml", {"bed.count=3000", "bed.size=[0.02,0.02,0.06]",
+                                                             "growth.steps=1000", "settle.steps=1000",
+                                                             "output.checkpoint_every=200"});
+  const fs::path full = fresh_dir("sig-full");
+  ASSERT_EQ(run(scene, full, 2, false), 0);
+  for (const int delay_ms : {30, 170}) {
+    SCOPED_TRACE(delay_ms);
+    const fs::path d = fresh_dir("sig" + std::to_string(delay_ms));
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const int rc = run(scene, d, 1, false);
+      ::_exit(rc);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!fs::exists(d / "checkpoint.bin") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    const bool killed = WIFSIGNALED(status);
+    if (!killed) std::cerr << "note: the child finished before the kill (delay " << delay_ms << " ms)\n";
+    ASSERT_EQ(run(scene, d, 2, true), 0);
+    expect_same_outputs(full, d);
+    fs::remove_all(d);
+  }
+  fs::remove_all(full);
+}
+
+TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {
+  const Scene scene = load_scene_from_string(kScene, "resume.toml");
+  const fs::path d = fresh_dir("refuse");
+  ASSERT_EQ(run(scene, d, 2, false, 200), bed::kKilledExitCode);
+  // another scene (one value changed)
+  const Scene other = load_scene_from_string(kScene, "other.toml", {"bed.seed=6"});
+  try {
+    run(other, d, 2, true);
+    FAIL() << "a checkpoint of another scene was accepted";
+  } catch (const bed::CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("another scene"), std::string::npos) << e.what();
+  }
+  // another build
+  {
+    bed::Checkpoint c = bed::read_checkpoint(d / "checkpoint.bin");
+    c.build = "impactdem 0.0.1 (somebody else)";
+    bed::write_checkpoint(d / "checkpoint.bin", c);
+    try {
+      run(scene, d, 2, true);
+      FAIL() << "a checkpoint of another build was accepted";
+    } catch (const bed::CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find("another build"), std::string::npos) << e.what();
+    }
+  }
+  // damaged: one byte flipped, then truncated
+  {
+    ASSERT_EQ(run(scene, d, 2, false, 200), bed::kKilledExitCode);
+    std::string bytes = slurp(d / "checkpoint.bin");
+    bytes[bytes.size() / 2] ^= 0x5a;
+    std::ofstream(d / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;
+    EXPECT_THROW(run(scene, d, 2, true), bed::CheckpointError);
+    std::ofstream(d / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
+    EXPECT_THROW(run(scene, d, 2, true), bed::CheckpointError);
+  }
+  fs::remove_all(d);
+  // no checkpoint at all
+  EXPECT_THROW(run(scene, fresh_dir("none"), 2, true), bed::CheckpointError);
+}
