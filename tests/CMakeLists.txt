@@ -17,7 +17,9 @@ foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
 endforeach()
 
 # CLI end-to-end tests drive the built executable.
-if(TARGET unit_cli)
-  target_compile_definitions(unit_cli PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
-  add_dependencies(unit_cli impactdem)
-endif()
+foreach(t unit_cli unit_sweep)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
+    add_dependencies(${t} impactdem)
+  endif()
+endforeach()

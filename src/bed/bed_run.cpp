@@ -18,6 +18,7 @@
 #include "bed/bed_protocol.hpp"
 #include "bed/bed_report.hpp"
 #include "bed/checkpoint.hpp"
+#include "bed/impact_run.hpp"
 #include "bed/progress.hpp"
 #include "bed/vtk_writer.hpp"
 #include "io/output_dir.hpp"
@@ -27,7 +28,12 @@
 
 namespace impactdem {
 
-int run_bed_scene(const Scene& scene, const RunOptions& options) { return bed::run_bed(scene, options, {}); }
+// A scene with an impact phase prepares its bed in DIR/bed (or reuses it),
+// then runs the impact into DIR (impact_run.hpp).
+int run_bed_scene(const Scene& scene, const RunOptions& options) {
+  if (scene.projectile && scene.impact.steps > 0) return run_bed_and_impact(scene, options);
+  return bed::run_bed(scene, options, {});
+}
 
 namespace bed {
 namespace {
@@ -53,9 +59,10 @@ void validate(const Scene& scene) {
   const BedSettings& b = *scene.bed;
   const std::string f = scene.path;
   if (scene.growth.steps < 1) throw SceneError(f + ": [growth] steps: a bed needs at least 1 growth step");
+  // (impact scenes come here with [projectile] removed: prepare_bed)
   if (scene.impact.steps > 0 || scene.projectile)
-    throw SceneError(f + ": [projectile]/[impact]: the impact phase is not implemented yet (issue 4); "
-                         "remove them to prepare the bed only");
+    throw SceneError(f + ": [projectile]/[impact]: an impact needs both [projectile] and [impact] steps > 0; "
+                         "remove both to prepare the bed only");
   if (scene.integrator.method != IntegratorMethod::verlet)
     throw SceneError(f + ": [integrator] method: bed scenes run with \"verlet\" only");
   const double cutoff = 2.0 * b.radius + b.skin;

@@ -79,6 +79,17 @@ int prepare_bed(const Scene& scene, const RunOptions& options) {
   return bed::run_bed(bed_scene, options, {});
 }
 
+int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
+  RunOptions bed_options = options;
+  bed_options.out_dir = options.out_dir / "bed";
+  if (!bed_ready(bed_options.out_dir)) {
+    bed_options.resume = fs::exists(bed_options.out_dir / "checkpoint.bin");
+    const int rc = prepare_bed(scene, bed_options);
+    if (rc != 0) return rc;
+  }
+  return run_impact_from_bed(scene, bed_options.out_dir, options);
+}
+
 int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOptions& opt) {
   using namespace bed;
   const std::string f = scene.path;

@@ -17,4 +17,8 @@ bool bed_ready(const std::filesystem::path& bed_dir);
 // from the same bed keys, contact law and Δt: checked). Returns the exit code.
 int run_impact_from_bed(const Scene& scene, const std::filesystem::path& bed_dir, const RunOptions& options);
 
+// `impactdem run` on a scene with [projectile] and [impact]: the bed in
+// DIR/bed (prepared, resumed or reused), then the impact into DIR.
+int run_bed_and_impact(const Scene& scene, const RunOptions& options);
+
 }  // namespace impactdem

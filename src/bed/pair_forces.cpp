@@ -1,5 +1,7 @@
 #include "bed/pair_forces.hpp"
 
+#include <algorithm>
+
 #include "physics/contact_force.hpp"
 #include "physics/contact_kinematics.hpp"
 
@@ -16,7 +18,12 @@ void reset_forces(BedState& s, const ForceField& field, int threads) {
 
 namespace {
 
-// One owner: walls, then its pairs in list order.
+// One owner: walls, then its pairs in list order. The pairs go in two
+// passes over chunks of the owner's slots: first the distance filter,
+// branch-free, compacting the candidates (and deleting the springs of
+// contacts that ended); then the evaluator on the candidates only. Same
+// pairs, same order, same sums as a single loop — fewer mispredicted
+// branches around the evaluator (≈ 10% on a dense bed, docs/performance.md).
 inline void owner_forces(Index i, BedState& s, NeighborList& list, const ForceField& field, const FlatWall& floor,
                          const FlatWall& lid, double dt) {
   const ContactParams& p = field.contact;
@@ -29,31 +36,44 @@ inline void owner_forces(Index i, BedState& s, NeighborList& list, const ForceFi
   // Coarse filter before the exact test ξ_n > 0 of the kinematics: skip the
   // evaluator when |x_ij|² ≥ (R_i + R_j)² (1 + 1e-12), far outside rounding.
   constexpr double filter = 1.0 + 1e-12;
-  const Index end = list.offset[i + 1];
-  for (Index q = list.offset[i]; q < end; ++q) {
-    const Index j = list.partner[q];
-    // x_ij = x_i − x_j, nearest periodic images
-    const Vec3 dx = box.separation(xi, s.x[j]);
-    const double rj = s.radius[j];
-    const double reach = ri + rj;
-    const double d2 = dx.squaredNorm();
-    if (d2 < reach * reach * filter && d2 > 0.0) {
-      const ContactKinematics k = sphere_sphere_kinematics(dx, ri, rj, vi, s.v[j], wi, s.w[j]);
-      if (k.overlap > 0.0) {
-        const ContactForce c = evaluate_contact(p, k, list.spring[q], dt);
-        fi += c.force_i;
-        ti += c.torque_i;
-        // on j: −F_i and τ_j
-        s.f[j] -= c.force_i;
-        s.t[j] += c.torque_j;
-        list.touching[q] = 1;
-        continue;
+  constexpr int kChunk = 32;
+  Index slot[kChunk];
+  Vec3 sep[kChunk];
+  for (Index begin = list.offset[i], end = list.offset[i + 1]; begin < end; begin += kChunk) {
+    const Index stop = std::min<Index>(end, begin + kChunk);
+    int m = 0;
+    for (Index q = begin; q < stop; ++q) {
+      const Index j = list.partner[q];
+      // x_ij = x_i − x_j, nearest periodic images
+      const Vec3 dx = box.separation(xi, s.x[j]);
+      const double reach = ri + s.radius[j];
+      const double d2 = dx.squaredNorm();
+      slot[m] = q;
+      sep[m] = dx;
+      const bool candidate = (d2 < reach * reach * filter) & (d2 > 0.0);
+      m += candidate;
+      // not a candidate: not in contact; a contact that ended deletes its spring
+      if (!candidate && list.touching[q]) {
+        list.spring[q].setZero();
+        list.touching[q] = 0;
       }
     }
-    // not in contact: a contact that ended deletes its spring
-    if (list.touching[q]) {
-      list.spring[q].setZero();
-      list.touching[q] = 0;
+    for (int c = 0; c < m; ++c) {
+      const Index q = slot[c];
+      const Index j = list.partner[q];
+      const ContactKinematics k = sphere_sphere_kinematics(sep[c], ri, s.radius[j], vi, s.v[j], wi, s.w[j]);
+      if (k.overlap > 0.0) {
+        const ContactForce cf = evaluate_contact(p, k, list.spring[q], dt);
+        fi += cf.force_i;
+        ti += cf.torque_i;
+        // on j: −F_i and τ_j
+        s.f[j] -= cf.force_i;
+        s.t[j] += cf.torque_j;
+        list.touching[q] = 1;
+      } else if (list.touching[q]) {
+        list.spring[q].setZero();
+        list.touching[q] = 0;
+      }
     }
   }
   s.f[i] += fi;

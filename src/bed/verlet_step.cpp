@@ -32,7 +32,7 @@ DriftResult finish(double max_d2, int bad) {
 
 void kick(BedState& s, int threads) {
   const Index n = s.size();
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads)
   for (Index i = 0; i < n; ++i) kick_one(s, i);
 }
 
@@ -40,7 +40,7 @@ DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, doub
   const Index n = s.size();
   double max_d2 = 0.0;
   int bad = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_d2) reduction(| : bad)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : max_d2) reduction(| : bad)
   for (Index i = 0; i < n; ++i) {
     kick_one(s, i);
     const double d2 = drift_one(s, field, dt, new_radius, i);
@@ -55,7 +55,7 @@ DriftResult kick_kick_drift(BedState& s, const ForceField& field, double dt, dou
   const Index n = s.size();
   double max_d2 = 0.0;
   int bad = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_d2) reduction(| : bad)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : max_d2) reduction(| : bad)
   for (Index i = 0; i < n; ++i) {
     kick_one(s, i);  // end of step n
     kick_one(s, i);  // start of step n+1

@@ -1,0 +1,193 @@
+// Sweeps end to end on a tiny bed: case ids, bad sweep files, bed reuse,
+// thread-count independence of an impact, and a killed sweep that resumes
+// without losing (or redoing) a finished run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "bed/impact_run.hpp"
+#include "scene/scene_error.hpp"
+#include "study/sweep_spec.hpp"
+
+namespace fs = std::filesystem;
+using namespace impactdem;
+
+namespace {
+
+// 1100 grains at the paper's box filling (φ ≈ 0.6) in a 1.5 × 1.5 × 3.5 cm
+// box; a 5 mm projectile. Under a second per run on one core.
+const char* kScene = R"([bed]
+count = 1100
+radius = 1e-3
+density = 200.0
+size = [0.015, 0.015, 0.035]
+seed = 11
+[growth]
+steps = 1000
+[settle]
+steps = 4000
+[projectile]
+diameter = 0.005
+density = 6394.0
+speed = 0.5
+[impact]
+steps = 3000
+splash_time = 0.005
+[output]
+interval = 1e-4
+)";
+
+const char* kSweep = R"([sweep]
+scene = "bed.toml"
+[[grid]]
+projectile_density = [3000.0, 6394.0]
+speed = [0.5]
+grain_density = [200.0]
+)";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int sh(const std::string& cmd, std::string* out = nullptr) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  std::string o;
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) o.append(buf, n);
+  const int st = pclose(p);
+  if (out) *out = o;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+class Sweep : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("impactdem_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "bed.toml") << kScene;
+    std::ofstream(dir_ / "sweep.toml") << kSweep;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string exe() const { return IMPACTDEM_EXE; }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Sweep, CaseIdsSpellThePhysics) {
+  const SweepSpec s = load_sweep(dir_ / "sweep.toml");
+  ASSERT_EQ(s.cases.size(), 2u);
+  // m = ρ π D³/6 = 6394 π (5e-3)³/6 = 0.4185 g
+  EXPECT_EQ(s.cases[1].id, "rho0200-m0.42g-u0.50");
+  EXPECT_NEAR(s.cases[1].projectile_mass, 6394.0 * M_PI / 6.0 * 1.25e-7, 1e-15);
+  EXPECT_EQ(s.bed_ids(), std::vector<std::string>{"rho0200"});
+  std::string out;
+  ASSERT_EQ(sh(exe() + " sweep " + (dir_ / "sweep.toml").string() + " --list", &out), 0);
+  EXPECT_EQ(out, "rho0200-m0.20g-u0.50\nrho0200-m0.42g-u0.50\n");
+}
+
+TEST_F(Sweep, BadSweepFilesNameFileKeyAndLine) {
+  auto error_of = [&](const std::string& text) {
+    std::ofstream(dir_ / "bad.toml") << text;
+    try {
+      load_sweep(dir_ / "bad.toml");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string f = (dir_ / "bad.toml").string();
+  std::string m = error_of("[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\nspeed = [-1.0]\ngrain_density = [200.0]\n");
+  EXPECT_NE(m.find(f + ":5:"), std::string::npos) << m;
+  EXPECT_NE(m.find("speed"), std::string::npos) << m;
+  m = error_of("[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\nspeeds = [1.0]\ngrain_density = [200.0]\n");
+  EXPECT_NE(m.find("speed"), std::string::npos) << m;
+  m = error_of("[sweep]\nscene = \"missing.toml\"\n[[grid]]\nprojectile_density = [1.0]\nspeed = [1.0]\ngrain_density = [1.0]\n");
+  EXPECT_NE(m.find("missing.toml"), std::string::npos) << m;
+  m = error_of("[sweep]\nscene = \"bed.toml\"\nset = [\"bed.radius=-1\"]\n[[grid]]\nprojectile_density = [1.0]\nspeed = [1.0]\ngrain_density = [1.0]\n");
+  EXPECT_NE(m.find("radius"), std::string::npos) << m;
+}
+
+TEST_F(Sweep, MissingBedAndUnknownCaseAreClearErrors) {
+  const Scene scene = load_scene((dir_ / "bed.toml").string());
+  RunOptions o;
+  o.out_dir = dir_ / "impact";
+  try {
+    run_impact_from_bed(scene, dir_ / "no-bed-here", o);
+    FAIL() << "ran without a bed";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no settled bed"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "impact"));
+  std::string out;
+  const std::string cmd = exe() + " sweep " + (dir_ / "sweep.toml").string() + " -o " + (dir_ / "s").string() +
+                          " --case no-such-case";
+  EXPECT_NE(sh(cmd, &out), 0);
+  EXPECT_NE(out.find("no case 'no-such-case'"), std::string::npos) << out;
+}
+
+TEST_F(Sweep, ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused) {
+  const std::string base = exe() + " sweep " + (dir_ / "sweep.toml").string() + " --quiet --case rho0200-m0.42g-u0.50";
+  // (the first run with one thread, the second with two)
+  ASSERT_EQ(sh(base + " -o " + (dir_ / "a").string() + " --threads 1"), 0);
+  // passive waiting: OpenMP's spinning barriers crawl on a loaded 2-core machine
+  ASSERT_EQ(sh("OMP_WAIT_POLICY=passive " + base + " -o " + (dir_ / "b").string() + " --threads 2"), 0);
+  const fs::path ra = dir_ / "a" / "runs" / "rho0200-m0.42g-u0.50", rb = dir_ / "b" / "runs" / "rho0200-m0.42g-u0.50";
+  EXPECT_EQ(slurp(ra / "series.csv"), slurp(rb / "series.csv"));
+  EXPECT_EQ(slurp(ra / "splash.csv"), slurp(rb / "splash.csv"));
+  EXPECT_EQ(slurp(dir_ / "a" / "beds" / "rho0200" / "checkpoint.bin"), slurp(dir_ / "b" / "beds" / "rho0200" / "checkpoint.bin"));
+  const auto s = nlohmann::json::parse(slurp(ra / "summary.json"));
+  for (const char* k : {"surface_height", "final_depth", "max_depth", "time_to_rest", "rest_criterion"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  // Depth is measured from the surface: the lowest point starts at or above h_s.
+  EXPECT_LE(s["projectile"]["start_gap_above_surface"].get<double>() * -1.0, 1e-12);
+  // The second case reuses the bed: its preparation is not repeated.
+  const auto bed_time = fs::last_write_time(dir_ / "a" / "beds" / "rho0200" / "checkpoint.bin");
+  ASSERT_EQ(sh(exe() + " sweep " + (dir_ / "sweep.toml").string() + " --quiet --threads 1 --case rho0200-m0.20g-u0.50 -o " +
+               (dir_ / "a").string()),
+            0);
+  EXPECT_EQ(fs::last_write_time(dir_ / "a" / "beds" / "rho0200" / "checkpoint.bin"), bed_time);
+}
+
+TEST_F(Sweep, KilledSweepResumesAndKeepsFinishedRuns) {
+  const fs::path out = dir_ / "s";
+  const std::string sweep = exe() + " sweep " + (dir_ / "sweep.toml").string() + " -o " + out.string() + " --threads 1";
+  // A sweep killed in its second case: the first has finished, the second is
+  // killed (SIGKILL) part-way, leaving whatever it had written.
+  ASSERT_EQ(sh(sweep + " --quiet --case rho0200-m0.20g-u0.50"), 0);
+  const fs::path first = out / "runs" / "rho0200-m0.20g-u0.50" / "summary.json";
+  const std::string kept = slurp(first);
+  const auto kept_time = fs::last_write_time(first);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + sweep + " --quiet --case rho0200-m0.42g-u0.50 >/dev/null 2>&1").c_str(),
+          nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  // (if the kill came after it finished, the rerun below still must not redo anything)
+  // The same sweep command again: the finished case is kept, the other completed.
+  std::string log;
+  ASSERT_EQ(sh(sweep, &log), 0) << log;
+  EXPECT_TRUE(log.find("2 cases (1 finished already)") != std::string::npos ||
+              log.find("2 cases (2 finished already)") != std::string::npos)
+      << log;
+  EXPECT_EQ(fs::last_write_time(first), kept_time);
+  EXPECT_EQ(slurp(first), kept);
+  EXPECT_TRUE(fs::exists(out / "runs" / "rho0200-m0.42g-u0.50" / "summary.json"));
+}
