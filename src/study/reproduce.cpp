@@ -37,9 +37,10 @@ int reproduce(const ReproduceOptions& o) {
   };
   int rc = 0;
   std::fprintf(stderr, "reproduce (%s): 1/4 mass × speed sweep, %zu impacts\n", o.scale.c_str(), mass_speed.cases.size());
-  rc |= run_sweep(mass_speed, sweep_options("mass-speed"));
+  // Both sweeps share DIR/study: one bed per density, a case common to both runs once.
+  rc |= run_sweep(mass_speed, sweep_options("study"));
   std::fprintf(stderr, "reproduce (%s): 2/4 grain-density series, %zu impacts\n", o.scale.c_str(), density.cases.size());
-  rc |= run_sweep(density, sweep_options("density"));
+  rc |= run_sweep(density, sweep_options("study"));
 
   // 3. Δt study on the reference case: heaviest, fastest, closest to 0.2 g/cm³.
   const SweepCase* ref = nullptr;
@@ -48,8 +49,9 @@ int reproduce(const ReproduceOptions& o) {
                     std::make_tuple(-std::abs(ref->grain_density - 200.0), ref->projectile_mass, ref->speed))
       ref = &c;
   std::fprintf(stderr, "reproduce (%s): 3/4 Δt study on %s\n", o.scale.c_str(), ref->id.c_str());
-  const fs::path bed_dir = ensure_bed(mass_speed, ref->bed_id, sweep_options("mass-speed"));
-  for (const char* dt : {"10e-6", "5e-6", "2.5e-6", "1.25e-6"}) {
+  const fs::path bed_dir = ensure_bed(mass_speed, ref->bed_id, sweep_options("study"));
+  // (5 µs is the sweep's own run of the reference case)
+  for (const char* dt : {"10e-6", "2.5e-6", "1.25e-6"}) {
     const fs::path dir = o.out_dir / "dt-study" / ("dt" + std::string(dt));
     if (case_finished(dir)) continue;
     auto overrides = ref->overrides;
@@ -70,15 +72,10 @@ int reproduce(const ReproduceOptions& o) {
   ReportInputs in;
   in.out_dir = o.out_dir;
   in.scale = o.scale;
-  in.runs = find_impact_records(o.out_dir / "mass-speed");
-  for (auto& r : find_impact_records(o.out_dir / "density")) {
-    bool dup = false;  // the density series shares its ρ = 0.2 runs' parameters with the grid
-    for (const auto& x : in.runs)
-      dup = dup || (x.grain_density == r.grain_density && x.projectile_mass == r.projectile_mass && x.speed == r.speed);
-    if (!dup) in.runs.push_back(r);
-  }
+  in.runs = find_impact_records(o.out_dir / "study");
   in.dt_study = find_impact_records(o.out_dir / "dt-study");
-  in.splash_run = o.out_dir / "mass-speed" / "runs" / ref->id;
+  if (auto r = read_impact_record(o.out_dir / "study" / "runs" / ref->id)) in.dt_study.push_back(*r);
+  in.splash_run = o.out_dir / "study" / "runs" / ref->id;
   write_study_report(in);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "reproduce (%s): done in %.0f s — %s\n", o.scale.c_str(), secs,

@@ -1,9 +1,10 @@
 #pragma once
 // impactdem reproduce: the whole study end to end (issue 4 §5).
-//   1. the mass × speed sweep     (INPUTS/<scale>-mass-speed.toml) → DIR/mass-speed/
-//   2. the grain-density series   (INPUTS/<scale>-density.toml)    → DIR/density/
-//   3. the Δt study: the reference impact again at Δt = 10, 5, 2.5, 1.25 µs
-//      on the same settled bed                                      → DIR/dt-study/
+//   1. the mass × speed sweep     (INPUTS/<scale>-mass-speed.toml) → DIR/study/
+//   2. the grain-density series   (INPUTS/<scale>-density.toml)    → DIR/study/ (beds and
+//      common cases shared with 1.)
+//   3. the Δt study: the reference impact again at Δt = 10, 2.5, 1.25 µs on the
+//      same settled bed (5 µs is its run in 1.)                      → DIR/dt-study/
 //   4. fits and report                                              → DIR/report.md, DIR/fits.json
 // Every stage resumes: re-running the command skips what is finished.
 #include <filesystem>

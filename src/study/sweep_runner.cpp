@@ -193,7 +193,8 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     j["cases"].push_back({{"id", c.id}, {"bed", c.bed_id}, {"grain_density", c.grain_density},
                           {"projectile_density", c.projectile_density}, {"projectile_mass", c.projectile_mass},
                           {"speed", c.speed}, {"overrides", c.overrides}});
-  OutputDir(o.out_dir).write_json("sweep.json", j);
+  // several sweeps may share one directory (reproduce): one file each
+  OutputDir(o.out_dir).write_json("sweep-" + spec.file.stem().string() + ".json", j);
 
   std::vector<Task> beds, cases;
   for (const auto& b : spec.bed_ids())

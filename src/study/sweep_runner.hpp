@@ -1,6 +1,6 @@
 #pragma once
 // Running a sweep (issue 4 §2). Layout of the sweep directory DIR:
-//   DIR/sweep.json                 the cases (ids, parameters, overrides)
+//   DIR/sweep-<file stem>.json     the cases (ids, parameters, overrides)
 //   DIR/beds/<bed_id>/             one settled bed per grain density (a bed
 //                                  run: checkpoint, summary, provenance)
 //   DIR/runs/<case_id>/            one impact per case, its own provenance
