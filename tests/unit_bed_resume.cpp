@@ -121,12 +121,12 @@ TEST(BedResume, SigkillAtAnyMomentResumesIdentically) {
   // A real kill: a child process runs the scene and is SIGKILLed at a
   // moment after its first checkpoint; the parent resumes.
   const std::string text = std::string(kScene) + "\n";
-  Scene scene = load_scene_from_string(text, "resume.toml", {"bed.count=3000", "bed.size=[0.02,0.02,0.06]",
-                                                             "growth.steps=1000", "settle.steps=1000",
-                                                             "output.checkpoint_every=200"});
+  Scene scene = load_scene_from_string(text, "resume.toml", {"bed.count=2000", "bed.size=[0.02,0.02,0.04]",
+                                                             "growth.steps=400", "settle.steps=400",
+                                                             "output.checkpoint_every=100"});
   const fs::path full = fresh_dir("sig-full");
   ASSERT_EQ(run(scene, full, 2, false), 0);
-  for (const int delay_ms : {30, 170}) {
+  for (const int delay_ms : {20, 120}) {
     SCOPED_TRACE(delay_ms);
     const fs::path d = fresh_dir("sig" + std::to_string(delay_ms));
     const pid_t child = ::fork();

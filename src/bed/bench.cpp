@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -31,8 +34,9 @@ BedSettings bench_bed(const BenchOptions& o) {
   b.count = o.grains;
   b.radius = 1e-3;
   b.density = 200.0;
-  // the paper's fill: 207,000 grains to 25 cm in 7.5 × 7.5 cm
-  b.size = Vec3(0.075, 0.075, 0.25 * static_cast<double>(o.grains) / 207000.0);
+  // lid height H = N (4/3)πR³ / (φ_fill Lx Ly)
+  const double volume = static_cast<double>(o.grains) * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
+  b.size = Vec3(0.075, 0.075, volume / (o.fill * 0.075 * 0.075));
   b.seed = o.seed;
   b.skin = o.skin;
   b.sort_every = o.sort_every;
@@ -40,11 +44,11 @@ BedSettings bench_bed(const BenchOptions& o) {
 }
 
 std::string bed_key(const BedSettings& b, const BenchOptions& o) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "bench bed: N=%lld R=%.17g rho=%.17g size=%.17g,%.17g,%.17g seed=%llu growth=%lld settle=%lld",
+  char buf[384];
+  std::snprintf(buf, sizeof buf, "bench bed: N=%lld R=%.17g rho=%.17g size=%.17g,%.17g,%.17g seed=%llu growth=%lld settle=%lld skin=%.17g",
                 static_cast<long long>(b.count), b.radius, b.density, b.size.x(), b.size.y(), b.size.z(),
                 static_cast<unsigned long long>(b.seed), static_cast<long long>(o.prep_growth),
-                static_cast<long long>(o.prep_settle));
+                static_cast<long long>(o.prep_settle), o.skin);
   return buf;
 }
 
@@ -82,6 +86,13 @@ Checkpoint prepare_bed(const BedSettings& b, const BenchOptions& o, int threads)
 
 int run_bench(const BenchOptions& o, const std::string& command_line) {
   const int threads = resolve_threads(o.threads);
+  if (o.bed_file.empty()) {
+    const double h = bench_bed(o).size.z();
+    if (h < 4e-3)
+      throw std::runtime_error("bench: " + std::to_string(o.grains) + " grains fill the 7.5 x 7.5 cm box only " +
+                               std::to_string(h * 1e3) + " mm high at fill " + std::to_string(o.fill) +
+                               "; use at least ~3000 grains (a lid box of >= 4 grain radii)");
+  }
   OutputDir out(o.out_dir);
   BedSettings b = bench_bed(o);
   Checkpoint bed;
@@ -122,7 +133,8 @@ int run_bench(const BenchOptions& o, const std::string& command_line) {
 
   // The timed run starts where LAMMPS starts: the bed's positions at rest,
   // no contact history, gravity and floor on.
-  BedState s = bed.state;
+  BedState s = std::move(bed.state);  // one copy of the bed in memory while timing
+  bed.history = ContactHistory{};
   std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
   std::fill(s.w.begin(), s.w.end(), Vec3::Zero());
   std::fill(s.f.begin(), s.f.end(), Vec3::Zero());
@@ -166,6 +178,9 @@ int run_bench(const BenchOptions& o, const std::string& command_line) {
   j["warmup_steps"] = o.warmup;
   j["time_step"] = cfg.dt;
   j["skin"] = cfg.skin;
+  j["fill"] = o.fill;
+  j["prep_growth_steps"] = o.prep_growth;
+  j["prep_settle_steps"] = o.prep_settle;
   j["box"] = {bed.box.lx, bed.box.ly};
   j["wall_seconds_each"] = times;
   j["wall_seconds"] = median;

@@ -20,6 +20,8 @@ void add_bench_command(CLI::App& app) {
   b->add_option("--warmup", o->warmup, "Untimed steps before timing (as peer-bench.sh)")->capture_default_str();
   b->add_option("--repeats", o->repeats, "Timed repeats; the median is reported")->check(CLI::PositiveNumber)
       ->capture_default_str();
+  b->add_option("--fill", o->fill, "Packing fraction at full radius in the growth (lid) box")
+      ->check(CLI::Range(0.05, 0.64))->capture_default_str();
   b->add_option("--prep-growth", o->prep_growth, "Growth steps when preparing the bed")->capture_default_str();
   b->add_option("--prep-settle", o->prep_settle, "Settling steps when preparing the bed")->capture_default_str();
   b->add_option("--seed", o->seed, "Seed of the bed")->capture_default_str();
