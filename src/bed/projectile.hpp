@@ -11,7 +11,7 @@
 //
 // Determinism: the projectile's reactions are added to the grains' forces
 // serially, in ascending grain id, after the grains' own pass and before the
-// gather — a fixed order, whatever the thread count.
+// closing kick — a fixed order, whatever the thread count.
 #include <cstdint>
 #include <vector>
 
