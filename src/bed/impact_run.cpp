@@ -102,14 +102,28 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   const auto bed_summary = read_json_file(bed_dir / "summary.json");
   const auto bed_prov = read_json_file(bed_dir / "provenance.json");
   const Scene bed_scene = load_scene_from_string(bed_prov.value("scene_resolved", ""), (bed_dir / "provenance.json").string());
-  auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::max(std::abs(a), std::abs(b)); };
+  // Every key that fixes the grains and the contact law must agree (Δt may differ: the Δt study).
   const BedSettings &b = *scene.bed, &bb = *bed_scene.bed;
-  if (b.count != bb.count || differs(b.radius, bb.radius) || differs(b.density, bb.density) || b.seed != bb.seed ||
-      differs(b.size.x(), bb.size.x()) || differs(b.size.y(), bb.size.y()) || differs(scene.contact.kn, bed_scene.contact.kn) ||
-      differs(scene.contact.ks, bed_scene.contact.ks) || differs(scene.contact.gamma_n, bed_scene.contact.gamma_n) ||
-      differs(scene.contact.mu, bed_scene.contact.mu))
-    throw SceneError(f + ": the bed in " + bed_dir.string() +
-                     " was prepared with other [bed] or [contact] values than this scene's");
+  const std::pair<const char*, std::pair<double, double>> keys[] = {
+      {"bed.count", {double(b.count), double(bb.count)}},
+      {"bed.radius", {b.radius, bb.radius}},
+      {"bed.density", {b.density, bb.density}},
+      {"bed.seed", {double(b.seed), double(bb.seed)}},
+      {"bed.size[0]", {b.size.x(), bb.size.x()}},
+      {"bed.size[1]", {b.size.y(), bb.size.y()}},
+      {"contact.kn", {scene.contact.kn, bed_scene.contact.kn}},
+      {"contact.ks", {scene.contact.ks, bed_scene.contact.ks}},
+      {"contact.gamma_n", {scene.contact.gamma_n, bed_scene.contact.gamma_n}},
+      {"contact.mu", {scene.contact.mu, bed_scene.contact.mu}},
+  };
+  for (const auto& [key, v] : keys)
+    if (std::abs(v.first - v.second) > 1e-12 * std::max(std::abs(v.first), std::abs(v.second))) {
+      std::ostringstream m;
+      m.precision(17);
+      m << f << ": the bed in " << bed_dir.string() << " was prepared with " << key << " = " << v.second
+        << ", this scene has " << v.first << "; prepare a bed for this scene (or point --bed at one)";
+      throw SceneError(m.str());
+    }
   const std::string note = check_bed_time_step(b, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
   Checkpoint ck = read_checkpoint(bed_dir / "checkpoint.bin");
   if (!bed_summary.value("at_rest", false) && opt.progress)
