@@ -191,3 +191,67 @@ TEST_F(Sweep, KilledSweepResumesAndKeepsFinishedRuns) {
   EXPECT_EQ(slurp(first), kept);
   EXPECT_TRUE(fs::exists(out / "runs" / "rho0200-m0.42g-u0.50" / "summary.json"));
 }
+
+TEST_F(Sweep, TimeStepAxisNamesItsCasesAndRefusesAnUnstableStep) {
+  std::ofstream(dir_ / "dt.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\n"
+                                     "speed = [0.5]\ngrain_density = [200.0]\ndt = [10e-6, 5e-6, 2.5e-6]\n";
+  const SweepSpec s = load_sweep(dir_ / "dt.toml");
+  ASSERT_EQ(s.cases.size(), 3u);
+  // Δt descending; the scene's own 5 µs has no suffix (shared with a grid at that Δt)
+  EXPECT_EQ(s.cases[0].id, "rho0200-m0.20g-u0.50-dt10us");
+  EXPECT_EQ(s.cases[1].id, "rho0200-m0.20g-u0.50");
+  EXPECT_EQ(s.cases[2].id, "rho0200-m0.20g-u0.50-dt2.5us");
+  EXPECT_DOUBLE_EQ(s.cases[2].dt, 2.5e-6);
+  EXPECT_NE(std::find(s.cases[2].overrides.begin(), s.cases[2].overrides.end(), "integrator.dt=2.5000000000000002e-06"),
+            s.cases[2].overrides.end());
+  // Δt_crit ≈ 21.9 µs for these grains (Table 1 law): 50 µs is refused before anything runs.
+  std::ofstream(dir_ / "unstable.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\n"
+                                           "speed = [0.5]\ngrain_density = [200.0]\ndt = [50e-6]\n";
+  try {
+    load_sweep(dir_ / "unstable.toml");
+    FAIL() << "an unstable Δt was accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rho0200-m0.20g-u0.50-dt50us"), std::string::npos) << m;
+    EXPECT_NE(m.find("unstable"), std::string::npos) << m;
+  }
+}
+
+// reproduce on three tiny sweep files: one pool of runs in parallel (two
+// beds, a Δt series), then fits and report; the Δt runs stay out of the
+// mass fit and make the Δt study.
+TEST_F(Sweep, ReproduceRunsThreeSweepsAsOnePoolAndReports) {
+  const fs::path in = dir_ / "inputs";
+  fs::create_directories(in);
+  std::ofstream(in / "bed.toml") << kScene;
+  std::ofstream(in / "quick-mass-speed.toml")
+      << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0, 4500.0, 6394.0]\n"
+         "speed = [0.5]\ngrain_density = [200.0]\n";
+  std::ofstream(in / "quick-density.toml")
+      << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [6394.0]\nspeed = [0.5]\n"
+         "grain_density = [200.0, 400.0]\n";
+  std::ofstream(in / "quick-dt.toml")
+      << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\nspeed = [0.5]\n"
+         "grain_density = [200.0]\ndt = [10e-6, 5e-6, 2.5e-6]\n";
+  std::string log;
+  ASSERT_EQ(sh("OMP_WAIT_POLICY=passive " + exe() + " reproduce --inputs " + in.string() + " -o " +
+                   (dir_ / "r").string() + " --jobs 2 --threads 1 --quiet",
+               &log),
+            0)
+      << log;
+  // 3 + 1 (the 0.2 case is the grid's) + 2 (the 5 µs case is the grid's) runs, 2 beds
+  EXPECT_NE(log.find("6 cases (0 finished already), 2 beds to prepare, 2 at a time"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(dir_ / "r" / "report.md"));
+  const auto fits = nlohmann::json::parse(slurp(dir_ / "r" / "fits.json"));
+  ASSERT_EQ(fits["depth_vs_mass"].size(), 1u) << fits.dump(1);
+  EXPECT_EQ(fits["depth_vs_mass"][0]["n"].get<int>(), 3);  // the Δt runs are not in the mass fit
+  ASSERT_EQ(fits["depth_vs_inverse_density"].size(), 1u);
+  EXPECT_EQ(fits["depth_vs_inverse_density"][0]["n"].get<int>(), 2);
+  const std::string report = slurp(dir_ / "r" / "report.md");
+  // the Δt table: 10, 5 and 2.5 µs, the errors against 2.5 µs
+  EXPECT_NE(report.find("errors against the smallest Δt (2.5 µs)"), std::string::npos) << report;
+  for (const char* row : {"\n| 10 | ", "\n| 5 | ", "\n| 2.5 | "}) EXPECT_NE(report.find(row), std::string::npos) << row;
+  // Run again: everything is finished, nothing reruns.
+  ASSERT_EQ(sh(exe() + " reproduce --inputs " + in.string() + " -o " + (dir_ / "r").string() + " --jobs 2 --quiet", &log), 0);
+  EXPECT_NE(log.find("6 cases (6 finished already), 0 beds to prepare"), std::string::npos) << log;
+}

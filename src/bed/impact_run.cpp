@@ -253,7 +253,10 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
       }
       if (vtk_every > 0 && k % vtk_every == 0) snapshot(k);
       if (!failure.empty()) break;
-      progress.update(k, k * dt, "impact");
+      if (k % (200 * sample_every) == 0) out.write("series.csv", series);  // a killed run keeps its series
+      char status[96];
+      std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * depth_of(), p.v.norm());
+      progress.update(k, k * dt, status);
       if (rest_step >= 0 && scene.impact.stop_at_rest) break;
     }
   } catch (const EngineError& e) {

@@ -16,14 +16,10 @@ void add_fit_command(CLI::App& app) {
   c->add_option("dir", a->dir, "Sweep or merged directory of impact runs")->required()->check(CLI::ExistingDirectory);
   c->add_option("-o,--output", a->out, "Where fits.json and report.md go (default: DIR)");
   c->callback([a] {
-    ReportInputs in;
-    in.out_dir = a->out.empty() ? a->dir : a->out;
-    in.runs = find_impact_records(a->dir);
+    ReportInputs in = report_inputs(a->dir);
+    if (!a->out.empty()) in.out_dir = a->out;
     if (in.runs.empty())
       throw std::runtime_error(a->dir + ": no finished impact runs here (looked in DIR, DIR/*, DIR/runs/*)");
-    in.dt_study = find_impact_records(std::filesystem::path(a->dir) / "dt-study");
-    for (const auto& r : in.runs)
-      if (std::filesystem::exists(r.dir / "splash.csv")) in.splash_run = r.dir;
     write_study_report(in);
     std::cerr << "fit: " << in.runs.size() << " runs → " << (std::filesystem::path(in.out_dir) / "report.md").string()
               << ", fits.json\n";

@@ -89,25 +89,25 @@ int kd_rhs(double, const double y[], double dydt[], void* params) {
   return GSL_SUCCESS;
 }
 
-std::vector<double> integrate_kd(const KdParams& p, double u0, const std::vector<double>& t) {
+// z at the times t; false (z cut short) if the integrator fails — e.g. a
+// trial step of the fit with a drag term that makes ż blow up.
+bool integrate_kd(const KdParams& p, double u0, const std::vector<double>& t, std::vector<double>& z) {
   gsl_odeiv2_system sys = {kd_rhs, nullptr, 2, const_cast<KdParams*>(&p)};
   gsl_odeiv2_driver* d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-12, 1e-12);
   double y[2] = {0.0, u0};
   double time = 0.0;
-  std::vector<double> z;
+  z.clear();
   z.reserve(t.size());
+  bool ok = true;
   for (double ti : t) {
-    if (ti > time) {
-      const int status = gsl_odeiv2_driver_apply(d, &time, ti, y);
-      if (status != GSL_SUCCESS) {
-        gsl_odeiv2_driver_free(d);
-        gsl_check(status, "gsl_odeiv2_driver_apply");
-      }
+    if (ti > time && gsl_odeiv2_driver_apply(d, &time, ti, y) != GSL_SUCCESS) {
+      ok = false;
+      break;
     }
     z.push_back(y[0]);
   }
   gsl_odeiv2_driver_free(d);
-  return z;
+  return ok;
 }
 
 struct KdData {
@@ -119,8 +119,12 @@ struct KdData {
 int kd_residuals(const gsl_vector* x, void* data, gsl_vector* f) {
   const auto* d = static_cast<const KdData*>(data);
   const KdParams p{d->g, gsl_vector_get(x, 0), gsl_vector_get(x, 1)};
-  const std::vector<double> model = integrate_kd(p, d->u0, *d->t);
-  for (std::size_t i = 0; i < model.size(); ++i) gsl_vector_set(f, i, model[i] - (*d->z)[i]);
+  std::vector<double> model;
+  integrate_kd(p, d->u0, *d->t, model);
+  // Where the model could not be integrated the residual is a metre: the
+  // trust region rejects that step and shrinks.
+  for (std::size_t i = 0; i < d->t->size(); ++i)
+    gsl_vector_set(f, i, i < model.size() && std::isfinite(model[i]) ? model[i] - (*d->z)[i] : 1.0);
   return GSL_SUCCESS;
 }
 
@@ -128,7 +132,10 @@ int kd_residuals(const gsl_vector* x, void* data, gsl_vector* f) {
 
 std::vector<double> katsuragi_durian_trajectory(double mass, double g, double k, double d1, double u0,
                                                 const std::vector<double>& t) {
-  return integrate_kd({g, k / mass, 1.0 / d1}, u0, t);
+  std::vector<double> z;
+  if (!integrate_kd({g, k / mass, 1.0 / d1}, u0, t, z))
+    throw std::runtime_error("katsuragi_durian_trajectory: gsl_odeiv2_driver_apply failed");
+  return z;
 }
 
 KatsuragiDurianFit fit_katsuragi_durian(double mass, double g, double u0, const std::vector<double>& t,

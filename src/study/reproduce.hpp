@@ -1,11 +1,10 @@
 #pragma once
 // impactdem reproduce: the whole study end to end (issue 4 §5).
-//   1. the mass × speed sweep     (INPUTS/<scale>-mass-speed.toml) → DIR/study/
-//   2. the grain-density series   (INPUTS/<scale>-density.toml)    → DIR/study/ (beds and
-//      common cases shared with 1.)
-//   3. the Δt study: the reference impact again at Δt = 10, 2.5, 1.25 µs on the
-//      same settled bed (5 µs is its run in 1.)                      → DIR/dt-study/
-//   4. fits and report                                              → DIR/report.md, DIR/fits.json
+//   1. three sweeps as one pool of runs (beds and common cases once), in DIR/study/:
+//      INPUTS/<scale>-mass-speed.toml  the mass × speed grid
+//      INPUTS/<scale>-density.toml     the grain-density series
+//      INPUTS/<scale>-dt.toml          the Δt study: one impact at several Δt
+//   2. fits and report                 → DIR/report.md, DIR/fits.json, plots
 // Every stage resumes: re-running the command skips what is finished.
 #include <filesystem>
 #include <string>
@@ -16,8 +15,8 @@ struct ReproduceOptions {
   std::string scale = "quick";         // "quick" or "paper"
   std::filesystem::path out_dir;
   std::filesystem::path inputs;        // folder with the sweep files (default: the source tree's sweeps/)
-  int jobs = 1;
-  int threads = 0;
+  int jobs = 0;                        // runs in parallel; 0 = one per core
+  int threads = 0;                     // per run; 0 = cores / jobs
   bool progress = true;
   std::string command_line;
 };

@@ -47,7 +47,13 @@ StudyFits fit_study(const std::vector<ImpactRecord>& runs, double g) {
   }
   for (const auto& r : runs) {
     if (r.t.size() < 5) continue;
-    out.katsuragi_durian.push_back({&r, fit_katsuragi_durian(r.projectile_mass, g, r.speed, r.t, r.depth)});
+    KatsuragiDurianFit kd;
+    try {
+      kd = fit_katsuragi_durian(r.projectile_mass, g, r.speed, r.t, r.depth);
+    } catch (const std::exception& e) {  // one failed fit does not cost the report
+      kd.message = e.what();
+    }
+    out.katsuragi_durian.push_back({&r, kd});
   }
   return out;
 }

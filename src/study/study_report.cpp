@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 #include "io/gnuplot.hpp"
 #include "io/output_dir.hpp"
 
 namespace impactdem {
+namespace fs = std::filesystem;
 namespace {
 
 std::string fmt(double v, const char* f = "%.4g") {
@@ -54,6 +57,37 @@ bool speed_decays_monotonically(const ImpactRecord& r, double tolerance) {
 }
 
 }  // namespace
+
+ReportInputs report_inputs(const fs::path& dir) {
+  ReportInputs in;
+  in.out_dir = dir;
+  const std::vector<ImpactRecord> all = find_impact_records(dir);
+  // Keys at 1e-9 relative: values come back from JSON.
+  auto key = [](double v) { return std::round(v * 1e9) / 1e9; };
+  std::map<double, int> by_dt;
+  for (const auto& r : all) ++by_dt[key(r.dt * 1e6)];
+  double main_dt = 0.0;
+  int most = 0;
+  for (const auto& [dt, n] : by_dt)
+    if (n > most) most = n, main_dt = dt;
+  std::map<std::tuple<double, double, double>, std::vector<const ImpactRecord*>> cases;
+  for (const auto& r : all) {
+    if (key(r.dt * 1e6) == main_dt) in.runs.push_back(r);
+    cases[{key(r.grain_density), key(r.projectile_mass), key(r.speed)}].push_back(&r);
+  }
+  const std::vector<const ImpactRecord*>* widest = nullptr;
+  for (const auto& [k, group] : cases)
+    if (group.size() >= 2 && (!widest || group.size() > widest->size())) widest = &group;
+  if (widest)
+    for (const auto* r : *widest) {
+      in.dt_study.push_back(*r);
+      if (key(r->dt * 1e6) == main_dt && fs::exists(r->dir / "splash.csv")) in.splash_run = r->dir;
+    }
+  if (in.splash_run.empty())
+    for (const auto& r : in.runs)
+      if (fs::exists(r.dir / "splash.csv")) in.splash_run = r.dir;
+  return in;
+}
 
 StudyFits write_study_report(const ReportInputs& in) {
   const OutputDir dir(in.out_dir);

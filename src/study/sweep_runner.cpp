@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -74,26 +76,67 @@ pid_t spawn_self(const std::vector<std::string>& args, const fs::path& log) {
 }
 
 struct Task {
-  std::string kind;  // "--bed" or "--case"
+  const SweepSpec* spec;
+  std::string kind;    // "--bed" or "--case"
   std::string id;
+  std::string bed_id;  // the bed it needs (a case), or prepares (a bed)
+  double cost = 0.0;   // rough relative cost, to start the longest runs first
 };
 
+// Relative cost of a case: steps ∝ 1/Δt, and heavier, faster projectiles go
+// deeper and take longer to stop. Only the order matters (longest first keeps
+// both slots busy to the end).
+double case_cost(const SweepCase& c) { return (1.0 + c.projectile_mass * 1e3) * (1.0 + c.speed) / c.dt; }
+
 // Runs the tasks `jobs` at a time as child processes; returns failed ids.
-std::vector<std::string> run_parallel(const SweepSpec& spec, const std::vector<Task>& tasks, const SweepOptions& o,
-                                      const std::string& what) {
+// Beds go first; a case starts once its bed is ready; among the runnable
+// cases the costliest starts first.
+std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOptions& o) {
   const fs::path logs = o.out_dir / "logs";
   fs::create_directories(logs);
+  std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) {
+    if (a.kind != b.kind) return a.kind == "--bed";
+    return a.cost > b.cost;
+  });
   std::map<pid_t, std::pair<Task, std::chrono::steady_clock::time_point>> running;
+  std::set<std::string> failed_beds;
   std::vector<std::string> failed;
-  std::size_t next = 0, done = 0;
-  while (next < tasks.size() || !running.empty()) {
-    while (next < tasks.size() && static_cast<int>(running.size()) < o.jobs) {
-      const Task& t = tasks[next++];
-      const pid_t pid =
-          spawn_self({"sweep", spec.file.string(), "-o", o.out_dir.string(), t.kind, t.id, "--threads",
-                      std::to_string(default_threads(o)), "--quiet"},
-                     logs / (t.id + ".log"));
+  const std::size_t total = tasks.size();
+  std::size_t done = 0;
+  auto runnable = [&](const Task& t) {
+    if (t.kind == "--bed") return true;
+    for (const auto& [pid, r] : running)
+      if (r.first.kind == "--bed" && r.first.bed_id == t.bed_id) return false;
+    return bed_ready(o.out_dir / "beds" / t.bed_id);
+  };
+  while (!tasks.empty() || !running.empty()) {
+    // Cases whose bed failed cannot run.
+    for (auto it = tasks.begin(); it != tasks.end();)
+      if (it->kind == "--case" && failed_beds.count(it->bed_id)) {
+        failed.push_back(it->id);
+        std::fprintf(stderr, "sweep: case %s skipped: its bed %s failed\n", it->id.c_str(), it->bed_id.c_str());
+        ++done;
+        it = tasks.erase(it);
+      } else {
+        ++it;
+      }
+    while (static_cast<int>(running.size()) < o.jobs) {
+      auto it = std::find_if(tasks.begin(), tasks.end(), runnable);
+      if (it == tasks.end()) break;
+      const Task t = *it;
+      tasks.erase(it);
+      const pid_t pid = spawn_self({"sweep", t.spec->file.string(), "-o", o.out_dir.string(), t.kind, t.id,
+                                    "--threads", std::to_string(default_threads(o)), "--quiet"},
+                                   logs / (t.id + ".log"));
       running[pid] = {t, std::chrono::steady_clock::now()};
+    }
+    if (running.empty()) {
+      // Nothing can start: the remaining cases wait for beds that are neither ready nor being made.
+      for (const auto& t : tasks) {
+        failed.push_back(t.id);
+        std::fprintf(stderr, "sweep: case %s cannot run: bed %s is not ready\n", t.id.c_str(), t.bed_id.c_str());
+      }
+      break;
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
@@ -105,9 +148,12 @@ std::vector<std::string> run_parallel(const SweepSpec& spec, const std::vector<T
     running.erase(it);
     ++done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!ok) failed.push_back(t.id);
-    std::fprintf(stderr, "sweep: %s [%zu/%zu] %s %s in %.0f s%s\n", what.c_str(), done, tasks.size(), t.id.c_str(),
-                 ok ? "finished" : "FAILED", secs,
+    if (!ok) {
+      failed.push_back(t.id);
+      if (t.kind == "--bed") failed_beds.insert(t.bed_id);
+    }
+    std::fprintf(stderr, "sweep: [%zu/%zu] %s %s %s in %.0f s%s\n", done, total, t.kind == "--bed" ? "bed" : "case",
+                 t.id.c_str(), ok ? "finished" : "FAILED", secs,
                  ok ? "" : (" (log: " + (logs / (t.id + ".log")).string() + ")").c_str());
   }
   return failed;
@@ -183,36 +229,42 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   return run_impact_from_bed(scene, bed_dir, ro);
 }
 
-int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
-  fs::create_directories(o.out_dir);
-  nlohmann::json j;
-  j["sweep_file"] = spec.file.string();
-  j["scene"] = spec.scene.string();
-  j["set"] = spec.set;
-  for (const auto& c : spec.cases)
-    j["cases"].push_back({{"id", c.id}, {"bed", c.bed_id}, {"grain_density", c.grain_density},
-                          {"projectile_density", c.projectile_density}, {"projectile_mass", c.projectile_mass},
-                          {"speed", c.speed}, {"overrides", c.overrides}});
-  // several sweeps may share one directory (reproduce): one file each
-  OutputDir(o.out_dir).write_json("sweep-" + spec.file.stem().string() + ".json", j);
+int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }
 
+int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
+  fs::create_directories(o.out_dir);
   std::vector<Task> beds, cases;
-  for (const auto& b : spec.bed_ids())
-    if (!bed_ready(o.out_dir / "beds" / b)) beds.push_back({"--bed", b});
-  std::size_t skipped = 0;
-  for (const auto& c : spec.cases) {
-    if (case_finished(o.out_dir / "runs" / c.id)) ++skipped;
-    else cases.push_back({"--case", c.id});
+  std::set<std::string> seen;
+  std::size_t skipped = 0, all = 0;
+  for (const SweepSpec* spec : specs) {
+    nlohmann::json j;
+    j["sweep_file"] = spec->file.string();
+    j["scene"] = spec->scene.string();
+    j["set"] = spec->set;
+    for (const auto& c : spec->cases)
+      j["cases"].push_back({{"id", c.id}, {"bed", c.bed_id}, {"grain_density", c.grain_density},
+                            {"projectile_density", c.projectile_density}, {"projectile_mass", c.projectile_mass},
+                            {"speed", c.speed}, {"dt", c.dt}, {"overrides", c.overrides}});
+    // several sweeps may share one directory (reproduce): one file each
+    OutputDir(o.out_dir).write_json("sweep-" + spec->file.stem().string() + ".json", j);
+    for (const auto& b : spec->bed_ids())
+      if (!bed_ready(o.out_dir / "beds" / b) && seen.insert("bed " + b).second) beds.push_back({spec, "--bed", b, b});
+    for (const auto& c : spec->cases) {
+      if (!seen.insert(c.id).second) continue;  // a case common to two sweeps runs once
+      ++all;
+      if (case_finished(o.out_dir / "runs" / c.id)) ++skipped;
+      else cases.push_back({spec, "--case", c.id, c.bed_id, case_cost(c)});
+    }
   }
-  std::fprintf(stderr, "sweep: %zu cases (%zu finished already), %zu beds to prepare, %d at a time\n",
-               spec.cases.size(), skipped, beds.size(), o.jobs);
+  std::fprintf(stderr, "sweep: %zu cases (%zu finished already), %zu beds to prepare, %d at a time\n", all, skipped,
+               beds.size(), o.jobs);
   std::vector<std::string> failed;
   if (o.jobs <= 1) {
     std::size_t k = 0;
     for (const auto& t : cases) {
       ++k;
       try {
-        const int rc = run_sweep_case(spec, t.id, o);
+        const int rc = run_sweep_case(*t.spec, t.id, o);
         if (rc != 0) failed.push_back(t.id);
         std::fprintf(stderr, "sweep: case [%zu/%zu] %s %s\n", k, cases.size(), t.id.c_str(), rc ? "FAILED" : "finished");
       } catch (const std::exception& e) {
@@ -221,8 +273,9 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) {
       }
     }
   } else {
-    for (const auto& id : run_parallel(spec, beds, o, "bed")) failed.push_back(id);
-    for (const auto& id : run_parallel(spec, cases, o, "case")) failed.push_back(id);
+    std::vector<Task> tasks = beds;
+    tasks.insert(tasks.end(), cases.begin(), cases.end());
+    failed = run_parallel(tasks, o);
   }
   if (!failed.empty()) {
     std::string list;

@@ -11,6 +11,7 @@
 // `--case` — prepare each bed once and the others wait for it.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "study/sweep_spec.hpp"
 
@@ -24,10 +25,15 @@ struct SweepOptions {
   std::string command_line;
 };
 
-// All cases (beds first, then impacts, `jobs` at a time). Returns 0 when
+// All cases, `jobs` at a time: beds first, each case as soon as its bed is
+// ready, the costliest (smallest Δt, heaviest, fastest) first. Returns 0 when
 // every case finished, 1 if some failed (their messages are printed; the
 // finished ones stay).
 int run_sweep(const SweepSpec& spec, const SweepOptions& options);
+
+// Several sweeps sharing one directory (reproduce) as one pool of runs: a
+// bed or a case common to two sweeps runs once.
+int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& options);
 
 // One case by id: prepares (or waits for) its bed, then the impact.
 int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const SweepOptions& options);

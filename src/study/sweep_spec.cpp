@@ -10,6 +10,7 @@
 #include <tuple>
 #include <toml++/toml.h>
 
+#include "bed/bed_protocol.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/toml_section.hpp"
 
@@ -123,32 +124,50 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
       if (!(v >= 0.0)) gs.fail("speed", "every value must be ≥ 0");
     for (double v : gd)
       if (!(v > 0.0)) gs.fail("grain_density", "every value must be > 0");
+    std::vector<double> dts{base.integrator.dt};
+    if (t.get("dt")) dts = numbers("dt");
+    for (double v : dts)
+      if (!(v > 0.0)) gs.fail("dt", "every value must be > 0 (seconds)");
     for (auto&& [key, node] : t)
-      if (key.str() != "projectile_density" && key.str() != "speed" && key.str() != "grain_density")
-        gs.fail(key.str(), "unknown key");
+      if (key.str() != "projectile_density" && key.str() != "speed" && key.str() != "grain_density" &&
+          key.str() != "dt")
+        gs.fail(key.str(), "unknown key (expected projectile_density, speed, grain_density, dt)");
     for (double rho_g : gd)
       for (double rho_p : pd)
-        for (double u : speeds) {
+        for (double u : speeds)
+          for (double dt : dts) {
           SweepCase c;
           c.grain_density = rho_g;
           c.projectile_density = rho_p;
           c.projectile_mass = rho_p * volume;
           c.speed = u;
           c.bed_id = bed_id_for(rho_g);
+          c.dt = dt;
           c.id = c.bed_id + "-m" + fmt("%.2f", c.projectile_mass * 1e3) + "g-u" + fmt("%.2f", u);
+          if (dt != base.integrator.dt) c.id += "-dt" + fmt("%g", dt * 1e6) + "us";
           if (!seen.insert(c.id).second) continue;
           c.overrides = spec.set;
           c.overrides.push_back("bed.density=" + fmt("%.17g", rho_g));
           c.overrides.push_back("projectile.density=" + fmt("%.17g", rho_p));
           c.overrides.push_back("projectile.speed=" + fmt("%.17g", u));
+          if (dt != base.integrator.dt) c.overrides.push_back("integrator.dt=" + fmt("%.17g", dt));
           spec.cases.push_back(c);
-        }
+          }
   }
   std::sort(spec.cases.begin(), spec.cases.end(), [](const SweepCase& a, const SweepCase& b) {
-    return std::tie(a.grain_density, a.projectile_mass, a.speed) < std::tie(b.grain_density, b.projectile_mass, b.speed);
+    return std::tie(a.grain_density, a.projectile_mass, a.speed, b.dt) <
+           std::tie(b.grain_density, b.projectile_mass, b.speed, a.dt);  // Δt descending
   });
   // Every case's scene must load (bad overrides fail now, not mid-sweep).
-  for (const auto& c : spec.cases) (void)load_scene(spec.scene.string(), c.overrides);
+  // An unstable Δt is refused here too, with the limit and a safe value.
+  for (const auto& c : spec.cases) {
+    const Scene sc = load_scene(spec.scene.string(), c.overrides);
+    try {
+      (void)bed::check_bed_time_step(*sc.bed, sc.contact, sc.integrator.dt, sc.integrator.allow_unstable_dt);
+    } catch (const std::exception& e) {
+      throw SceneError(name + ": case " + c.id + ": " + e.what());
+    }
+  }
   return spec;
 }
 

@@ -10,9 +10,13 @@
 //   projectile_density = [2999.0, 6394.0]   # kg/m³ (D from the scene's [projectile])
 //   speed = [0.0, 1.73]                     # m/s, downward
 //   grain_density = [200.0]                 # kg/m³
+//   dt = [10e-6, 5e-6, 2.5e-6]              # optional: time steps [s] (the Δt study)
 //
 // One settled bed is prepared per grain density and reused by every impact
-// on it. Case ids spell the physics: "rho0200-m11.30g-u1.73".
+// on it (at the scene's own Δt). Case ids spell the physics:
+// "rho0200-m11.30g-u1.73", and "rho0200-m11.30g-u1.73-dt2.5us" for a Δt
+// other than the scene's (a case at the scene's Δt has no suffix, so a Δt
+// series shares that run with the mass × speed grid).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,6 +32,7 @@ struct SweepCase {
   double projectile_density = 0.0;
   double projectile_mass = 0.0;  // kg, from the scene's projectile diameter
   double speed = 0.0;            // m/s
+  double dt = 0.0;               // s (the scene's unless a grid sets it)
   std::vector<std::string> overrides;  // --set strings that make the case's scene
 };
 
