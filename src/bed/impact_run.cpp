@@ -3,8 +3,8 @@
 // Impact set-up (docs/impact.md): the projectile (diameter D, density ρ_p,
 // m = ρ_p π D³/6, I = (2/5) m R²) is centred laterally (or at [projectile]
 // lateral_position) with velocity (0, 0, −u₀). Its lowest point starts at
-// the measured free surface h_s — raised, if needed, to just clear the
-// highest grain under its footprint, so it never starts inside a grain (a
+// the measured free surface h_s — raised, if needed, to the lowest height
+// where it overlaps no grain, so it never starts inside a grain (a
 // starting overlap of up to a grain diameter would fire grains off at
 // k_n ξ/m ≈ 10⁶ m/s²). Depth is always measured from h_s:
 //   z(t) = h_s − (z_p(t) − R_p)        (lowest point; centre depth h_s − z_p)
@@ -15,6 +15,7 @@
 // the phase and summary.json says so.
 #include "bed/impact_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -152,20 +153,33 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   p.inertia = 0.4 * p.mass * p.radius * p.radius;
   const double px = ps.lateral_x >= 0.0 ? ps.lateral_x : 0.5 * b.size.x();
   const double py = ps.lateral_y >= 0.0 ? ps.lateral_y : 0.5 * b.size.y();
-  // Lowest point at h_s, or just above the highest grain top under the footprint.
+  // Lowest point at h_s, or the lowest centre height above that at which the
+  // projectile overlaps no grain. Grain i forbids the centre heights
+  // (z_i − s_i, z_i + s_i), s_i = √((R_p + R_i)² − ρ_i²) (ρ_i: lateral
+  // distance); going up through those intervals in order of their lower ends
+  // finds the lowest free height. A grain flying well above the surface (an
+  // unsettled bed) does not lift the start: only grains the projectile would
+  // overlap do.
   double bottom = h_s;
   {
     const BedState& s = engine.state();
     const PeriodicBox& box = engine.field().box;
+    std::vector<std::pair<double, double>> forbidden;
     for (Index i = 0; i < s.size(); ++i) {
       const Vec3 d = box.separation(s.x[i], Vec3(px, py, 0.0));
       const double lateral = std::hypot(d.x(), d.y());
       const double reach = p.radius + s.radius[i];
       if (lateral >= reach) continue;
-      // height of the projectile's centre at which it just touches grain i
-      const double touch_centre = s.x[i].z() + std::sqrt(reach * reach - lateral * lateral);
-      bottom = std::max(bottom, touch_centre - p.radius + 1e-7);
+      const double half = std::sqrt(reach * reach - lateral * lateral);
+      forbidden.push_back({s.x[i].z() - half, s.x[i].z() + half});
     }
+    std::sort(forbidden.begin(), forbidden.end());
+    double centre = h_s + p.radius;
+    for (const auto& [lo, hi] : forbidden) {
+      if (lo >= centre) break;
+      if (hi > centre) centre = hi + 1e-7;
+    }
+    bottom = centre - p.radius;
   }
   p.x = Vec3(px, py, bottom + p.radius);
   p.v = Vec3(0.0, 0.0, -ps.speed);
