@@ -6,6 +6,7 @@
 #include "bed/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/bed_protocol.hpp"
+#include "bed/pair_kernel.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;
@@ -66,4 +67,20 @@ TEST(BedDeterminism, ObservablesDoNotDependOnThreads) {
   EXPECT_EQ(a.potential, c.potential);
   EXPECT_EQ(a.contacts, c.contacts);
   EXPECT_GT(a.contacts, 0);
+}
+
+TEST(BedDeterminism, SameBitsForEveryPairKernel) {
+  // The pair pass evaluates its contacts 1, 2, 4 or 8 at a time depending on
+  // the CPU (bed/pair_kernel.hpp): the trajectory must not notice.
+  const std::string chosen = pair_kernel().name;
+  use_pair_kernel("scalar");
+  const std::uint64_t reference = run(2, 500);
+  const auto kernels = available_pair_kernels();
+  for (const PairKernelInfo& k : kernels) {
+    if (k.name == "scalar") continue;
+    use_pair_kernel(k.name);
+    EXPECT_EQ(run(2, 500), reference) << k.name;
+  }
+  use_pair_kernel(chosen);
+  EXPECT_GE(kernels.size(), 2u);
 }

@@ -10,6 +10,41 @@
 
 namespace impactdem {
 
+template <class T>
+struct ContactForceT {
+  V3<T> force_i;     // on i [N]; on j it is −force_i
+  V3<T> torque_i;    // [N m]
+  V3<T> torque_j;    // [N m]
+  T normal;          // F_n [N]
+  Mask<T> slipping;
+};
+
+// Requires k.overlap > 0 (in the lanes whose result is used). `spring` is
+// the contact's history, updated in place. With μ = 0 the tangential work is
+// skipped entirely (SPEC: a scene pays only for the physics it uses; the
+// test is on a parameter, the same for every lane).
+template <class T>
+IMPACTDEM_LANES_INLINE ContactForceT<T> evaluate_contact(const ContactParams& p, const Kinematics<T>& k,
+                                                         V3<T>& spring, const T& dt) {
+  ContactForceT<T> c;
+  c.normal = normal_force(p, k.overlap, k.overlap_rate);
+  c.force_i = c.normal * k.normal;
+  if (p.mu == 0.0) {
+    spring = zero3<T>();
+    c.torque_i = zero3<T>();
+    c.torque_j = zero3<T>();
+    c.slipping = T(0.0) != T(0.0);
+    return c;
+  }
+  const TangentialStep<T> t = tangential_force_step(p, spring, k.normal, k.v_slip, dt, lane_abs(c.normal));
+  c.force_i = c.force_i + t.force;
+  c.torque_i = cross(k.lever_i, t.force);
+  c.torque_j = cross(k.lever_j, -t.force);
+  c.slipping = t.slipping;
+  return c;
+}
+
+// The same on Eigen vectors (T = double), for the few-body paths.
 struct ContactForce {
   Vec3 force_i;     // on i [N]; on j it is −force_i
   Vec3 torque_i;    // [N m]
@@ -18,28 +53,12 @@ struct ContactForce {
   bool slipping;
 };
 
-// Requires k.overlap > 0. `spring` is the contact's history, updated in place.
-// With μ = 0 the tangential work is skipped entirely (SPEC: a scene pays only
-// for the physics it uses).
-inline ContactForce evaluate_contact(const ContactParams& p, const ContactKinematics& k,
-                                     Vec3& spring, double dt) {
-  ContactForce c;
-  c.normal = normal_force(p, k.overlap, k.overlap_rate);
-  c.force_i = c.normal * k.normal;
-  if (p.mu == 0.0) {
-    spring.setZero();
-    c.torque_i.setZero();
-    c.torque_j.setZero();
-    c.slipping = false;
-    return c;
-  }
-  const TangentialResult t = tangential_force_step(p, spring, k.normal, k.v_slip, dt,
-                                                   std::abs(c.normal));
-  c.force_i += t.force;
-  c.torque_i = k.lever_i.cross(t.force);
-  c.torque_j = k.lever_j.cross(-t.force);
-  c.slipping = t.slipping;
-  return c;
+inline ContactForce evaluate_contact(const ContactParams& p, const ContactKinematics& k, Vec3& spring,
+                                     double dt) {
+  V3<double> s = to_v3(spring);
+  const ContactForceT<double> c = evaluate_contact(p, to_lanes(k), s, dt);
+  spring = to_vec3(s);
+  return {to_vec3(c.force_i), to_vec3(c.torque_i), to_vec3(c.torque_j), c.normal, c.slipping};
 }
 
 }  // namespace impactdem

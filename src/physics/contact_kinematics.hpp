@@ -11,10 +11,65 @@
 //   dn̂/dt  = (v_ij − (v_ij·n̂) n̂)/|x_i − x_j| (wall: 0)
 #include <cmath>
 
+#include "physics/lanes.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem {
 
+template <class T>
+struct Kinematics {
+  V3<T> normal;       // n̂
+  T distance;         // |x_i − x_j| [m] (wall: (x_i − p)·n̂)
+  T overlap;          // ξ_n [m]
+  T overlap_rate;     // ξ̇_n [m/s]
+  V3<T> v_slip;       // v_s [m/s]
+  V3<T> lever_i;      // r_c,i [m]
+  V3<T> lever_j;      // r_c,j [m] (zero for a wall)
+  V3<T> normal_rate;  // dn̂/dt [1/s]
+};
+
+// Sphere i against sphere j. `dx` = x_i − x_j (already minimum-imaged in a
+// periodic box). Valid for any distance > 0 (overlap may be negative).
+template <class T>
+IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, const T& ri, const T& rj,
+                                                              const V3<T>& vi, const V3<T>& vj,
+                                                              const V3<T>& wi, const V3<T>& wj) {
+  Kinematics<T> k;
+  k.distance = lane_sqrt(squared_norm(dx));
+  k.normal = dx / k.distance;
+  k.overlap = ri + rj - k.distance;
+  const V3<T> v_ij = vi - vj;
+  k.overlap_rate = -dot(v_ij, k.normal);
+  k.lever_i = (-ri) * k.normal;
+  k.lever_j = rj * k.normal;
+  // v_c = v_ij + ω_i × r_c,i − ω_j × r_c,j
+  const V3<T> v_c = v_ij + cross(wi, k.lever_i) - cross(wj, k.lever_j);
+  k.v_slip = v_c - dot(v_c, k.normal) * k.normal;
+  // dn̂/dt = (v_ij − (v_ij·n̂) n̂)/|x_ij|
+  k.normal_rate = (v_ij + k.overlap_rate * k.normal) / k.distance;
+  return k;
+}
+
+// Sphere i against a flat wall through `point` with unit `normal`
+// (infinite mass, no rotation: R_j → ∞ in the laws).
+template <class T>
+IMPACTDEM_LANES_INLINE Kinematics<T> sphere_wall_kinematics(const V3<T>& x, const T& r, const V3<T>& v,
+                                                            const V3<T>& w, const V3<T>& point,
+                                                            const V3<T>& normal) {
+  Kinematics<T> k;
+  k.normal = normal;
+  k.distance = dot(x - point, normal);
+  k.overlap = r - k.distance;
+  k.overlap_rate = -dot(v, normal);
+  k.lever_i = (-r) * normal;
+  k.lever_j = zero3<T>();
+  const V3<T> v_c = v + cross(w, k.lever_i);
+  k.v_slip = v_c - dot(v_c, normal) * normal;
+  k.normal_rate = zero3<T>();
+  return k;
+}
+
+// The same on Eigen vectors (T = double), for the few-body paths.
 struct ContactKinematics {
   Vec3 normal;          // n̂
   double distance;      // |x_i − x_j| [m] (wall: (x_i − p)·n̂)
@@ -26,43 +81,23 @@ struct ContactKinematics {
   Vec3 normal_rate;     // dn̂/dt [1/s]
 };
 
-// Sphere i against sphere j. `dx` = x_i − x_j (already minimum-imaged in a
-// periodic box). Valid for any distance > 0 (overlap may be negative).
-inline ContactKinematics sphere_sphere_kinematics(const Vec3& dx, double ri, double rj,
-                                                  const Vec3& vi, const Vec3& vj,
-                                                  const Vec3& wi, const Vec3& wj) {
-  ContactKinematics k;
-  k.distance = dx.norm();
-  k.normal = dx / k.distance;
-  k.overlap = ri + rj - k.distance;
-  const Vec3 v_ij = vi - vj;
-  k.overlap_rate = -v_ij.dot(k.normal);
-  k.lever_i = -ri * k.normal;
-  k.lever_j = rj * k.normal;
-  // v_c = v_ij + ω_i × r_c,i − ω_j × r_c,j
-  const Vec3 v_c = v_ij + wi.cross(k.lever_i) - wj.cross(k.lever_j);
-  k.v_slip = v_c - v_c.dot(k.normal) * k.normal;
-  // dn̂/dt = (v_ij − (v_ij·n̂) n̂)/|x_ij|
-  k.normal_rate = (v_ij + k.overlap_rate * k.normal) / k.distance;
-  return k;
+inline ContactKinematics to_eigen(const Kinematics<double>& k) {
+  return {to_vec3(k.normal), k.distance, k.overlap, k.overlap_rate,
+          to_vec3(k.v_slip), to_vec3(k.lever_i), to_vec3(k.lever_j), to_vec3(k.normal_rate)};
+}
+inline Kinematics<double> to_lanes(const ContactKinematics& k) {
+  return {to_v3(k.normal), k.distance, k.overlap, k.overlap_rate,
+          to_v3(k.v_slip), to_v3(k.lever_i), to_v3(k.lever_j), to_v3(k.normal_rate)};
 }
 
-// Sphere i against a flat wall through `point` with unit `normal`
-// (infinite mass, no rotation: R_j → ∞ in the laws).
-inline ContactKinematics sphere_wall_kinematics(const Vec3& x, double r, const Vec3& v,
-                                                const Vec3& w, const Vec3& point,
-                                                const Vec3& normal) {
-  ContactKinematics k;
-  k.normal = normal;
-  k.distance = (x - point).dot(normal);
-  k.overlap = r - k.distance;
-  k.overlap_rate = -v.dot(normal);
-  k.lever_i = -r * normal;
-  k.lever_j = Vec3::Zero();
-  const Vec3 v_c = v + w.cross(k.lever_i);
-  k.v_slip = v_c - v_c.dot(normal) * normal;
-  k.normal_rate = Vec3::Zero();
-  return k;
+inline ContactKinematics sphere_sphere_kinematics(const Vec3& dx, double ri, double rj, const Vec3& vi,
+                                                  const Vec3& vj, const Vec3& wi, const Vec3& wj) {
+  return to_eigen(sphere_sphere_kinematics(to_v3(dx), ri, rj, to_v3(vi), to_v3(vj), to_v3(wi), to_v3(wj)));
+}
+
+inline ContactKinematics sphere_wall_kinematics(const Vec3& x, double r, const Vec3& v, const Vec3& w,
+                                                const Vec3& point, const Vec3& normal) {
+  return to_eigen(sphere_wall_kinematics(to_v3(x), r, to_v3(v), to_v3(w), to_v3(point), to_v3(normal)));
 }
 
 }  // namespace impactdem

@@ -12,21 +12,28 @@
 // (ξ̇ > 0) is stiffer, (1+γ_n)k_n, and unloading softer, (1−γ_n)k_n.
 // docs/model.md gives the argument.
 #include "physics/contact_params.hpp"
+#include "physics/lanes.hpp"
 
 namespace impactdem {
 
-inline double sign_or_zero(double x) { return (x > 0.0) - (x < 0.0); }
+// sgn x with sgn(0) = 0, branch-free: (x > 0) − (x < 0).
+template <class T>
+IMPACTDEM_LANES_INLINE T sign_or_zero(const T& x) {
+  return select(x > T(0.0), T(1.0), T(0.0)) - select(x < T(0.0), T(1.0), T(0.0));
+}
 
 // Scalar normal force along n̂ [N] for a damping branch s ∈ [−1, 1]:
 //   F_n = k_n ξ_n (1 + γ_n s).
 // s = sgn ξ̇_n on the smooth branches; ARKODE's Filippov (stuck) mode uses the
 // s in between that keeps ξ̇_n = 0.
-inline double normal_force_on_branch(const ContactParams& p, double overlap, double s) {
-  return p.kn * overlap * (1.0 + p.gamma_n * s);
+template <class T>
+IMPACTDEM_LANES_INLINE T normal_force_on_branch(const ContactParams& p, const T& overlap, const T& s) {
+  return T(p.kn) * overlap * (T(1.0) + T(p.gamma_n) * s);
 }
 
 // F_n = k_n ξ_n (1 + γ_n sgn ξ̇_n)  [N], positive = repulsive.
-inline double normal_force(const ContactParams& p, double overlap, double overlap_rate) {
+template <class T>
+IMPACTDEM_LANES_INLINE T normal_force(const ContactParams& p, const T& overlap, const T& overlap_rate) {
   return normal_force_on_branch(p, overlap, sign_or_zero(overlap_rate));
 }
 

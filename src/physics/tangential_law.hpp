@@ -10,20 +10,68 @@
 #include <cmath>
 
 #include "physics/contact_params.hpp"
+#include "physics/lanes.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem {
 
+// Coulomb cap on the spring force [N] (eq. 8): |F_s| ≤ μ|F_n|. The cap on the
+// spring length is then μ|F_n|/k_s. (The ARKODE path's slip mode and its
+// stick→slip root use it too.)
+template <class T>
+IMPACTDEM_LANES_INLINE T coulomb_cap(const ContactParams& p, const T& normal_force_abs) {
+  // F_cap = μ |F_n|
+  return T(p.mu) * normal_force_abs;
+}
+
 // Rotate ξ_s into the plane ⟂ n̂ keeping its length: project out the normal
 // component, then rescale to the old length.
-inline void rotate_spring_into_plane(Vec3& spring, const Vec3& n) {
-  const double len2 = spring.squaredNorm();
-  if (len2 == 0.0) return;
+template <class T>
+IMPACTDEM_LANES_INLINE void rotate_spring_into_plane(V3<T>& spring, const V3<T>& n) {
+  const T len2 = squared_norm(spring);
   // ξ' = ξ − (ξ·n̂) n̂
-  spring -= spring.dot(n) * n;
-  const double proj2 = spring.squaredNorm();
-  // ξ ← ξ' |ξ|/|ξ'|  (if ξ was parallel to n̂ there is no tangential part left)
-  spring = proj2 > 0.0 ? Vec3(spring * std::sqrt(len2 / proj2)) : Vec3::Zero();
+  const V3<T> proj = spring - dot(spring, n) * n;
+  const T proj2 = squared_norm(proj);
+  // ξ ← ξ' |ξ|/|ξ'|; if ξ was parallel to n̂ there is no tangential part left
+  // (ξ ← 0), and a zero spring stays as it is. Selects, no branches: the
+  // division sees 1 in the lanes where |ξ'| = 0.
+  const Mask<T> tangential = proj2 > T(0.0);
+  const T scale = select(tangential, lane_sqrt(len2 / select(tangential, proj2, T(1.0))), T(0.0));
+  spring = select(len2 == T(0.0), spring, proj * scale);
+}
+
+template <class T>
+struct TangentialStep {
+  V3<T> force;       // F_s on i [N]
+  Mask<T> slipping;  // the Coulomb cap was active
+};
+
+// One fixed-step update (the Verlet and bed paths): rotate, accumulate
+// ξ_s += v_s Δt, then the trial force and the Coulomb cap.
+template <class T>
+IMPACTDEM_LANES_INLINE TangentialStep<T> tangential_force_step(const ContactParams& p, V3<T>& spring,
+                                                               const V3<T>& n, const V3<T>& v_slip,
+                                                               const T& dt, const T& normal_force_abs) {
+  rotate_spring_into_plane(spring, n);
+  // ξ_s += v_s Δt
+  spring = spring + v_slip * dt;
+  // trial F_s = −k_s ξ_s
+  const V3<T> force = T(-p.ks) * spring;
+  const T cap = coulomb_cap(p, normal_force_abs);
+  const T f2 = squared_norm(force);
+  // slip if |F_s| > μ|F_n|: F_s = −μ|F_n| ξ̂_s and |ξ_s| = μ|F_n|/k_s, i.e.
+  // both scaled by μ|F_n|/|F_s| (and by exactly 1 when sticking)
+  const Mask<T> slip = f2 > cap * cap;
+  const T scale = select(slip, cap / lane_sqrt(select(slip, f2, T(1.0))), T(1.0));
+  spring = spring * scale;
+  return {force * scale, slip};
+}
+
+// The same two functions on Eigen vectors (T = double), for the few-body paths.
+inline void rotate_spring_into_plane(Vec3& spring, const Vec3& n) {
+  V3<double> s = to_v3(spring);
+  rotate_spring_into_plane(s, to_v3(n));
+  spring = to_vec3(s);
 }
 
 struct TangentialResult {
@@ -31,34 +79,12 @@ struct TangentialResult {
   bool slipping;   // the Coulomb cap was active
 };
 
-// One fixed-step update (the Verlet and bed paths): rotate, accumulate
-// ξ_s += v_s Δt, then the trial force and the Coulomb cap.
-inline TangentialResult tangential_force_step(const ContactParams& p, Vec3& spring,
-                                              const Vec3& n, const Vec3& v_slip, double dt,
-                                              double normal_force_abs) {
-  rotate_spring_into_plane(spring, n);
-  // ξ_s += v_s Δt
-  spring += v_slip * dt;
-  // trial F_s = −k_s ξ_s
-  Vec3 force = -p.ks * spring;
-  const double cap = p.mu * normal_force_abs;
-  const double f2 = force.squaredNorm();
-  if (f2 > cap * cap) {
-    // slip: F_s = −μ|F_n| ξ̂_s and |ξ_s| = μ|F_n|/k_s
-    const double scale = cap / std::sqrt(f2);
-    force *= scale;
-    spring *= scale;
-    return {force, true};
-  }
-  return {force, false};
-}
-
-// Coulomb cap on the spring force [N] (eq. 8): |F_s| ≤ μ|F_n|. The cap on the
-// spring length is then μ|F_n|/k_s. (The ARKODE path's slip mode and its
-// stick→slip root use this; tangential_force_step inlines the same product.)
-inline double coulomb_cap(const ContactParams& p, double normal_force_abs) {
-  // F_cap = μ |F_n|
-  return p.mu * normal_force_abs;
+inline TangentialResult tangential_force_step(const ContactParams& p, Vec3& spring, const Vec3& n,
+                                              const Vec3& v_slip, double dt, double normal_force_abs) {
+  V3<double> s = to_v3(spring);
+  const TangentialStep<double> t = tangential_force_step(p, s, to_v3(n), to_v3(v_slip), dt, normal_force_abs);
+  spring = to_vec3(s);
+  return {to_vec3(t.force), t.slipping};
 }
 
 // Continuous-time rate of the spring for the ARKODE reference path.
