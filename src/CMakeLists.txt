@@ -23,6 +23,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-Wno-maybe-uninitialized")
   target_compile_definitions(impactdem_core PRIVATE IMPACTDEM_X86_KERNELS=1)
 endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bed/pair_kernel.cpp
+  PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")  # the same, with IMPACTDEM_NATIVE
 target_compile_definitions(impactdem_core PUBLIC
   IMPACTDEM_VERSION="${PROJECT_VERSION}"
   IMPACTDEM_GIT="${IMPACTDEM_GIT}"

@@ -1,6 +1,7 @@
 #include "bed/pair_forces.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "bed/pair_kernel.hpp"
 
@@ -42,7 +43,6 @@ class BandPass {
     int end;    // its batch entries end here
   };
   void flush(bool last_owner_open);
-  void apply(int c, Owner& o);
 
   BedState& s_;
   NeighborList& list_;
@@ -56,15 +56,27 @@ class BandPass {
   Index slot_[kCapacity], partner_[kCapacity];
 };
 
+// (The loops below work on local copies of the array pointers: their byte
+// stores could otherwise alias the vectors' pointers and force reloads.)
 void BandPass::owner(Index i) {
+  const Index* partner = list_.partner.data();
+  std::uint8_t* touching = list_.touching.data();
+  Vec3* springs = list_.spring.data();
+  const Vec3* x = s_.x.data();
+  const Vec3* v = s_.v.data();
+  const Vec3* w = s_.w.data();
+  const double* radius = s_.radius.data();
+  PairBatch& b = b_;
+  const PeriodicBox box = field_.box;
   const Index begin = list_.offset[i], end = list_.offset[i + 1];
-  if (queued_ == kCapacity || b_.size + std::min<Index>(end - begin, kCapacity) > kCapacity) flush(false);
-  const Vec3 xi = s_.x[i], vi = s_.v[i], wi = s_.w[i];
-  const double ri = s_.radius[i];
+  if (queued_ == kCapacity || b.size + std::min<Index>(end - begin, kCapacity) > kCapacity) flush(false);
+  const Vec3 xi = x[i], vi = v[i], wi = w[i];
+  const double ri = radius[i];
   Owner& o = queue_[queued_++];
-  o = {i, Vec3::Zero(), Vec3::Zero(), b_.size};
+  o = {i, Vec3::Zero(), Vec3::Zero(), b.size};
   const ContactParams& p = field_.contact;
-  if (field_.floor_on)
+  // walls; the floor only when near it or still touching (add_wall_contact's own test, inlined)
+  if (field_.floor_on && (xi.z() < ri || s_.floor_touch[i]))
     add_wall_contact(p, floor_, xi, ri, vi, wi, dt_, s_.floor_spring[i], s_.floor_touch[i], o.f, o.t);
   if (field_.lid_on) add_wall_contact(p, lid_, xi, ri, vi, wi, dt_, s_.lid_spring[i], s_.lid_touch[i], o.f, o.t);
   // Coarse filter before the exact test ξ_n > 0 of the kernel: skip the
@@ -72,72 +84,81 @@ void BandPass::owner(Index i) {
   constexpr double filter = 1.0 + 1e-12;
   for (Index chunk = begin; chunk < end; chunk += kCapacity) {
     const Index stop = std::min<Index>(end, chunk + kCapacity);
-    if (b_.size + (stop - chunk) > kCapacity) {  // only an owner with > kCapacity pairs
-      queue_[queued_ - 1].end = b_.size;
+    if (b.size + (stop - chunk) > kCapacity) {  // only an owner with > kCapacity pairs
+      queue_[queued_ - 1].end = b.size;
       flush(true);
     }
-    const int first = b_.size;
+    const int first = b.size;
     int m = first;
     for (Index q = chunk; q < stop; ++q) {
-      const Index j = list_.partner[q];
+      const Index j = partner[q];
       // x_ij = x_i − x_j, nearest periodic images
-      const Vec3 dx = field_.box.separation(xi, s_.x[j]);
-      const double reach = ri + s_.radius[j];
+      const Vec3 dx = box.separation(xi, x[j]);
+      const double reach = ri + radius[j];
       const double d2 = dx.squaredNorm();
       slot_[m] = q;
       partner_[m] = j;
-      for (int d = 0; d < 3; ++d) b_.dx[d][m] = dx[d];
+      b.dx[0][m] = dx.x();
+      b.dx[1][m] = dx.y();
+      b.dx[2][m] = dx.z();
       const bool candidate = (d2 < reach * reach * filter) & (d2 > 0.0);
       m += candidate;
       // not a candidate: not in contact; a contact that ended deletes its spring
-      if (!candidate && list_.touching[q]) {
-        list_.spring[q].setZero();
-        list_.touching[q] = 0;
+      if (!candidate && touching[q]) {
+        springs[q].setZero();
+        touching[q] = 0;
       }
     }
     for (int c = first; c < m; ++c) {
       const Index j = partner_[c];
-      const Vec3& spring = list_.spring[slot_[c]];
-      b_.ri[c] = ri;
-      b_.rj[c] = s_.radius[j];
+      const Vec3& spring = springs[slot_[c]];
+      b.ri[c] = ri;
+      b.rj[c] = radius[j];
       for (int d = 0; d < 3; ++d) {
-        b_.vi[d][c] = vi[d];
-        b_.wi[d][c] = wi[d];
-        b_.vj[d][c] = s_.v[j][d];
-        b_.wj[d][c] = s_.w[j][d];
-        b_.spring[d][c] = spring[d];
+        b.vi[d][c] = vi[d];
+        b.wi[d][c] = wi[d];
+        b.vj[d][c] = v[j][d];
+        b.wj[d][c] = w[j][d];
+        b.spring[d][c] = spring[d];
       }
     }
-    b_.size = m;
+    b.size = m;
   }
-  queue_[queued_ - 1].end = b_.size;
+  queue_[queued_ - 1].end = b.size;
 }
 
-// Batch entry c of owner o: F_i, τ_i into o; −F_i, τ_j onto j; the spring
-// back into the list.
-inline void BandPass::apply(int c, Owner& o) {
-  const Index q = slot_[c], j = partner_[c];
-  const bool in = b_.contact[c] != 0.0;
-  if (in || list_.touching[q]) list_.spring[q] = Vec3(b_.spring[0][c], b_.spring[1][c], b_.spring[2][c]);
-  list_.touching[q] = in;
-  if (!in) return;
-  const Vec3 f(b_.force[0][c], b_.force[1][c], b_.force[2][c]);
-  o.f += f;
-  o.t += Vec3(b_.torque_i[0][c], b_.torque_i[1][c], b_.torque_i[2][c]);
-  // on j: −F_i and τ_j
-  s_.f[j] -= f;
-  s_.t[j] += Vec3(b_.torque_j[0][c], b_.torque_j[1][c], b_.torque_j[2][c]);
-}
-
+// Evaluates the batch, then applies it owner by owner, entry by entry:
+// F_i, τ_i into the owner's sum, −F_i, τ_j onto j, the spring back into the
+// list; an owner's sum goes to F_i, τ_i once the owner is complete.
 void BandPass::flush(bool last_owner_open) {
-  if (b_.size > 0) evaluate_pairs(b_, field_.contact, dt_);
+  PairBatch& b = b_;
+  if (b.size > 0) evaluate_pairs(b, field_.contact, dt_);
+  Vec3* f = s_.f.data();
+  Vec3* t = s_.t.data();
+  Vec3* springs = list_.spring.data();
+  std::uint8_t* touching = list_.touching.data();
   int c = 0;
   for (int k = 0; k < queued_; ++k) {
     Owner& o = queue_[k];
-    for (; c < o.end; ++c) apply(c, o);
+    Vec3 fo = o.f, to = o.t;
+    for (; c < o.end; ++c) {
+      const Index q = slot_[c], j = partner_[c];
+      const bool in = b.contact[c] != 0.0;
+      if (in || touching[q]) springs[q] = Vec3(b.spring[0][c], b.spring[1][c], b.spring[2][c]);
+      touching[q] = in;
+      if (!in) continue;
+      const Vec3 fc(b.force[0][c], b.force[1][c], b.force[2][c]);
+      fo += fc;
+      to += Vec3(b.torque_i[0][c], b.torque_i[1][c], b.torque_i[2][c]);
+      // on j: −F_i and τ_j
+      f[j] -= fc;
+      t[j] += Vec3(b.torque_j[0][c], b.torque_j[1][c], b.torque_j[2][c]);
+    }
+    o.f = fo;
+    o.t = to;
     if (k + 1 < queued_ || !last_owner_open) {
-      s_.f[o.i] += o.f;
-      s_.t[o.i] += o.t;
+      f[o.i] += fo;
+      t[o.i] += to;
     }
   }
   if (last_owner_open) {  // it goes on in the next batch
@@ -147,7 +168,7 @@ void BandPass::flush(bool last_owner_open) {
   } else {
     queued_ = 0;
   }
-  b_.size = 0;
+  b.size = 0;
 }
 
 }  // namespace
