@@ -36,10 +36,10 @@ PairKernelInfo choose_kernel() {
   return available_pair_kernels().back();
 }
 
-// Lanes past b.size get a harmless pair (unit distance, zero radii: no
-// contact), so every kernel may evaluate whole vectors.
-void pad(PairBatch& b) {
-  const int end = (b.size + 7) / 8 * 8;
+// Lanes past b.size, up to a whole vector, get a harmless pair (unit
+// distance, zero radii: no contact), so a kernel may evaluate whole vectors.
+void pad(PairBatch& b, int lanes) {
+  const int end = (b.size + lanes - 1) / lanes * lanes;
   for (int c = b.size; c < end; ++c) {
     for (int d = 0; d < 3; ++d) {
       b.dx[d][c] = d == 0 ? 1.0 : 0.0;
@@ -60,13 +60,15 @@ const PairKernelInfo& pair_kernel() { return chosen_kernel(); }
 void use_pair_kernel(const std::string& name) { chosen_kernel() = find_kernel(name); }
 
 void evaluate_pairs(PairBatch& b, const ContactParams& p, double dt) {
-  pad(b);
-  pair_kernel().run(b, p, dt);
+  const PairKernelInfo& k = pair_kernel();
+  pad(b, k.lanes);
+  k.run(b, p, dt);
 }
 
 void evaluate_pairs(const std::string& kernel, PairBatch& b, const ContactParams& p, double dt) {
-  pad(b);
-  find_kernel(kernel).run(b, p, dt);
+  const PairKernelInfo k = find_kernel(kernel);
+  pad(b, k.lanes);
+  k.run(b, p, dt);
 }
 
 }  // namespace impactdem::bed
