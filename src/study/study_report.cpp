@@ -79,10 +79,10 @@ ReportInputs report_inputs(const fs::path& dir) {
   for (const auto& [k, group] : cases)
     if (group.size() >= 2 && (!widest || group.size() > widest->size())) widest = &group;
   if (widest)
-    for (const auto* r : *widest) {
-      in.dt_study.push_back(*r);
-      if (key(r->dt * 1e6) == main_dt && fs::exists(r->dir / "splash.csv")) in.splash_run = r->dir;
-    }
+    for (const auto* r : *widest) in.dt_study.push_back(*r);
+  // The splash picture (Fig. 2) of the reference impact, else of any run that has one.
+  if (const ImpactRecord* ref = reference_run(in.runs); ref && fs::exists(ref->dir / "splash.csv"))
+    in.splash_run = ref->dir;
   if (in.splash_run.empty())
     for (const auto& r : in.runs)
       if (fs::exists(r.dir / "splash.csv")) in.splash_run = r.dir;

@@ -19,7 +19,8 @@ struct ReportInputs {
 // The report's inputs from a directory of impact runs (DIR, DIR/*, DIR/runs/*):
 // the fits use the runs at the study's main Δt (the one most runs have); the
 // Δt study is the (grain density, mass, speed) case run at the most Δt values
-// (at least two); the splash picture comes from its main-Δt run. out_dir = DIR.
+// (at least two); the splash picture is the reference impact's (heaviest,
+// fastest, closest to 0.2 g/cm³). out_dir = DIR.
 ReportInputs report_inputs(const std::filesystem::path& dir);
 
 // Writes OUT/fits.json and OUT/report.md with its plots. Returns the fits.
