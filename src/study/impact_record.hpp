@@ -1,6 +1,7 @@
 #pragma once
 // What the fit and the report read back from one finished impact run
 // directory (summary.json + series.csv written by the impact phase).
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,6 +26,10 @@ struct ImpactRecord {
   // z(t), v(t) of the projectile from series.csv, t from the start of impact.
   std::vector<double> t, depth, vz;
 };
+
+// A value read back from JSON as a grouping key: rounded to 1e-9 (in its
+// SI unit, or µs for Δt), so runs of one case group together.
+inline double record_key(double v) { return std::round(v * 1e9) / 1e9; }
 
 // Reads DIR/summary.json and DIR/series.csv; nullopt if DIR holds no
 // completed impact run (status != "completed" or no projectile).

@@ -7,9 +7,6 @@
 namespace impactdem {
 namespace {
 
-// Keys compare at 1e-9 relative: masses and speeds come back from JSON.
-double key(double v) { return std::round(v * 1e9) / 1e9; }
-
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
@@ -18,8 +15,8 @@ StudyFits fit_study(const std::vector<ImpactRecord>& runs, double g) {
   StudyFits out;
   std::map<std::pair<double, double>, std::vector<const ImpactRecord*>> by_rho_speed, by_mass_speed;
   for (const auto& r : runs) {
-    by_rho_speed[{key(r.grain_density), key(r.speed)}].push_back(&r);
-    by_mass_speed[{key(r.projectile_mass), key(r.speed)}].push_back(&r);
+    by_rho_speed[{record_key(r.grain_density), record_key(r.speed)}].push_back(&r);
+    by_mass_speed[{record_key(r.projectile_mass), record_key(r.speed)}].push_back(&r);
   }
   for (const auto& [k, group] : by_rho_speed) {
     MassFit m{k.first, k.second, {}, {}, {}};
@@ -27,7 +24,7 @@ StudyFits fit_study(const std::vector<ImpactRecord>& runs, double g) {
     for (const auto* r : group) {
       m.mass.push_back(r->projectile_mass);
       m.depth.push_back(r->final_depth);
-      distinct.insert(key(r->projectile_mass));
+      distinct.insert(record_key(r->projectile_mass));
     }
     if (distinct.size() < 2) continue;
     m.fit = fit_line(m.mass, m.depth);
@@ -39,7 +36,7 @@ StudyFits fit_study(const std::vector<ImpactRecord>& runs, double g) {
     for (const auto* r : group) {
       d.density.push_back(r->grain_density);
       d.depth.push_back(r->final_depth);
-      distinct.insert(key(r->grain_density));
+      distinct.insert(record_key(r->grain_density));
     }
     if (distinct.size() < 2) continue;
     d.fit = fit_inverse_density(d.density, d.depth);

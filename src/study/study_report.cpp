@@ -62,18 +62,16 @@ ReportInputs report_inputs(const fs::path& dir) {
   ReportInputs in;
   in.out_dir = dir;
   const std::vector<ImpactRecord> all = find_impact_records(dir);
-  // Keys at 1e-9 relative: values come back from JSON.
-  auto key = [](double v) { return std::round(v * 1e9) / 1e9; };
   std::map<double, int> by_dt;
-  for (const auto& r : all) ++by_dt[key(r.dt * 1e6)];
+  for (const auto& r : all) ++by_dt[record_key(r.dt * 1e6)];
   double main_dt = 0.0;
   int most = 0;
   for (const auto& [dt, n] : by_dt)
     if (n > most) most = n, main_dt = dt;
   std::map<std::tuple<double, double, double>, std::vector<const ImpactRecord*>> cases;
   for (const auto& r : all) {
-    if (key(r.dt * 1e6) == main_dt) in.runs.push_back(r);
-    cases[{key(r.grain_density), key(r.projectile_mass), key(r.speed)}].push_back(&r);
+    if (record_key(r.dt * 1e6) == main_dt) in.runs.push_back(r);
+    cases[{record_key(r.grain_density), record_key(r.projectile_mass), record_key(r.speed)}].push_back(&r);
   }
   const std::vector<const ImpactRecord*>* widest = nullptr;
   for (const auto& [k, group] : cases)
