@@ -181,7 +181,8 @@ TEST(BedHistory, SpringDeletedWhenContactEnds) {
   EXPECT_EQ(e.history().size(), 1u);
   e.advance(200);
   EXPECT_EQ(e.history().size(), 0u);
-  for (const Vec3& sp : e.list().spring) EXPECT_EQ(sp, Vec3::Zero());
+  for (const auto& component : e.list().spring)
+    for (double sp : component) EXPECT_EQ(sp, 0.0);
 }
 
 TEST(BedHistory, DenseBedHistoryUnchangedByRebuildAndSort) {

@@ -71,30 +71,35 @@ PairSet listed(const NeighborList& l, const std::vector<Index>& id) {
   return p;
 }
 
-// The invariant behind the race-free force pass (pair_forces.hpp): every
-// listed pair lies within one band or between neighbouring bands, and no
-// particle has list partners in both of its neighbouring bands.
-void check_bands(const NeighborList& l, const CellGrid& g) {
+// The slot arrays the pair pass and the force sums rely on
+// (pair_forces.hpp): owner[p] is the CSR owner of slot p; the padding up to
+// a whole block is self-pairs of particle 0; the reverse index lists every
+// real slot exactly once, under its partner, in ascending slot order.
+void check_slots(const NeighborList& l) {
   const Index n = l.owners();
-  std::vector<int> band(n, -1);
-  for (int b = 0; b < g.slabs(); ++b)
-    for (Index k = g.slab_begin(b); k < g.slab_begin(b + 1); ++k) band[g.members()[k]] = b;
-  for (int b : band) ASSERT_GE(b, 0) << "a particle in no band";
-  const int nb = g.slabs();
-  if (nb > 1) EXPECT_EQ(nb % 2, 0);
-  std::vector<int> seen_lo(n, 0), seen_hi(n, 0);
-  auto note = [&](Index a, Index b) {
-    const int d = ((band[b] - band[a]) % nb + nb) % nb;  // periodic band distance
-    EXPECT_TRUE(d == 0 || d == 1 || d == nb - 1) << "pair across " << d << " bands";
-    if (nb > 2 && d == 1) seen_hi[a] = 1;
-    if (nb > 2 && d == nb - 1) seen_lo[a] = 1;
-  };
+  const Index real = l.offset[n];
+  ASSERT_EQ(static_cast<std::size_t>(real), l.pairs());
+  ASSERT_EQ(l.padded_slots() % NeighborList::kSlotBlock, 0);
+  ASSERT_LT(l.padded_slots() - real, NeighborList::kSlotBlock);
   for (Index i = 0; i < n; ++i)
-    for (Index q = l.offset[i]; q < l.offset[i + 1]; ++q) {
-      note(i, l.partner[q]);
-      note(l.partner[q], i);
+    for (Index q = l.offset[i]; q < l.offset[i + 1]; ++q) ASSERT_EQ(l.owner[q], i) << q;
+  for (Index q = real; q < l.padded_slots(); ++q) {
+    EXPECT_EQ(l.owner[q], 0);
+    EXPECT_EQ(l.partner[q], 0);
+  }
+  ASSERT_EQ(l.incoming_offset.size(), static_cast<std::size_t>(n) + 1);
+  ASSERT_EQ(l.incoming_offset[n], real);
+  std::vector<int> seen(real, 0);
+  for (Index j = 0; j < n; ++j)
+    for (Index k = l.incoming_offset[j]; k < l.incoming_offset[j + 1]; ++k) {
+      const Index q = l.incoming[k];
+      ASSERT_EQ(l.partner[q], j) << "slot " << q << " listed under the wrong partner";
+      if (k > l.incoming_offset[j]) {
+        EXPECT_LT(l.incoming[k - 1], q) << "not in ascending slot order";
+      }
+      ++seen[q];
     }
-  for (Index i = 0; i < n; ++i) EXPECT_FALSE(seen_lo[i] && seen_hi[i]) << "particle " << i << " touches both neighbouring bands";
+  for (Index q = 0; q < real; ++q) EXPECT_EQ(seen[q], 1) << "slot " << q;
 }
 
 std::vector<Config> configurations() {
@@ -176,7 +181,7 @@ struct CellListSearch {
     g.build(s.x, c.box, c.cutoff());
     NeighborList l;
     l.build(s.x, s.id, g, c.box, c.cutoff(), 2);
-    check_bands(l, g);
+    check_slots(l);
     return listed(l, s.id);
   }
 };
@@ -193,7 +198,7 @@ struct EngineSortedSearch {
     BedEngine engine(s, e);
     engine.start_phase();
     s = engine.state();
-    check_bands(engine.list(), engine.grid());
+    check_slots(engine.list());
     return listed(engine.list(), s.id);
   }
 };

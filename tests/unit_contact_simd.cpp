@@ -1,16 +1,23 @@
 // The bed's pair kernels (bed/pair_kernel.hpp) evaluate the foundation's
-// contact law on 1, 2, 4 or 8 lanes. On random contacts covering every
-// branch of the law — stick and slip, loading and unloading, pairs that are
-// just apart, springs that are zero or along the normal — each kernel gives
-// bitwise the forces, torques and springs of the scalar one, and those equal
-// the Eigen (few-body) evaluator's.
+// contact law on 1, 2, 4 or 8 lanes, straight from neighbour-list slots. On
+// random contacts covering every branch of the law — stick and slip,
+// loading and unloading, pairs that are just apart, springs that are zero or
+// along the normal, pairs across the periodic boundary, padding self-pairs —
+// each kernel gives bitwise the forces, torques, springs and contact flags
+// of the scalar one, and those equal the Eigen (few-body) evaluator's on the
+// minimum-image separation.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <random>
 
+#include <algorithm>
+#include <array>
+#include <vector>
+
 #include "bed/pair_kernel.hpp"
+#include "bed/periodic_box.hpp"
 #include "physics/contact_force.hpp"
 
 using namespace impactdem;
@@ -18,74 +25,139 @@ using namespace impactdem::bed;
 
 namespace {
 
-constexpr int kCap = PairBatch::kCapacity;
+constexpr int kSlots = 64;  // per round: a multiple of every kernel's lanes
 
 struct Coverage {
-  int contacts = 0, apart = 0, stick = 0, slip = 0, loading = 0, unloading = 0;
+  int contacts = 0, apart = 0, stick = 0, slip = 0, loading = 0, unloading = 0, padding = 0, wrapped = 0;
 };
 
-// A batch of `n` random pairs of 1 mm grains (radii 0.8–1.2 mm).
-PairBatch random_batch(std::mt19937_64& rng, int n) {
+// Random pairs of 1 mm grains (radii 0.8–1.2 mm) in a small periodic box,
+// each pair on two particles at random indices (so the kernels' indexed
+// loads are exercised), some straddling the periodic boundary, some slots
+// padding self-pairs.
+struct Scene {
+  PeriodicBox box;
+  std::vector<std::int32_t> owner, partner;
+  std::vector<Vec3> x, v, w;
+  std::vector<double> radius;
+  std::array<std::vector<double>, 3> spring;
+};
+
+// The kernel's outputs for one scene.
+struct Outputs {
+  std::array<std::vector<double>, 3> spring, force, torque_i, torque_j;
+  std::vector<std::uint8_t> touching;
+};
+
+Scene random_scene(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), r(0.8e-3, 1.2e-3), gap(-0.03, 0.005);
-  PairBatch b;
-  b.size = n;
-  for (int c = 0; c < n; ++c) {
-    b.ri[c] = r(rng);
-    b.rj[c] = r(rng);
+  Scene sc;
+  sc.box.lx = 0.02;
+  sc.box.ly = 0.015;
+  const int n = 2 * kSlots;
+  std::vector<std::int32_t> index(n);
+  for (int k = 0; k < n; ++k) index[k] = k;
+  std::shuffle(index.begin(), index.end(), rng);
+  sc.x.assign(n, Vec3::Zero());
+  sc.v = sc.w = sc.x;
+  sc.radius.assign(n, 0.0);
+  for (auto& c : sc.spring) c.assign(kSlots, 0.0);
+  for (int c = 0; c < kSlots; ++c) {
+    const std::int32_t i = index[2 * c], j = index[2 * c + 1];
+    const bool padding = c % 17 == 3;  // owner = partner: never a contact
+    sc.owner.push_back(i);
+    sc.partner.push_back(padding ? i : j);
+    sc.radius[i] = r(rng);
+    sc.radius[j] = r(rng);
     Vec3 dir(u(rng), u(rng), u(rng));
     dir.normalize();
     // |x_ij| = (R_i + R_j)(1 + g): overlaps up to 3 %, some pairs just apart
-    const double dist = (b.ri[c] + b.rj[c]) * (1.0 + gap(rng));
+    const double dist = (sc.radius[i] + sc.radius[j]) * (1.0 + gap(rng));
+    // x_i anywhere in the box (near an edge for every fourth pair), x_j = x_i − x_ij wrapped
+    sc.x[i] = Vec3(0.5 * (1.0 + u(rng)) * sc.box.lx, 0.5 * (1.0 + u(rng)) * sc.box.ly, 0.01 + 0.005 * u(rng));
+    if (c % 4 == 0) sc.x[i].x() = 0.5e-3 * (1.0 + u(rng));
+    if (c % 4 == 1) sc.x[i].y() = sc.box.ly - 0.5e-3 * (1.0 + u(rng));
+    sc.x[j] = sc.x[i] - dist * dir;
+    sc.box.wrap(sc.x[j]);
     const double scale = c % 11 == 0 ? 1e-4 : (c % 7 == 0 ? 1e-2 : 1.0);  // slow, fast, typical
     for (int d = 0; d < 3; ++d) {
-      b.dx[d][c] = dist * dir[d];
-      b.vi[d][c] = 0.1 * scale * u(rng);
-      b.vj[d][c] = 0.1 * scale * u(rng);
-      b.wi[d][c] = 100.0 * scale * u(rng);
-      b.wj[d][c] = 100.0 * scale * u(rng);
+      sc.v[i][d] = 0.1 * scale * u(rng);
+      sc.v[j][d] = 0.1 * scale * u(rng);
+      sc.w[i][d] = 100.0 * scale * u(rng);
+      sc.w[j][d] = 100.0 * scale * u(rng);
     }
     // springs: zero (new contact), along n̂, small (stick) or long (slip)
     const double len = c % 5 == 0 ? 0.0 : 1e-6 * std::pow(10.0, 2.0 * u(rng));
     const Vec3 s = c % 13 == 1 ? Vec3(len * dir) : Vec3(len * Vec3(u(rng), u(rng), u(rng)).normalized());
-    for (int d = 0; d < 3; ++d) b.spring[d][c] = s[d];
+    for (int d = 0; d < 3; ++d) sc.spring[d][c] = s[d];
   }
-  return b;
+  return sc;
 }
 
-// The few-body evaluator on entry c (what a Verlet or projectile contact computes).
-void check_against_eigen(const PairBatch& in, const PairBatch& out, int c, const ContactParams& p, double dt,
+Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactParams& p, double dt) {
+  Outputs o;
+  o.spring = sc.spring;
+  for (auto* group : {&o.force, &o.torque_i, &o.torque_j})
+    for (auto& c : *group) c.assign(kSlots, -1.0);  // every slot must be written
+  o.touching.assign(kSlots, 7);
+  PairSlots v;
+  v.owner = sc.owner.data();
+  v.partner = sc.partner.data();
+  v.x = sc.x.data()->data();
+  v.v = sc.v.data()->data();
+  v.w = sc.w.data()->data();
+  v.radius = sc.radius.data();
+  v.lx = sc.box.lx;
+  v.ly = sc.box.ly;
+  v.touching = o.touching.data();
+  for (int d = 0; d < 3; ++d) {
+    v.spring[d] = o.spring[d].data();
+    v.force[d] = o.force[d].data();
+    v.torque_i[d] = o.torque_i[d].data();
+    v.torque_j[d] = o.torque_j[d].data();
+  }
+  evaluate_slots(kernel, v, 0, kSlots, p, dt);
+  return o;
+}
+
+Vec3 at(const std::array<std::vector<double>, 3>& a, int c) { return Vec3(a[0][c], a[1][c], a[2][c]); }
+bool same(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+
+// The few-body evaluator on slot c (what a Verlet or projectile contact computes).
+void check_against_eigen(const Scene& sc, const Outputs& out, int c, const ContactParams& p, double dt,
                          Coverage& cov) {
-  const auto v = [&](const double (&a)[3][kCap]) { return Vec3(a[0][c], a[1][c], a[2][c]); };
-  const ContactKinematics k = sphere_sphere_kinematics(v(in.dx), in.ri[c], in.rj[c], v(in.vi), v(in.vj),
-                                                       v(in.wi), v(in.wj));
-  if (k.overlap <= 0.0) {
-    ++cov.apart;
-    EXPECT_EQ(out.contact[c], 0.0);
-    EXPECT_EQ(v(out.spring), Vec3::Zero());
+  const std::int32_t i = sc.owner[c], j = sc.partner[c];
+  const Vec3 dx = sc.box.separation(sc.x[i], sc.x[j]);
+  if (std::abs(sc.x[i].x() - sc.x[j].x()) > 0.5 * sc.box.lx || std::abs(sc.x[i].y() - sc.x[j].y()) > 0.5 * sc.box.ly)
+    ++cov.wrapped;
+  const ContactKinematics k = sphere_sphere_kinematics(dx, sc.radius[i], sc.radius[j], sc.v[i], sc.v[j], sc.w[i], sc.w[j]);
+  if (i == j || k.overlap <= 0.0) {
+    ++(i == j ? cov.padding : cov.apart);
+    EXPECT_EQ(out.touching[c], 0) << c;
+    for (const auto* a : {&out.spring, &out.force, &out.torque_i, &out.torque_j}) EXPECT_EQ(at(*a, c), Vec3::Zero()) << c;
     return;
   }
   ++cov.contacts;
   (k.overlap_rate > 0.0 ? cov.loading : cov.unloading)++;
-  Vec3 spring = v(in.spring);
+  Vec3 spring = at(sc.spring, c);
   const ContactForce f = evaluate_contact(p, k, spring, dt);
   (f.slipping ? cov.slip : cov.stick)++;
-  EXPECT_EQ(out.contact[c], 1.0);
-  const auto same = [](const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; };
-  EXPECT_TRUE(same(v(out.force), f.force_i)) << c;
-  EXPECT_TRUE(same(v(out.torque_i), f.torque_i)) << c;
-  EXPECT_TRUE(same(v(out.torque_j), f.torque_j)) << c;
-  EXPECT_TRUE(same(v(out.spring), spring)) << c;
+  EXPECT_EQ(out.touching[c], 1) << c;
+  EXPECT_TRUE(same(at(out.force, c), f.force_i)) << c;
+  EXPECT_TRUE(same(at(out.torque_i, c), f.torque_i)) << c;
+  EXPECT_TRUE(same(at(out.torque_j, c), f.torque_j)) << c;
+  EXPECT_TRUE(same(at(out.spring, c), spring)) << c;
 }
 
-// Bitwise equality of every output of entries [0, n).
-void expect_same_outputs(const PairBatch& a, const PairBatch& b, int n, const std::string& what) {
+// Bitwise equality of every output.
+void expect_same_outputs(const Outputs& a, const Outputs& b, const std::string& what) {
   for (int d = 0; d < 3; ++d) {
-    EXPECT_EQ(std::memcmp(a.force[d], b.force[d], sizeof(double) * n), 0) << what;
-    EXPECT_EQ(std::memcmp(a.torque_i[d], b.torque_i[d], sizeof(double) * n), 0) << what;
-    EXPECT_EQ(std::memcmp(a.torque_j[d], b.torque_j[d], sizeof(double) * n), 0) << what;
-    EXPECT_EQ(std::memcmp(a.spring[d], b.spring[d], sizeof(double) * n), 0) << what;
+    EXPECT_EQ(std::memcmp(a.force[d].data(), b.force[d].data(), sizeof(double) * kSlots), 0) << what;
+    EXPECT_EQ(std::memcmp(a.torque_i[d].data(), b.torque_i[d].data(), sizeof(double) * kSlots), 0) << what;
+    EXPECT_EQ(std::memcmp(a.torque_j[d].data(), b.torque_j[d].data(), sizeof(double) * kSlots), 0) << what;
+    EXPECT_EQ(std::memcmp(a.spring[d].data(), b.spring[d].data(), sizeof(double) * kSlots), 0) << what;
   }
-  EXPECT_EQ(std::memcmp(a.contact, b.contact, sizeof(double) * n), 0) << what;
+  EXPECT_EQ(a.touching, b.touching) << what;
 }
 
 void compare_kernels(const ContactParams& p, Coverage& cov) {
@@ -93,16 +165,10 @@ void compare_kernels(const ContactParams& p, Coverage& cov) {
   const double dt = 5e-6;
   const auto kernels = available_pair_kernels();
   for (int round = 0; round < 200; ++round) {
-    const int n = round % 3 == 0 ? kCap : 1 + static_cast<int>(rng() % kCap);  // partial batches too
-    const PairBatch in = random_batch(rng, n);
-    PairBatch reference = in;
-    evaluate_pairs("scalar", reference, p, dt);
-    for (int c = 0; c < n; ++c) check_against_eigen(in, reference, c, p, dt, cov);
-    for (const PairKernelInfo& k : kernels) {
-      PairBatch out = in;
-      evaluate_pairs(k.name, out, p, dt);
-      expect_same_outputs(reference, out, n, k.name);
-    }
+    const Scene sc = random_scene(rng);
+    const Outputs reference = run_kernel("scalar", sc, p, dt);
+    for (int c = 0; c < kSlots; ++c) check_against_eigen(sc, reference, c, p, dt, cov);
+    for (const PairKernelInfo& k : kernels) expect_same_outputs(reference, run_kernel(k.name, sc, p, dt), k.name);
   }
 }
 
@@ -117,6 +183,8 @@ TEST(PairKernels, SimdLanesEqualScalarBitwise) {
   EXPECT_GT(cov.slip, 100);
   EXPECT_GT(cov.loading, 100);
   EXPECT_GT(cov.unloading, 100);
+  EXPECT_GT(cov.padding, 100);
+  EXPECT_GT(cov.wrapped, 100);
 }
 
 TEST(PairKernels, FrictionlessAndHighFriction) {

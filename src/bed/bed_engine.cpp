@@ -46,16 +46,17 @@ void BedEngine::rebuild(bool wrap_and_sort) {
   force_rebuild_ = false;
 }
 
-void BedEngine::forces(double dt_spring) {
-  compute_forces(state_, list_, grid_, config_.field, dt_spring, config_.threads);
-  // after the grains' pass, serially: a fixed order for the reactions
+void BedEngine::pair_pass(double dt_spring) {
+  evaluate_pairs(state_, list_, config_.field, dt_spring, pair_forces_, config_.threads);
+  // serially, before the grains' sums: a fixed order for the reactions
   if (projectile_) add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
 }
 
 void BedEngine::start_phase() {
   rebuild(true);
   reset_forces(state_, config_.field, config_.threads);
-  forces(0.0);
+  pair_pass(0.0);
+  add_pair_forces(state_, list_, pair_forces_, config_.field, 0.0, config_.threads);
 }
 
 void BedEngine::resume(const ContactHistory& history, const EngineCounters& counters) {
@@ -90,12 +91,13 @@ void BedEngine::advance(std::int64_t steps) {
     if (!drift.finite)
       throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
     if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
-    forces(dt);
+    pair_pass(dt);
+    const ForceSum sum{list_, pair_forces_, field, dt};
     if (k + 1 == steps) {
-      kick(state_, nt);
+      sum_and_kick(state_, sum, nt);
       if (projectile_) kick_projectile(*projectile_, dt);
     } else {
-      drift = kick_kick_drift(state_, field, dt, growth_.radius_at(s + 1), nt);
+      drift = sum_kick_kick_drift(state_, sum, dt, growth_.radius_at(s + 1), nt);
       if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s
       projectile_drift(drift);
     }

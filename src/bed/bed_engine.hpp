@@ -5,12 +5,15 @@
 //   1. v += Δt/2 F/m, ω += Δt/2 τ/I; x += Δt v      (radius set if growing)
 //   2. if max |x − x_ref| > skin/2: rebuild (wrap, sort every k-th, list,
 //      history carried by ids)
-//   3. forces from x(t+Δt) and the half-step v, ω; springs advanced by
-//      v_s Δt inside evaluate_contact (pair_forces.cpp); then the projectile
-//      (impact phase, projectile.hpp) adds its forces and reactions, serially
-//   4. v += Δt/2 F/m, ω += Δt/2 τ/I
+//   3. the pair pass from x(t+Δt) and the half-step v, ω (every list slot;
+//      springs advanced by v_s Δt inside evaluate_contact, pair_forces.hpp);
+//      then the projectile (impact phase, projectile.hpp) adds its forces
+//      and reactions, serially
+//   4. per particle: F, τ summed (walls, then its slots), then
+//      v += Δt/2 F/m, ω += Δt/2 τ/I
 //
-// Steps 4 and 1 of the next step run fused unless a sample falls between.
+// Step 4 and step 1 of the next step run in one pass unless a sample falls
+// between.
 // Everything is a pure function of the state and the list, so results are
 // bitwise independent of the thread count.
 #include <cstdint>
@@ -89,11 +92,11 @@ class BedEngine {
   const EngineCounters& counters() const { return counters_; }
   double cutoff() const { return 2.0 * config_.max_radius + config_.skin; }
   ContactHistory history() const { return list_.history(state_.id); }
-  std::size_t bytes() const { return state_.bytes() + grid_.bytes() + list_.bytes(); }
+  std::size_t bytes() const { return state_.bytes() + grid_.bytes() + list_.bytes() + pair_forces_.bytes(); }
 
  private:
   void rebuild(bool wrap_and_sort);
-  void forces(double dt_spring);
+  void pair_pass(double dt_spring);
 
   BedState state_;
   EngineConfig config_;
@@ -101,6 +104,7 @@ class BedEngine {
   EngineCounters counters_;
   CellGrid grid_;
   NeighborList list_;
+  PairForces pair_forces_;
   bool force_rebuild_ = false;
   Projectile* projectile_ = nullptr;
 };

@@ -49,7 +49,7 @@ BedObservables observe(const BedState& s, const NeighborList& list, const ForceF
         ++o.contacts;
         if (xi <= 0.0) continue;
         // ½(1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²
-        o.elastic += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi + 0.5 * p.ks * list.spring[q].squaredNorm();
+        o.elastic += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi + 0.5 * p.ks * list.spring_at(q).squaredNorm();
         o.max_overlap = std::max(o.max_overlap, xi);
       }
     }

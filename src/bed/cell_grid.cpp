@@ -25,24 +25,21 @@ void CellGrid::build(const std::vector<Vec3>& x, const PeriodicBox& box, double 
   const double layers = std::floor(zmax / cz_) + 1.0;
   nz_ = static_cast<int>(std::min<double>(layers, static_cast<double>(layers_cap)));
 
-  // Bands of y rows: an even number ≥ 2 of bands with ≥ 2 rows each, or one.
-  slabs_ = ny_ / 2;
-  if (slabs_ > 1 && slabs_ % 2) --slabs_;
-  slabs_ = std::max(slabs_, 1);
-  // Cell order: band, then z, then the band's rows, then x.
+  // Cell order: tiles of two y rows (one if ny is odd, the last tile takes
+  // three), then z, then the tile's rows, then x — so a particle's
+  // neighbours above and beside it are close in memory too (the spatial
+  // sort follows this order).
   const int nc = cell_count();
   rank_.resize(nc);
-  slab_rank_.resize(static_cast<std::size_t>(slabs_) + 1);
+  const int tiles = std::max(1, ny_ / 2);
   int r = 0;
-  for (int s = 0; s < slabs_; ++s) {
-    const int y0 = static_cast<int>(static_cast<long>(ny_) * s / slabs_);
-    const int y1 = static_cast<int>(static_cast<long>(ny_) * (s + 1) / slabs_);
-    slab_rank_[s] = r;
+  for (int s = 0; s < tiles; ++s) {
+    const int y0 = static_cast<int>(static_cast<long>(ny_) * s / tiles);
+    const int y1 = static_cast<int>(static_cast<long>(ny_) * (s + 1) / tiles);
     for (int iz = 0; iz < nz_; ++iz)
       for (int iy = y0; iy < y1; ++iy)
         for (int ix = 0; ix < nx_; ++ix) rank_[(iz * ny_ + iy) * nx_ + ix] = r++;
   }
-  slab_rank_[slabs_] = r;
 
   // Stable counting sort of the particle indices by cell rank.
   cell_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
@@ -89,7 +86,7 @@ int CellGrid::stencil(int c, std::array<int, 27>& out) const {
 
 std::size_t CellGrid::bytes() const {
   return cell_start_.capacity() * sizeof(Index) + members_.capacity() * sizeof(Index) +
-         cell_.capacity() * sizeof(int) + rank_.capacity() * sizeof(int) + slab_rank_.capacity() * sizeof(int);
+         cell_.capacity() * sizeof(int) + rank_.capacity() * sizeof(int);
 }
 
 }  // namespace impactdem::bed

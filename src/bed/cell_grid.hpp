@@ -39,22 +39,12 @@ class CellGrid {
   Index end(int c) const { return cell_start_[rank_[c] + 1]; }
   const std::vector<Index>& members() const { return members_; }
 
-  // Slabs for the race-free parallel force pass: the y rows are split into
-  // `slabs()` bands of ≥ 2 rows (≥ 2 r_c thick), an even number (or 1), so a
-  // particle can interact with at most one neighbouring band and bands of
-  // one parity never share a particle's force. The cell order runs band by
-  // band (then z, y, x inside a band), so band s is the contiguous range
-  // members()[slab_begin(s) .. slab_begin(s+1)).
-  int slabs() const { return slabs_; }
-  Index slab_begin(int s) const { return cell_start_[slab_rank_[s]]; }
   std::size_t bytes() const;
 
  private:
   double cx_ = 0, cy_ = 0, cz_ = 0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
-  int slabs_ = 1;
   std::vector<int> rank_;          // geometric cell index → position in the cell order
-  std::vector<int> slab_rank_;     // first rank of each band, size slabs_+1
   std::vector<Index> cell_start_;  // by rank, cell_count()+1 offsets into members_
   std::vector<Index> members_;     // particle indices in cell order
   std::vector<int> cell_;          // rank of each particle's cell (scratch)

@@ -56,15 +56,30 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& i
       throw std::runtime_error("neighbour list: more than 2^31 pairs");
     offset[i + 1] = static_cast<Index>(total);
   }
-  partner.resize(total);
+  pairs_ = static_cast<std::size_t>(total);
+  const Index padded = static_cast<Index>((total + kSlotBlock - 1) / kSlotBlock * kSlotBlock);
+  owner.assign(padded, 0);
+  partner.assign(padded, 0);
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const Index begin = static_cast<Index>(static_cast<long>(n) * t / nt);
+    const Index end = static_cast<Index>(static_cast<long>(n) * (t + 1) / nt);
     std::copy(scratch_[t].begin(), scratch_[t].end(), partner.begin() + offset[begin]);
+    for (Index i = begin; i < end; ++i) std::fill(owner.begin() + offset[i], owner.begin() + offset[i + 1], i);
   }
-  spring.assign(total, Vec3::Zero());
-  touching.assign(total, 0);
+  for (auto& component : spring) component.assign(padded, 0.0);
+  touching.assign(padded, 0);
+
+  // The reverse index, a counting sort of the slots by partner (ascending
+  // slot order within each partner).
+  incoming_offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (Index p = 0; p < offset[n]; ++p) ++incoming_offset[partner[p] + 1];
+  for (Index j = 0; j < n; ++j) incoming_offset[j + 1] += incoming_offset[j];
+  incoming.resize(offset[n]);
+  std::vector<Index>& fill = scratch_count_;  // reused as the fill pointer
+  std::copy(incoming_offset.begin(), incoming_offset.end() - 1, fill.begin());
+  for (Index p = 0; p < offset[n]; ++p) incoming[fill[partner[p]]++] = p;
 }
 
 ContactHistory NeighborList::history(const std::vector<Index>& id) const {
@@ -85,7 +100,7 @@ ContactHistory NeighborList::history(const std::vector<Index>& id) const {
     for (Index p = offset[i]; p < offset[i + 1]; ++p) {
       if (!touching[p]) continue;
       h.partner_id[q] = id[partner[p]];
-      h.spring[q] = spring[p];
+      h.spring[q] = spring_at(p);
       ++q;
     }
   }
@@ -104,7 +119,7 @@ std::size_t NeighborList::restore(const ContactHistory& h, const std::vector<Ind
       const Index pid = id[partner[p]];
       for (Index q = hb; q < he; ++q) {
         if (h.partner_id[q] == pid) {
-          spring[p] = h.spring[q];
+          for (int d = 0; d < 3; ++d) spring[d][p] = h.spring[q][d];
           touching[p] = 1;
           ++found;
           break;
@@ -116,9 +131,11 @@ std::size_t NeighborList::restore(const ContactHistory& h, const std::vector<Ind
 }
 
 std::size_t NeighborList::bytes() const {
-  std::size_t b = offset.capacity() * sizeof(Index) + partner.capacity() * sizeof(Index) +
-                  spring.capacity() * sizeof(Vec3) + touching.capacity() +
-                  scratch_count_.capacity() * sizeof(Index);
+  std::size_t b = (offset.capacity() + owner.capacity() + partner.capacity() + incoming_offset.capacity() +
+                   incoming.capacity() + scratch_count_.capacity()) *
+                      sizeof(Index) +
+                  touching.capacity();
+  for (const auto& component : spring) b += component.capacity() * sizeof(double);
   for (const auto& s : scratch_) b += s.capacity() * sizeof(Index);
   return b;
 }

@@ -1,21 +1,27 @@
 #pragma once
-// Force evaluation of the bed: one pass over the owners of the half list,
-// each pair evaluated once (foundation evaluator, i = owner = lower id),
-//   F_i += F_ij,  τ_i += τ_i,ij        (owner: summed locally, added once)
-//   F_j −= F_ij,  τ_j += τ_j,ij        (partner: added in place)
-// Threads never write the same particle at once and every sum has an order
-// fixed by the list alone, whatever the thread count: the owners are taken
-// band by band (CellGrid::slabs(), bands ≥ 2 r_c thick in y, an even
-// number): first all even bands in parallel, then all odd ones, each band
-// by one thread in index order. A particle's partners lie in its own or one
-// neighbouring band, so within a phase only one thread touches it. No
-// atomics, no per-thread copies (docs/bed.md, "Determinism").
+// Force evaluation of the bed in two passes, each parallel over disjoint
+// ranges with no shared writes:
 //
-// The caller initialises F (gravity) and τ (zero) before the pass — the
-// kick-drift pass does it (verlet_step.hpp) — and walls are added by the
-// owner loop, floor then lid, before the particle's pairs.
+//   1. the pair pass (evaluate_pairs): every neighbour-list slot (i, j), i
+//      the owner (lower id), evaluated once by a pair kernel
+//      (bed/pair_kernel.hpp) into its own entries of PairForces:
+//        F_ij (on i; on j it is −F_ij), τ_i,ij, τ_j,ij, 0 where not touching
+//   2. the sum (add_particle_forces, per particle i, in a fixed order):
+//        F_i += walls (floor, then lid) + Σ_{slots owned by i} F_ij
+//                                      − Σ_{slots with partner i} F_ji
+//        τ_i += walls + Σ owned τ_i,ij + Σ partnered τ_j,ji
+//      each sum in ascending slot order, so F and τ are a pure function of
+//      the list and the state, whatever the thread count (docs/bed.md,
+//      "Determinism"). The integrator fuses this sum with its kicks and
+//      drift (bed/verlet_step.hpp).
+//
+// The caller initialises F (gravity) and τ (zero) before the sum — the
+// drift pass does it — and may add other forces in between (the
+// projectile's reactions, bed/projectile.hpp).
+#include <array>
+#include <vector>
+
 #include "bed/bed_state.hpp"
-#include "bed/cell_grid.hpp"
 #include "bed/neighbor_list.hpp"
 #include "bed/periodic_box.hpp"
 #include "bed/wall_forces.hpp"
@@ -32,12 +38,55 @@ struct ForceField {
   bool lid_on = false;  // lid at z = box.height
 };
 
+// The pair pass's results, by slot (components [d][slot]), SI units.
+struct PairForces {
+  std::array<std::vector<double>, 3> force;     // F_ij on the owner i [N]
+  std::array<std::vector<double>, 3> torque_i;  // [N m]
+  std::array<std::vector<double>, 3> torque_j;  // [N m]
+  void resize(Index slots);
+  std::size_t bytes() const;
+};
+
 // F_i = m_i g (gravity on) or 0, τ_i = 0: the start of every force sum.
 void reset_forces(BedState& s, const ForceField& field, int threads);
 
-// Adds walls and contacts to F, τ (after reset_forces). dt_spring is the
-// Δt by which the tangential springs advance (0 at the start of a phase).
-void compute_forces(BedState& s, NeighborList& list, const CellGrid& grid, const ForceField& field,
-                    double dt_spring, int threads);
+// Pass 1: evaluates every slot of `list` into `out` (resized to the list),
+// advancing the springs by Δt = dt_spring (0 at the start of a phase).
+void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
+                    PairForces& out, int threads);
+
+// Pass 2 for one particle: adds its walls and its slots' results to F_i, τ_i.
+inline void add_particle_forces(BedState& s, Index i, const NeighborList& list, const PairForces& pf,
+                                const ForceField& field, double dt_spring) {
+  Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+  const Vec3& xi = s.x[i];
+  const double ri = s.radius[i];
+  // the floor only when near it or still touching (add_wall_contact's own test, inlined)
+  if (field.floor_on && (xi.z() < ri || s.floor_touch[i]))
+    add_wall_contact(field.contact, floor_wall(), xi, ri, s.v[i], s.w[i], dt_spring, s.floor_spring[i],
+                     s.floor_touch[i], f, t);
+  if (field.lid_on)
+    add_wall_contact(field.contact, lid_wall(field.box.height), xi, ri, s.v[i], s.w[i], dt_spring,
+                     s.lid_spring[i], s.lid_touch[i], f, t);
+  const double* fx = pf.force[0].data();
+  const double* fy = pf.force[1].data();
+  const double* fz = pf.force[2].data();
+  for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+    f += Vec3(fx[q], fy[q], fz[q]);
+    t += Vec3(pf.torque_i[0][q], pf.torque_i[1][q], pf.torque_i[2][q]);
+  }
+  for (Index k = list.incoming_offset[i]; k < list.incoming_offset[i + 1]; ++k) {
+    const Index q = list.incoming[k];
+    f -= Vec3(fx[q], fy[q], fz[q]);
+    t += Vec3(pf.torque_j[0][q], pf.torque_j[1][q], pf.torque_j[2][q]);
+  }
+  s.f[i] += f;
+  s.t[i] += t;
+}
+
+// Pass 2 alone (no integration): every particle's sum (the initial forces
+// of a phase).
+void add_pair_forces(BedState& s, const NeighborList& list, const PairForces& pf, const ForceField& field,
+                     double dt_spring, int threads);
 
 }  // namespace impactdem::bed

@@ -7,9 +7,12 @@
 
 namespace impactdem::bed {
 
-void pair_kernel_scalar(PairBatch& b, const ContactParams& p, double dt) { evaluate_batch<double>(b, p, dt); }
-void pair_kernel_base(PairBatch& b, const ContactParams& p, double dt) {
-  evaluate_batch<stdx::native_simd<double>>(b, p, dt);
+void pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+                        double dt) {
+  evaluate_slot_range<double>(s, begin, end, p, dt);
+}
+void pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
+  evaluate_slot_range<stdx::native_simd<double>>(s, begin, end, p, dt);
 }
 
 std::vector<PairKernelInfo> available_pair_kernels() {
@@ -36,19 +39,6 @@ PairKernelInfo choose_kernel() {
   return available_pair_kernels().back();
 }
 
-// Lanes past b.size, up to a whole vector, get a harmless pair (unit
-// distance, zero radii: no contact), so a kernel may evaluate whole vectors.
-void pad(PairBatch& b, int lanes) {
-  const int end = (b.size + lanes - 1) / lanes * lanes;
-  for (int c = b.size; c < end; ++c) {
-    for (int d = 0; d < 3; ++d) {
-      b.dx[d][c] = d == 0 ? 1.0 : 0.0;
-      b.vi[d][c] = b.vj[d][c] = b.wi[d][c] = b.wj[d][c] = b.spring[d][c] = 0.0;
-    }
-    b.ri[c] = b.rj[c] = 0.0;
-  }
-}
-
 PairKernelInfo& chosen_kernel() {
   static PairKernelInfo chosen = choose_kernel();
   return chosen;
@@ -59,16 +49,9 @@ PairKernelInfo& chosen_kernel() {
 const PairKernelInfo& pair_kernel() { return chosen_kernel(); }
 void use_pair_kernel(const std::string& name) { chosen_kernel() = find_kernel(name); }
 
-void evaluate_pairs(PairBatch& b, const ContactParams& p, double dt) {
-  const PairKernelInfo& k = pair_kernel();
-  pad(b, k.lanes);
-  k.run(b, p, dt);
-}
-
-void evaluate_pairs(const std::string& kernel, PairBatch& b, const ContactParams& p, double dt) {
-  const PairKernelInfo k = find_kernel(kernel);
-  pad(b, k.lanes);
-  k.run(b, p, dt);
+void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
+                    const ContactParams& p, double dt) {
+  find_kernel(kernel).run(s, begin, end, p, dt);
 }
 
 }  // namespace impactdem::bed

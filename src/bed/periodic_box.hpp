@@ -4,9 +4,18 @@
 // once the lid is off: a grain that flies out is never lost (SPEC §2).
 #include <cmath>
 
+#include "physics/lanes.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem::bed {
+
+// Minimum image of one component, d − L if d > L/2, d + L if d < −L/2, on
+// any lane type (the pair kernels); PeriodicBox::min_image is its T = double.
+template <class T>
+IMPACTDEM_LANES_INLINE T min_image(const T& d, double period) {
+  const T half(0.5 * period), whole(period);
+  return select(d > half, d - whole, select(d < -half, d + whole, d));
+}
 
 struct PeriodicBox {
   double lx = 0.075, ly = 0.075;  // periods [m]
@@ -15,12 +24,7 @@ struct PeriodicBox {
   // Minimum image of one component: the separation of the nearest images.
   // Valid while |d| < 1.5 L (positions are wrapped at every list build and
   // move far less than L between builds).
-  static double min_image(double d, double period) {
-    const double half = 0.5 * period;
-    if (d > half) return d - period;
-    if (d < -half) return d + period;
-    return d;
-  }
+  static double min_image(double d, double period) { return bed::min_image<double>(d, period); }
   // x_i − x_j of the nearest images.
   Vec3 separation(const Vec3& xi, const Vec3& xj) const {
     return Vec3(min_image(xi.x() - xj.x(), lx), min_image(xi.y() - xj.y(), ly), xi.z() - xj.z());

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bed/thread_share.hpp"
+
 namespace impactdem::bed {
 namespace {
 
@@ -30,18 +32,12 @@ DriftResult finish(double max_d2, int bad) {
 
 }  // namespace
 
-void kick(BedState& s, int threads) {
-  const Index n = s.size();
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads)
-  for (Index i = 0; i < n; ++i) kick_one(s, i);
-}
-
 DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads) {
   const Index n = s.size();
   double max_d2 = 0.0;
   int bad = 0;
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : max_d2) reduction(| : bad)
-  for (Index i = 0; i < n; ++i) {
+#pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
+  for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
     kick_one(s, i);
     const double d2 = drift_one(s, field, dt, new_radius, i);
     // max is exact, so the reduction does not depend on the thread count
@@ -51,15 +47,25 @@ DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, doub
   return finish(max_d2, bad);
 }
 
-DriftResult kick_kick_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads) {
+void sum_and_kick(BedState& s, const ForceSum& sum, int threads) {
+  const Index n = s.size();
+#pragma omp parallel num_threads(threads)
+  for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
+    add_particle_forces(s, i, sum.list, sum.pairs, sum.field, sum.dt_spring);
+    kick_one(s, i);
+  }
+}
+
+DriftResult sum_kick_kick_drift(BedState& s, const ForceSum& sum, double dt, double new_radius, int threads) {
   const Index n = s.size();
   double max_d2 = 0.0;
   int bad = 0;
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : max_d2) reduction(| : bad)
-  for (Index i = 0; i < n; ++i) {
+#pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
+  for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
+    add_particle_forces(s, i, sum.list, sum.pairs, sum.field, sum.dt_spring);
     kick_one(s, i);  // end of step n
     kick_one(s, i);  // start of step n+1
-    const double d2 = drift_one(s, field, dt, new_radius, i);
+    const double d2 = drift_one(s, sum.field, dt, new_radius, i);
     max_d2 = std::max(max_d2, d2);
     bad |= !(d2 < 1e300);
   }

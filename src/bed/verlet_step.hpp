@@ -5,11 +5,15 @@
 //   drift  x += Δt v
 // After its opening kick a particle's F and τ are free, so the drift pass
 // also starts the next force sum (F = m g or 0, τ = 0; pair_forces.hpp).
-// The engine fuses "kick (end of step n), kick (start of n+1), drift" into
-// one pass when nothing is sampled in between; the fused and the split
-// forms run the same expressions in the same order, so they give the same
-// bits (tests/unit_bed_determinism.cpp checks it).
+//
+// The closing passes start with the particle's force sum (walls and pair
+// slots, add_particle_forces): once a particle's F is complete nothing else
+// waits for it, so its closing kick — and, unless a sample falls between,
+// the next step's opening kick and drift — follow in the same pass. The
+// fused and the split forms run the same expressions in the same order, so
+// they give the same bits (tests/unit_bed_determinism.cpp checks it).
 #include "bed/bed_state.hpp"
+#include "bed/neighbor_list.hpp"
 #include "bed/pair_forces.hpp"
 
 namespace impactdem::bed {
@@ -19,12 +23,22 @@ struct DriftResult {
   bool finite = true;              // no NaN/Inf in the positions
 };
 
-// The closing half kick of a step.
-void kick(BedState& s, int threads);
-// Opening half kick and drift, then F, τ reset for the next force pass;
+// Opening half kick and drift, then F, τ reset for the next force sum;
 // `new_radius` ≥ 0 sets every radius (growth).
 DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads);
-// Closing kick, opening kick and drift (and the reset) in one pass.
-DriftResult kick_kick_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads);
+
+// The pair pass's results to sum into F, τ (bed/pair_forces.hpp); dt_spring
+// is the Δt the wall springs advance by.
+struct ForceSum {
+  const NeighborList& list;
+  const PairForces& pairs;
+  const ForceField& field;
+  double dt_spring;
+};
+
+// Force sum, then the closing half kick of the step.
+void sum_and_kick(BedState& s, const ForceSum& sum, int threads);
+// Force sum, closing kick, opening kick and drift (and the reset) in one pass.
+DriftResult sum_kick_kick_drift(BedState& s, const ForceSum& sum, double dt, double new_radius, int threads);
 
 }  // namespace impactdem::bed

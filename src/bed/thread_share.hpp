@@ -1,0 +1,26 @@
+#pragma once
+// The particles a thread works on inside a parallel region: the t-th of T
+// contiguous, nearly equal ranges of [0, n). Every per-step pass of the
+// engine uses this one partition (and the pair pass the slots these
+// particles own), so a thread keeps touching the same particles, slots and
+// cache lines from pass to pass and step to step; a dynamic or differently
+// chunked schedule moves every line between the cores' caches each pass and
+// costs more than the whole second core gains (docs/performance.md). The
+// partition never changes a result: no particle's update depends on
+// another's in these passes.
+#include <omp.h>
+
+#include <cstdint>
+
+namespace impactdem::bed {
+
+struct IndexRange {
+  std::int32_t begin, end;
+};
+
+inline IndexRange thread_share(std::int32_t n) {
+  const long t = omp_get_thread_num(), nt = omp_get_num_threads();
+  return {static_cast<std::int32_t>(n * t / nt), static_cast<std::int32_t>(n * (t + 1) / nt)};
+}
+
+}  // namespace impactdem::bed
