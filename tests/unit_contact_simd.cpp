@@ -45,7 +45,7 @@ struct Scene {
 
 // The kernel's outputs for one scene.
 struct Outputs {
-  std::array<std::vector<double>, 3> spring, force, torque_i, torque_j;
+  std::array<std::vector<double>, 3> spring, force, moment;
   std::vector<std::uint8_t> touching;
 };
 
@@ -97,7 +97,7 @@ Scene random_scene(std::mt19937_64& rng) {
 Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactParams& p, double dt) {
   Outputs o;
   o.spring = sc.spring;
-  for (auto* group : {&o.force, &o.torque_i, &o.torque_j})
+  for (auto* group : {&o.force, &o.moment})
     for (auto& c : *group) c.assign(kSlots, -1.0);  // every slot must be written
   o.touching.assign(kSlots, 7);
   PairSlots v;
@@ -113,8 +113,7 @@ Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactPara
   for (int d = 0; d < 3; ++d) {
     v.spring[d] = o.spring[d].data();
     v.force[d] = o.force[d].data();
-    v.torque_i[d] = o.torque_i[d].data();
-    v.torque_j[d] = o.torque_j[d].data();
+    v.moment[d] = o.moment[d].data();
   }
   evaluate_slots(kernel, v, 0, kSlots, p, dt);
   return o;
@@ -134,7 +133,7 @@ void check_against_eigen(const Scene& sc, const Outputs& out, int c, const Conta
   if (i == j || k.overlap <= 0.0) {
     ++(i == j ? cov.padding : cov.apart);
     EXPECT_EQ(out.touching[c], 0) << c;
-    for (const auto* a : {&out.spring, &out.force, &out.torque_i, &out.torque_j}) EXPECT_EQ(at(*a, c), Vec3::Zero()) << c;
+    for (const auto* a : {&out.spring, &out.force, &out.moment}) EXPECT_EQ(at(*a, c), Vec3::Zero()) << c;
     return;
   }
   ++cov.contacts;
@@ -144,8 +143,9 @@ void check_against_eigen(const Scene& sc, const Outputs& out, int c, const Conta
   (f.slipping ? cov.slip : cov.stick)++;
   EXPECT_EQ(out.touching[c], 1) << c;
   EXPECT_TRUE(same(at(out.force, c), f.force_i)) << c;
-  EXPECT_TRUE(same(at(out.torque_i, c), f.torque_i)) << c;
-  EXPECT_TRUE(same(at(out.torque_j, c), f.torque_j)) << c;
+  // the bed's sums scale u by each grain's own radius: τ_i = −R_i u, τ_j = −R_j u
+  EXPECT_TRUE(same(Vec3(-sc.radius[i] * at(out.moment, c)), f.torque_i)) << c;
+  EXPECT_TRUE(same(Vec3(-sc.radius[j] * at(out.moment, c)), f.torque_j)) << c;
   EXPECT_TRUE(same(at(out.spring, c), spring)) << c;
 }
 
@@ -153,8 +153,7 @@ void check_against_eigen(const Scene& sc, const Outputs& out, int c, const Conta
 void expect_same_outputs(const Outputs& a, const Outputs& b, const std::string& what) {
   for (int d = 0; d < 3; ++d) {
     EXPECT_EQ(std::memcmp(a.force[d].data(), b.force[d].data(), sizeof(double) * kSlots), 0) << what;
-    EXPECT_EQ(std::memcmp(a.torque_i[d].data(), b.torque_i[d].data(), sizeof(double) * kSlots), 0) << what;
-    EXPECT_EQ(std::memcmp(a.torque_j[d].data(), b.torque_j[d].data(), sizeof(double) * kSlots), 0) << what;
+    EXPECT_EQ(std::memcmp(a.moment[d].data(), b.moment[d].data(), sizeof(double) * kSlots), 0) << what;
     EXPECT_EQ(std::memcmp(a.spring[d].data(), b.spring[d].data(), sizeof(double) * kSlots), 0) << what;
   }
   EXPECT_EQ(a.touching, b.touching) << what;

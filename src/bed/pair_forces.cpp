@@ -9,7 +9,7 @@
 namespace impactdem::bed {
 
 void PairForces::resize(Index slots) {
-  for (auto* group : {&force, &torque_i, &torque_j})
+  for (auto* group : {&force, &moment})
     for (auto& component : *group) {
       // grow by 1/8 at a time, not the vector's doubling: the list's size
       // drifts by a few slots from build to build
@@ -20,7 +20,7 @@ void PairForces::resize(Index slots) {
 
 std::size_t PairForces::bytes() const {
   std::size_t b = 0;
-  for (const auto* group : {&force, &torque_i, &torque_j})
+  for (const auto* group : {&force, &moment})
     for (const auto& component : *group) b += component.capacity() * sizeof(double);
   return b;
 }
@@ -54,8 +54,7 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
   for (int d = 0; d < 3; ++d) {
     v.spring[d] = list.spring[d].data();
     v.force[d] = out.force[d].data();
-    v.torque_i[d] = out.torque_i[d].data();
-    v.torque_j[d] = out.torque_j[d].data();
+    v.moment[d] = out.moment[d].data();
   }
   const PairKernel kernel = pair_kernel().run;
   const Index n = s.size();

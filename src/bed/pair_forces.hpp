@@ -5,11 +5,13 @@
 //   1. the pair pass (evaluate_pairs): every neighbour-list slot (i, j), i
 //      the owner (lower id), evaluated once by a pair kernel
 //      (bed/pair_kernel.hpp) into its own entries of PairForces:
-//        F_ij (on i; on j it is −F_ij), τ_i,ij, τ_j,ij, 0 where not touching
+//        F_ij (on i; on j it is −F_ij) and u_ij = n̂ × F_s, 0 where not touching
 //   2. the sum (add_particle_forces, per particle i, in a fixed order):
 //        F_i += walls (floor, then lid) + Σ_{slots owned by i} F_ij
 //                                      − Σ_{slots with partner i} F_ji
-//        τ_i += walls + Σ owned τ_i,ij + Σ partnered τ_j,ji
+//        τ_i += walls + Σ_{owned and partnered slots} (−R_i) u
+//      (τ_i = r_c,i × F_s = −R_i u on either side of a contact, the
+//      evaluator's own expression, physics/contact_force.hpp)
 //      each sum in ascending slot order, so F and τ are a pure function of
 //      the list and the state, whatever the thread count (docs/bed.md,
 //      "Determinism"). The integrator fuses this sum with its kicks and
@@ -40,9 +42,8 @@ struct ForceField {
 
 // The pair pass's results, by slot (components [d][slot]), SI units.
 struct PairForces {
-  std::array<std::vector<double>, 3> force;     // F_ij on the owner i [N]
-  std::array<std::vector<double>, 3> torque_i;  // [N m]
-  std::array<std::vector<double>, 3> torque_j;  // [N m]
+  std::array<std::vector<double>, 3> force;   // F_ij on the owner i [N]
+  std::array<std::vector<double>, 3> moment;  // u_ij = n̂ × F_s [N]
   void resize(Index slots);
   std::size_t bytes() const;
 };
@@ -71,14 +72,18 @@ inline void add_particle_forces(BedState& s, Index i, const NeighborList& list, 
   const double* fx = pf.force[0].data();
   const double* fy = pf.force[1].data();
   const double* fz = pf.force[2].data();
+  const double* ux = pf.moment[0].data();
+  const double* uy = pf.moment[1].data();
+  const double* uz = pf.moment[2].data();
+  const double lever = -ri;  // τ = −R_i u
   for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
     f += Vec3(fx[q], fy[q], fz[q]);
-    t += Vec3(pf.torque_i[0][q], pf.torque_i[1][q], pf.torque_i[2][q]);
+    t += lever * Vec3(ux[q], uy[q], uz[q]);
   }
   for (Index k = list.incoming_offset[i]; k < list.incoming_offset[i + 1]; ++k) {
     const Index q = list.incoming[k];
     f -= Vec3(fx[q], fy[q], fz[q]);
-    t += Vec3(pf.torque_j[0][q], pf.torque_j[1][q], pf.torque_j[2][q]);
+    t += lever * Vec3(ux[q], uy[q], uz[q]);
   }
   s.f[i] += f;
   s.t[i] += t;

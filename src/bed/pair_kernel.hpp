@@ -39,8 +39,7 @@ struct PairSlots {
   double* spring[3] = {};                 // in: ξ_s (history); out: updated, 0 where not touching
   std::uint8_t* touching = nullptr;       // out: 1 if ξ_n > 0 (and |x_ij| > 0)
   double* force[3] = {};                  // out: F_i, on i (on j: −F_i) [N]; 0 where not touching
-  double* torque_i[3] = {};               // out: τ_i [N m]
-  double* torque_j[3] = {};               // out: τ_j [N m]
+  double* moment[3] = {};                 // out: u = n̂ × F_s [N]: τ_i = −R_i u, τ_j = −R_j u
 };
 
 // Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock.

@@ -83,8 +83,7 @@ IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t
     const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
     store3(select(in, spring, zero3<T>()), s.spring, c);
     store3(select(in, f.force_i, zero3<T>()), s.force, c);
-    store3(select(in, f.torque_i, zero3<T>()), s.torque_i, c);
-    store3(select(in, f.torque_j, zero3<T>()), s.torque_j, c);
+    store3(select(in, f.n_cross_fs, zero3<T>()), s.moment, c);
     IO::store_flags(in, s.touching + c);
   }
 }

@@ -3,6 +3,10 @@
 // and the bed engine): normal law + Cundall–Strack spring + torques.
 //   F_i = F_n n̂ + F_s,   F_j = −F_i
 //   τ_i = r_c,i × F_s,   τ_j = r_c,j × (−F_s)
+// evaluated, with r_c,i = −R_i n̂ and r_c,j = R_j n̂, as
+//   u = n̂ × F_s,   τ_i = −R_i u,   τ_j = −R_j u
+// (one cross product; the bed stores u per contact and each grain scales it
+// by its own radius, bed/pair_forces.hpp).
 #include "physics/contact_kinematics.hpp"
 #include "physics/contact_params.hpp"
 #include "physics/normal_law.hpp"
@@ -15,6 +19,7 @@ struct ContactForceT {
   V3<T> force_i;     // on i [N]; on j it is −force_i
   V3<T> torque_i;    // [N m]
   V3<T> torque_j;    // [N m]
+  V3<T> n_cross_fs;  // u = n̂ × F_s [N]
   T normal;          // F_n [N]
   Mask<T> slipping;
 };
@@ -31,15 +36,17 @@ IMPACTDEM_LANES_INLINE ContactForceT<T> evaluate_contact(const ContactParams& p,
   c.force_i = c.normal * k.normal;
   if (p.mu == 0.0) {
     spring = zero3<T>();
-    c.torque_i = zero3<T>();
-    c.torque_j = zero3<T>();
+    c.n_cross_fs = zero3<T>();
+    c.torque_i = (-k.radius_i) * c.n_cross_fs;  // (−0: the same bits as the bed's −R_i u)
+    c.torque_j = (-k.radius_j) * c.n_cross_fs;
     c.slipping = T(0.0) != T(0.0);
     return c;
   }
   const TangentialStep<T> t = tangential_force_step(p, spring, k.normal, k.v_slip, dt, lane_abs(c.normal));
   c.force_i = c.force_i + t.force;
-  c.torque_i = cross(k.lever_i, t.force);
-  c.torque_j = cross(k.lever_j, -t.force);
+  c.n_cross_fs = cross(k.normal, t.force);
+  c.torque_i = (-k.radius_i) * c.n_cross_fs;
+  c.torque_j = (-k.radius_j) * c.n_cross_fs;
   c.slipping = t.slipping;
   return c;
 }

@@ -7,6 +7,7 @@
 //   ξ̇_n    = −(v_i − v_j)·n̂
 //   r_c,i  = −R_i n̂, r_c,j = +R_j n̂          lever arms, |r_c| = R (SPEC)
 //   v_c    = (v_i + ω_i × r_c,i) − (v_j + ω_j × r_c,j)
+//          = v_ij − (R_i ω_i + R_j ω_j) × n̂        (evaluated in this form)
 //   v_s    = v_c − (v_c·n̂) n̂                  tangential slip velocity
 //   dn̂/dt  = (v_ij − (v_ij·n̂) n̂)/|x_i − x_j| (wall: 0)
 #include <cmath>
@@ -26,6 +27,8 @@ struct Kinematics {
   V3<T> lever_i;      // r_c,i [m]
   V3<T> lever_j;      // r_c,j [m] (zero for a wall)
   V3<T> normal_rate;  // dn̂/dt [1/s]
+  T radius_i;         // R_i [m]
+  T radius_j;         // R_j [m] (0 for a wall: no lever arm)
 };
 
 // Sphere i against sphere j. `dx` = x_i − x_j (already minimum-imaged in a
@@ -42,8 +45,10 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, c
   k.overlap_rate = -dot(v_ij, k.normal);
   k.lever_i = (-ri) * k.normal;
   k.lever_j = rj * k.normal;
-  // v_c = v_ij + ω_i × r_c,i − ω_j × r_c,j
-  const V3<T> v_c = v_ij + cross(wi, k.lever_i) - cross(wj, k.lever_j);
+  k.radius_i = ri;
+  k.radius_j = rj;
+  // v_c = v_ij + ω_i × r_c,i − ω_j × r_c,j = v_ij − (R_i ω_i + R_j ω_j) × n̂
+  const V3<T> v_c = v_ij - cross(ri * wi + rj * wj, k.normal);
   k.v_slip = v_c - dot(v_c, k.normal) * k.normal;
   // dn̂/dt = (v_ij − (v_ij·n̂) n̂)/|x_ij|
   k.normal_rate = (v_ij + k.overlap_rate * k.normal) / k.distance;
@@ -63,7 +68,10 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_wall_kinematics(const V3<T>& x, cons
   k.overlap_rate = -dot(v, normal);
   k.lever_i = (-r) * normal;
   k.lever_j = zero3<T>();
-  const V3<T> v_c = v + cross(w, k.lever_i);
+  k.radius_i = r;
+  k.radius_j = T(0.0);
+  // v_c = v + ω × r_c = v − (R ω) × n̂
+  const V3<T> v_c = v - cross(r * w, normal);
   k.v_slip = v_c - dot(v_c, normal) * normal;
   k.normal_rate = zero3<T>();
   return k;
@@ -79,15 +87,19 @@ struct ContactKinematics {
   Vec3 lever_i;         // r_c,i [m]
   Vec3 lever_j;         // r_c,j [m] (zero for a wall)
   Vec3 normal_rate;     // dn̂/dt [1/s]
+  double radius_i;      // R_i [m]
+  double radius_j;      // R_j [m] (0 for a wall)
 };
 
 inline ContactKinematics to_eigen(const Kinematics<double>& k) {
   return {to_vec3(k.normal), k.distance, k.overlap, k.overlap_rate,
-          to_vec3(k.v_slip), to_vec3(k.lever_i), to_vec3(k.lever_j), to_vec3(k.normal_rate)};
+          to_vec3(k.v_slip), to_vec3(k.lever_i), to_vec3(k.lever_j), to_vec3(k.normal_rate),
+          k.radius_i,        k.radius_j};
 }
 inline Kinematics<double> to_lanes(const ContactKinematics& k) {
   return {to_v3(k.normal), k.distance, k.overlap, k.overlap_rate,
-          to_v3(k.v_slip), to_v3(k.lever_i), to_v3(k.lever_j), to_v3(k.normal_rate)};
+          to_v3(k.v_slip), to_v3(k.lever_i), to_v3(k.lever_j), to_v3(k.normal_rate),
+          k.radius_i,      k.radius_j};
 }
 
 inline ContactKinematics sphere_sphere_kinematics(const Vec3& dx, double ri, double rj, const Vec3& vi,
