@@ -75,8 +75,9 @@ void add_pair_forces(BedState& s, const NeighborList& list, const PairForces& pf
   const Index n = s.size();
 #pragma omp parallel num_threads(threads)
   {
+    const ParticleForceSum sum(s, list, pf, field, dt_spring);
     const IndexRange mine = thread_share(n);
-    for (Index i = mine.begin; i < mine.end; ++i) add_particle_forces(s, i, list, pf, field, dt_spring);
+    for (Index i = mine.begin; i < mine.end; ++i) sum.add(i);
   }
 }
 

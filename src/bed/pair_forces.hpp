@@ -6,7 +6,7 @@
 //      the owner (lower id), evaluated once by a pair kernel
 //      (bed/pair_kernel.hpp) into its own entries of PairForces:
 //        F_ij (on i; on j it is −F_ij) and u_ij = n̂ × F_s, 0 where not touching
-//   2. the sum (add_particle_forces, per particle i, in a fixed order):
+//   2. the sum (ParticleForceSum, per particle i, in a fixed order):
 //        F_i += walls (floor, then lid) + Σ_{slots owned by i} F_ij
 //                                      − Σ_{slots with partner i} F_ji
 //        τ_i += walls + Σ_{owned and partnered slots} (−R_i) u
@@ -56,38 +56,60 @@ void reset_forces(BedState& s, const ForceField& field, int threads);
 void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
                     PairForces& out, int threads);
 
-// Pass 2 for one particle: adds its walls and its slots' results to F_i, τ_i.
-inline void add_particle_forces(BedState& s, Index i, const NeighborList& list, const PairForces& pf,
-                                const ForceField& field, double dt_spring) {
-  Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-  const Vec3& xi = s.x[i];
-  const double ri = s.radius[i];
-  // the floor only when near it or still touching (add_wall_contact's own test, inlined)
-  if (field.floor_on && (xi.z() < ri || s.floor_touch[i]))
-    add_wall_contact(field.contact, floor_wall(), xi, ri, s.v[i], s.w[i], dt_spring, s.floor_spring[i],
-                     s.floor_touch[i], f, t);
-  if (field.lid_on)
-    add_wall_contact(field.contact, lid_wall(field.box.height), xi, ri, s.v[i], s.w[i], dt_spring,
-                     s.lid_spring[i], s.lid_touch[i], f, t);
-  const double* fx = pf.force[0].data();
-  const double* fy = pf.force[1].data();
-  const double* fz = pf.force[2].data();
-  const double* ux = pf.moment[0].data();
-  const double* uy = pf.moment[1].data();
-  const double* uz = pf.moment[2].data();
-  const double lever = -ri;  // τ = −R_i u
-  for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
-    f += Vec3(fx[q], fy[q], fz[q]);
-    t += lever * Vec3(ux[q], uy[q], uz[q]);
+// Pass 2 for one particle: its walls and its slots' results added to F_i,
+// τ_i. Built once per pass (raw pointers, so the per-particle call inlines
+// into the integrator's loop with nothing to reload).
+class ParticleForceSum {
+ public:
+  ParticleForceSum(BedState& s, const NeighborList& list, const PairForces& pf, const ForceField& field,
+                   double dt_spring)
+      : s_(s), field_(field), floor_(floor_wall()), lid_(lid_wall(field.box.height)), dt_(dt_spring),
+        offset_(list.offset.data()), in_offset_(list.incoming_offset.data()), incoming_(list.incoming.data()),
+        fx_(pf.force[0].data()), fy_(pf.force[1].data()), fz_(pf.force[2].data()),
+        ux_(pf.moment[0].data()), uy_(pf.moment[1].data()), uz_(pf.moment[2].data()) {}
+
+  inline __attribute__((always_inline)) void add(Index i) const {
+    Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
+    const Vec3& xi = s_.x[i];
+    const double ri = s_.radius[i];
+    // the floor only when near it or still touching (add_wall_contact's own test, inlined)
+    if (field_.floor_on && (xi.z() < ri || s_.floor_touch[i]))
+      add_wall_contact(field_.contact, floor_, xi, ri, s_.v[i], s_.w[i], dt_, s_.floor_spring[i],
+                       s_.floor_touch[i], fw, tw);
+    if (field_.lid_on)
+      add_wall_contact(field_.contact, lid_, xi, ri, s_.v[i], s_.w[i], dt_, s_.lid_spring[i], s_.lid_touch[i],
+                       fw, tw);
+    double f0 = fw.x(), f1 = fw.y(), f2 = fw.z(), t0 = tw.x(), t1 = tw.y(), t2 = tw.z();
+    const double lever = -ri;  // τ = −R_i u on either side
+    for (Index q = offset_[i]; q < offset_[i + 1]; ++q) {
+      f0 += fx_[q];
+      f1 += fy_[q];
+      f2 += fz_[q];
+      t0 += lever * ux_[q];
+      t1 += lever * uy_[q];
+      t2 += lever * uz_[q];
+    }
+    for (Index k = in_offset_[i]; k < in_offset_[i + 1]; ++k) {
+      const Index q = incoming_[k];
+      f0 -= fx_[q];
+      f1 -= fy_[q];
+      f2 -= fz_[q];
+      t0 += lever * ux_[q];
+      t1 += lever * uy_[q];
+      t2 += lever * uz_[q];
+    }
+    s_.f[i] += Vec3(f0, f1, f2);
+    s_.t[i] += Vec3(t0, t1, t2);
   }
-  for (Index k = list.incoming_offset[i]; k < list.incoming_offset[i + 1]; ++k) {
-    const Index q = list.incoming[k];
-    f -= Vec3(fx[q], fy[q], fz[q]);
-    t += lever * Vec3(ux[q], uy[q], uz[q]);
-  }
-  s.f[i] += f;
-  s.t[i] += t;
-}
+
+ private:
+  BedState& s_;
+  const ForceField& field_;
+  const FlatWall floor_, lid_;
+  const double dt_;
+  const Index *offset_, *in_offset_, *incoming_;
+  const double *fx_, *fy_, *fz_, *ux_, *uy_, *uz_;
+};
 
 // Pass 2 alone (no integration): every particle's sum (the initial forces
 // of a phase).

@@ -50,9 +50,12 @@ DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, doub
 void sum_and_kick(BedState& s, const ForceSum& sum, int threads) {
   const Index n = s.size();
 #pragma omp parallel num_threads(threads)
-  for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
-    add_particle_forces(s, i, sum.list, sum.pairs, sum.field, sum.dt_spring);
-    kick_one(s, i);
+  {
+    const ParticleForceSum forces(s, sum.list, sum.pairs, sum.field, sum.dt_spring);
+    for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
+      forces.add(i);
+      kick_one(s, i);
+    }
   }
 }
 
@@ -61,13 +64,16 @@ DriftResult sum_kick_kick_drift(BedState& s, const ForceSum& sum, double dt, dou
   double max_d2 = 0.0;
   int bad = 0;
 #pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
-  for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
-    add_particle_forces(s, i, sum.list, sum.pairs, sum.field, sum.dt_spring);
-    kick_one(s, i);  // end of step n
+  {
+    const ParticleForceSum forces(s, sum.list, sum.pairs, sum.field, sum.dt_spring);
+    for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
+      forces.add(i);
+      kick_one(s, i);  // end of step n
     kick_one(s, i);  // start of step n+1
-    const double d2 = drift_one(s, sum.field, dt, new_radius, i);
-    max_d2 = std::max(max_d2, d2);
-    bad |= !(d2 < 1e300);
+      const double d2 = drift_one(s, sum.field, dt, new_radius, i);
+      max_d2 = std::max(max_d2, d2);
+      bad |= !(d2 < 1e300);
+    }
   }
   return finish(max_d2, bad);
 }

@@ -7,7 +7,7 @@
 // also starts the next force sum (F = m g or 0, τ = 0; pair_forces.hpp).
 //
 // The closing passes start with the particle's force sum (walls and pair
-// slots, add_particle_forces): once a particle's F is complete nothing else
+// slots, ParticleForceSum): once a particle's F is complete nothing else
 // waits for it, so its closing kick — and, unless a sample falls between,
 // the next step's opening kick and drift — follow in the same pass. The
 // fused and the split forms run the same expressions in the same order, so
