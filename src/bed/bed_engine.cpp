@@ -56,7 +56,7 @@ void BedEngine::start_phase() {
   rebuild(true);
   reset_forces(state_, config_.field, config_.threads);
   pair_pass(0.0);
-  add_pair_forces(state_, list_, pair_forces_, config_.field, 0.0, config_.threads);
+  add_pair_forces(ParticleForceSum(state_, list_, pair_forces_, config_.field, 0.0), state_.size(), config_.threads);
 }
 
 void BedEngine::resume(const ContactHistory& history, const EngineCounters& counters) {
@@ -92,12 +92,12 @@ void BedEngine::advance(std::int64_t steps) {
       throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
     if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
     pair_pass(dt);
-    const ForceSum sum{list_, pair_forces_, field, dt};
+    const ParticleForceSum sum(state_, list_, pair_forces_, field, dt);
     if (k + 1 == steps) {
       sum_and_kick(state_, sum, nt);
       if (projectile_) kick_projectile(*projectile_, dt);
     } else {
-      drift = sum_kick_kick_drift(state_, sum, dt, growth_.radius_at(s + 1), nt);
+      drift = sum_kick_kick_drift(state_, sum, field, dt, growth_.radius_at(s + 1), nt);
       if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s
       projectile_drift(drift);
     }

@@ -70,14 +70,11 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
   }
 }
 
-void add_pair_forces(BedState& s, const NeighborList& list, const PairForces& pf, const ForceField& field,
-                     double dt_spring, int threads) {
-  const Index n = s.size();
+void add_pair_forces(const ParticleForceSum& forces, Index n, int threads) {
 #pragma omp parallel num_threads(threads)
   {
-    const ParticleForceSum sum(s, list, pf, field, dt_spring);
     const IndexRange mine = thread_share(n);
-    for (Index i = mine.begin; i < mine.end; ++i) sum.add(i);
+    for (Index i = mine.begin; i < mine.end; ++i) forces.add(i);
   }
 }
 

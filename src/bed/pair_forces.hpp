@@ -57,8 +57,9 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
                     PairForces& out, int threads);
 
 // Pass 2 for one particle: its walls and its slots' results added to F_i,
-// τ_i. Built once per pass (raw pointers, so the per-particle call inlines
-// into the integrator's loop with nothing to reload).
+// τ_i (written into `s`; each add(i) touches particle i only, so threads may
+// share one object). Built once per pass (raw pointers, so the per-particle
+// call inlines into the integrator's loop with nothing to reload).
 class ParticleForceSum {
  public:
   ParticleForceSum(BedState& s, const NeighborList& list, const PairForces& pf, const ForceField& field,
@@ -111,9 +112,8 @@ class ParticleForceSum {
   const double *fx_, *fy_, *fz_, *ux_, *uy_, *uz_;
 };
 
-// Pass 2 alone (no integration): every particle's sum (the initial forces
-// of a phase).
-void add_pair_forces(BedState& s, const NeighborList& list, const PairForces& pf, const ForceField& field,
-                     double dt_spring, int threads);
+// Pass 2 alone (no integration) for particles 0..n−1: the initial forces
+// of a phase.
+void add_pair_forces(const ParticleForceSum& forces, Index n, int threads);
 
 }  // namespace impactdem::bed

@@ -37,40 +37,44 @@ DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, doub
   double max_d2 = 0.0;
   int bad = 0;
 #pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
-  for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
-    kick_one(s, i);
-    const double d2 = drift_one(s, field, dt, new_radius, i);
-    // max is exact, so the reduction does not depend on the thread count
-    max_d2 = std::max(max_d2, d2);
-    bad |= !(d2 < 1e300);
+  {
+    const IndexRange mine = thread_share(n);
+    for (Index i = mine.begin; i < mine.end; ++i) {
+      kick_one(s, i);
+      const double d2 = drift_one(s, field, dt, new_radius, i);
+      // max is exact, so the reduction does not depend on the thread count
+      max_d2 = std::max(max_d2, d2);
+      bad |= !(d2 < 1e300);
+    }
   }
   return finish(max_d2, bad);
 }
 
-void sum_and_kick(BedState& s, const ForceSum& sum, int threads) {
+void sum_and_kick(BedState& s, const ParticleForceSum& forces, int threads) {
   const Index n = s.size();
 #pragma omp parallel num_threads(threads)
   {
-    const ParticleForceSum forces(s, sum.list, sum.pairs, sum.field, sum.dt_spring);
-    for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
+    const IndexRange mine = thread_share(n);
+    for (Index i = mine.begin; i < mine.end; ++i) {
       forces.add(i);
       kick_one(s, i);
     }
   }
 }
 
-DriftResult sum_kick_kick_drift(BedState& s, const ForceSum& sum, double dt, double new_radius, int threads) {
+DriftResult sum_kick_kick_drift(BedState& s, const ParticleForceSum& forces, const ForceField& field, double dt,
+                                double new_radius, int threads) {
   const Index n = s.size();
   double max_d2 = 0.0;
   int bad = 0;
 #pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
   {
-    const ParticleForceSum forces(s, sum.list, sum.pairs, sum.field, sum.dt_spring);
-    for (Index i = thread_share(n).begin, end = thread_share(n).end; i < end; ++i) {
+    const IndexRange mine = thread_share(n);
+    for (Index i = mine.begin; i < mine.end; ++i) {
       forces.add(i);
       kick_one(s, i);  // end of step n
-    kick_one(s, i);  // start of step n+1
-      const double d2 = drift_one(s, sum.field, dt, new_radius, i);
+      kick_one(s, i);  // start of step n+1
+      const double d2 = drift_one(s, field, dt, new_radius, i);
       max_d2 = std::max(max_d2, d2);
       bad |= !(d2 < 1e300);
     }

@@ -13,7 +13,6 @@
 // fused and the split forms run the same expressions in the same order, so
 // they give the same bits (tests/unit_bed_determinism.cpp checks it).
 #include "bed/bed_state.hpp"
-#include "bed/neighbor_list.hpp"
 #include "bed/pair_forces.hpp"
 
 namespace impactdem::bed {
@@ -27,18 +26,11 @@ struct DriftResult {
 // `new_radius` ≥ 0 sets every radius (growth).
 DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads);
 
-// The pair pass's results to sum into F, τ (bed/pair_forces.hpp); dt_spring
-// is the Δt the wall springs advance by.
-struct ForceSum {
-  const NeighborList& list;
-  const PairForces& pairs;
-  const ForceField& field;
-  double dt_spring;
-};
-
-// Force sum, then the closing half kick of the step.
-void sum_and_kick(BedState& s, const ForceSum& sum, int threads);
+// Force sum (of the pair pass's results into s, bed/pair_forces.hpp), then
+// the closing half kick of the step.
+void sum_and_kick(BedState& s, const ParticleForceSum& forces, int threads);
 // Force sum, closing kick, opening kick and drift (and the reset) in one pass.
-DriftResult sum_kick_kick_drift(BedState& s, const ForceSum& sum, double dt, double new_radius, int threads);
+DriftResult sum_kick_kick_drift(BedState& s, const ParticleForceSum& forces, const ForceField& field, double dt,
+                                double new_radius, int threads);
 
 }  // namespace impactdem::bed
