@@ -1,41 +1,71 @@
-# One library with all the physics and I/O; the executable is only the CLI.
-file(GLOB_RECURSE IMPACTDEM_LIB_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/fewbody/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bed/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
-add_library(impactdem_core STATIC ${IMPACTDEM_LIB_SOURCES})
-target_include_directories(impactdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The bed's pair kernel on wider vectors (bed/pair_kernel.hpp): only these two
-# files get ISA flags; the code chooses at run time what the CPU supports, so
-# the build stays portable. Bitwise the same results on every path. (-mfma
+# One static library per folder (layer), linked along cmake/layers.cmake, so a
+# folder's link line is exactly the layers it may use; the executable is only
+# the CLI. impactdem_core (all layers) is what the tests link.
+include(${PROJECT_SOURCE_DIR}/cmake/layers.cmake)
+
+set(IMPACTDEM_LIBS_physics Eigen3::Eigen)
+set(IMPACTDEM_LIBS_scene tomlplusplus::tomlplusplus)
+set(IMPACTDEM_LIBS_engine OpenMP::OpenMP_CXX)
+set(IMPACTDEM_LIBS_output nlohmann_json::nlohmann_json)
+set(IMPACTDEM_LIBS_bed nlohmann_json::nlohmann_json)
+set(IMPACTDEM_LIBS_fewbody SUNDIALS::arkode SUNDIALS::nvecserial)
+set(IMPACTDEM_LIBS_runs OpenMP::OpenMP_CXX)
+set(IMPACTDEM_LIBS_validation "")
+set(IMPACTDEM_LIBS_study GSL::gsl)
+set(IMPACTDEM_LIBS_cli CLI11::CLI11)
+
+foreach(layer IN LISTS IMPACTDEM_LAYERS)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  list(TRANSFORM IMPACTDEM_LAYER_DEPS_${layer} PREPEND impactdem_ OUTPUT_VARIABLE deps)
+  if(layer STREQUAL "cli")
+    add_executable(impactdem ${sources})
+    target_link_libraries(impactdem PRIVATE ${deps} ${IMPACTDEM_LIBS_cli})
+    add_dependencies(impactdem check_layers)
+  elseif(sources)
+    add_library(impactdem_${layer} STATIC ${sources})
+    target_include_directories(impactdem_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(impactdem_${layer} PUBLIC ${deps} ${IMPACTDEM_LIBS_${layer}})
+    add_dependencies(impactdem_${layer} check_layers)
+  else()  # header-only layer
+    add_library(impactdem_${layer} INTERFACE)
+    target_include_directories(impactdem_${layer} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(impactdem_${layer} INTERFACE ${deps} ${IMPACTDEM_LIBS_${layer}})
+  endif()
+endforeach()
+
+# Every build checks the include graph first (fails naming the include).
+add_custom_target(check_layers
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the layering of src/ (cmake/layers.cmake)" VERBATIM)
+
+add_library(impactdem_core INTERFACE)
+foreach(layer IN LISTS IMPACTDEM_LAYERS)
+  if(NOT layer STREQUAL "cli")
+    target_link_libraries(impactdem_core INTERFACE impactdem_${layer})
+  endif()
+endforeach()
+
+# The bed's pair kernel on wider vectors (engine/pair_kernel.hpp): only these
+# two files get ISA flags; the code chooses at run time what the CPU supports,
+# so the build stays portable. Bitwise the same results on every path. (-mfma
 # only because Eigen's headers refuse -mavx512f without it; with
 # -ffp-contract=off GCC emits no FMA for our expressions — checked with
-# objdump, docs/performance.md; GCC 12's simd header warns spuriously
-# there about its masked sqrt.)
+# objdump, docs/performance.md; GCC 12's simd header warns spuriously there
+# about its masked sqrt.)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bed/pair_kernel_avx2.cpp
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx2.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bed/pair_kernel_avx512.cpp
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx512.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-Wno-maybe-uninitialized")
-  target_compile_definitions(impactdem_core PRIVATE IMPACTDEM_X86_KERNELS=1)
+  target_compile_definitions(impactdem_engine PRIVATE IMPACTDEM_X86_KERNELS=1)
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bed/pair_kernel.cpp
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")  # the same, with IMPACTDEM_NATIVE
-target_compile_definitions(impactdem_core PUBLIC
+
+# Build identity (provenance.json, checkpoints, bench.json): output/ owns it.
+target_compile_definitions(impactdem_output PUBLIC
   IMPACTDEM_VERSION="${PROJECT_VERSION}"
   IMPACTDEM_GIT="${IMPACTDEM_GIT}"
   IMPACTDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACTDEM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
   IMPACTDEM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
-target_link_libraries(impactdem_core PUBLIC
-  SUNDIALS::arkode SUNDIALS::nvecserial Eigen3::Eigen GSL::gsl
-  tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
-  OpenMP::OpenMP_CXX)
-
-file(GLOB IMPACTDEM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(impactdem ${IMPACTDEM_CLI_SOURCES})
-target_link_libraries(impactdem PRIVATE impactdem_core)

@@ -23,3 +23,12 @@ foreach(t unit_cli unit_sweep)
     add_dependencies(${t} impactdem)
   endif()
 endforeach()
+
+# The layering (cmake/layers.cmake): the tree as it is passes, and an include
+# of scene/ planted in engine/ is caught (so the check can fail).
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layering_catches_engine_including_scene
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_probe
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_probe.cmake)
+set_tests_properties(layering layering_catches_engine_including_scene PROPERTIES LABELS unit TIMEOUT 60)

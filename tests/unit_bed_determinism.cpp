@@ -3,10 +3,10 @@
 // fused step equals the split one.
 #include <gtest/gtest.h>
 
-#include "bed/bed_engine.hpp"
+#include "engine/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/bed_protocol.hpp"
-#include "bed/pair_kernel.hpp"
+#include "engine/pair_kernel.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;
@@ -71,7 +71,7 @@ TEST(BedDeterminism, ObservablesDoNotDependOnThreads) {
 
 TEST(BedDeterminism, SameBitsForEveryPairKernel) {
   // The pair pass evaluates its contacts 1, 2, 4 or 8 at a time depending on
-  // the CPU (bed/pair_kernel.hpp): the trajectory must not notice.
+  // the CPU (engine/pair_kernel.hpp): the trajectory must not notice.
   const std::string chosen = pair_kernel().name;
   use_pair_kernel("scalar");
   const std::uint64_t reference = run(2, 500);

@@ -6,7 +6,7 @@
 
 #include <map>
 
-#include "bed/bed_engine.hpp"
+#include "engine/bed_engine.hpp"
 #include "bed/bed_random.hpp"
 #include "physics/contact_force.hpp"
 #include "physics/contact_kinematics.hpp"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "bed/bed_engine.hpp"
+#include "engine/bed_engine.hpp"
 #include "bed/bed_random.hpp"
 
 using namespace impactdem;

@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "bed/bed_engine.hpp"
+#include "engine/bed_engine.hpp"
 #include "bed/bed_random.hpp"
-#include "bed/cell_grid.hpp"
-#include "bed/neighbor_list.hpp"
+#include "engine/cell_grid.hpp"
+#include "engine/neighbor_list.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;

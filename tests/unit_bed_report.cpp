@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "bed/bed_random.hpp"
-#include "bed/lammps_export.hpp"
+#include "output/lammps_export.hpp"
 #include "bed/surface_profile.hpp"
-#include "bed/vtk_writer.hpp"
+#include "output/vtk_writer.hpp"
 #include <cstring>
 #include <unistd.h>
 
@@ -128,7 +128,7 @@ TEST(BedVtk, PolyDataHasTheFieldsAndRawAppendedBlocks) {
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include "bed/bench.hpp"
+#include "runs/bench.hpp"
 
 TEST(BedBench, WritesBenchJsonAndTheLammpsBedAndReusesIt) {
   namespace fs = std::filesystem;

@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bed/bed_run.hpp"
-#include "bed/checkpoint.hpp"
+#include "runs/bed_run.hpp"
+#include "output/checkpoint.hpp"
 #include "scene/scene.hpp"
 
 using namespace impactdem;

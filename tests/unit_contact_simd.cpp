@@ -1,4 +1,4 @@
-// The bed's pair kernels (bed/pair_kernel.hpp) evaluate the foundation's
+// The bed's pair kernels (engine/pair_kernel.hpp) evaluate the foundation's
 // contact law on 1, 2, 4 or 8 lanes, straight from neighbour-list slots. On
 // random contacts covering every branch of the law — stick and slip,
 // loading and unloading, pairs that are just apart, springs that are zero or
@@ -16,8 +16,8 @@
 #include <array>
 #include <vector>
 
-#include "bed/pair_kernel.hpp"
-#include "bed/periodic_box.hpp"
+#include "engine/pair_kernel.hpp"
+#include "engine/periodic_box.hpp"
 #include "physics/contact_force.hpp"
 
 using namespace impactdem;

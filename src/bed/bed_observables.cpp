@@ -1,4 +1,5 @@
 #include "bed/bed_observables.hpp"
+#include "output/fnv1a.hpp"
 
 #include <algorithm>
 #include <cmath>

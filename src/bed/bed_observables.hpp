@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "bed/bed_state.hpp"
-#include "bed/neighbor_list.hpp"
-#include "bed/pair_forces.hpp"
+#include "engine/bed_state.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/pair_forces.hpp"
 
 namespace impactdem::bed {
 
@@ -33,14 +33,5 @@ std::vector<std::int32_t> contact_counts(const BedState& s, const NeighborList& 
 // wall springs and flags, and the contact history (owner id, partner id, ξ_s).
 std::uint64_t state_hash(const BedState& s, const NeighborList& list);
 
-// FNV-1a 64 over raw bytes, chained from `h`.
-inline std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < size; ++k) {
-    h ^= p[k];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 }  // namespace impactdem::bed

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "bed/bed_engine.hpp"
+#include "engine/bed_engine.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem::bed {

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bed/bed_engine.hpp"
+#include "engine/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/surface_profile.hpp"
 

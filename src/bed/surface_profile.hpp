@@ -13,8 +13,8 @@
 // once by the h_s it gives (one fixed-point refinement).
 #include <vector>
 
-#include "bed/bed_state.hpp"
-#include "bed/periodic_box.hpp"
+#include "engine/bed_state.hpp"
+#include "engine/periodic_box.hpp"
 
 namespace impactdem::bed {
 

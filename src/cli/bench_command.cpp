@@ -1,7 +1,7 @@
 // impactdem bench --grains N --steps S --threads T -o DIR
 // Times the bed engine on a dense settled bed and writes the same bed for
 // the LAMMPS peer benchmark (src/bed/bench.hpp, docs/performance.md).
-#include "bed/bench.hpp"
+#include "runs/bench.hpp"
 #include "cli/commands.hpp"
 
 namespace impactdem::cli {

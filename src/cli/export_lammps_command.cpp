@@ -5,10 +5,10 @@
 #include <iostream>
 #include <numbers>
 
-#include "bed/checkpoint.hpp"
-#include "bed/lammps_export.hpp"
+#include "output/checkpoint.hpp"
+#include "output/lammps_export.hpp"
 #include "cli/commands.hpp"
-#include "io/output_dir.hpp"
+#include "output/output_dir.hpp"
 
 namespace impactdem::cli {
 

@@ -1,10 +1,10 @@
 // impactdem run SCENE.toml -o DIR [--set section.key=value]... [--threads N] [--resume]
 #include <iostream>
 
-#include "bed/bed_run.hpp"
+#include "runs/bed_run.hpp"
 #include "cli/commands.hpp"
-#include "fewbody/explicit_run.hpp"
-#include "io/run_options.hpp"
+#include "runs/explicit_run.hpp"
+#include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem::cli {

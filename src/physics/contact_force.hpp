@@ -6,7 +6,7 @@
 // evaluated, with r_c,i = −R_i n̂ and r_c,j = R_j n̂, as
 //   u = n̂ × F_s,   τ_i = −R_i u,   τ_j = −R_j u
 // (one cross product; the bed stores u per contact and each grain scales it
-// by its own radius, bed/pair_forces.hpp).
+// by its own radius, engine/pair_forces.hpp).
 #include "physics/contact_kinematics.hpp"
 #include "physics/contact_params.hpp"
 #include "physics/normal_law.hpp"

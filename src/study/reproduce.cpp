@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "bed/impact_run.hpp"
+#include "runs/impact_run.hpp"
 #include "study/study_report.hpp"
 #include "study/sweep_runner.hpp"
 

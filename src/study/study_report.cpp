@@ -9,8 +9,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "io/gnuplot.hpp"
-#include "io/output_dir.hpp"
+#include "output/gnuplot.hpp"
+#include "output/output_dir.hpp"
 
 namespace impactdem {
 namespace fs = std::filesystem;

@@ -21,8 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bed/impact_run.hpp"
-#include "io/output_dir.hpp"
+#include "runs/impact_run.hpp"
+#include "output/output_dir.hpp"
 
 extern char** environ;
 

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fewbody/integrate.hpp"
-#include "io/gnuplot.hpp"
-#include "io/output_dir.hpp"
+#include "output/gnuplot.hpp"
+#include "output/output_dir.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/stability.hpp"
 #include "validation/contact_cases.hpp"

@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+# Usage: cmake -DSRC=<repo>/src -P cmake/check_layers.cmake
+# Fails (exit ≠ 0) naming file, line and the include when a source file in
+# src/<layer>/ includes "<other>/…" for a layer <other> that cmake/layers.cmake
+# does not allow below <layer>. Lists every violation, not just the first.
+include(${CMAKE_CURRENT_LIST_DIR}/layers.cmake)
+if(NOT SRC)
+  message(FATAL_ERROR "check_layers: pass -DSRC=<repo>/src")
+endif()
+set(violations "")
+foreach(layer IN LISTS IMPACTDEM_LAYERS)
+  file(GLOB files ${SRC}/${layer}/*.hpp ${SRC}/${layer}/*.cpp)
+  foreach(f IN LISTS files)
+    file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"/]+)/.*$" "\\1" target "${line}")
+      if(target STREQUAL line)
+        string(APPEND violations "\n  ${f}: ${line} (includes must be \"<layer>/file\")")
+      elseif(NOT target IN_LIST IMPACTDEM_LAYER_CLOSURE_${layer})
+        string(APPEND violations
+          "\n  ${f}: ${line} — layer '${layer}' may use only: ${IMPACTDEM_LAYER_CLOSURE_${layer}}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+# A folder under src/ that is not in the table is a layer nobody placed.
+file(GLOB entries LIST_DIRECTORIES true ${SRC}/*)
+foreach(e IN LISTS entries)
+  get_filename_component(name ${e} NAME)
+  if(IS_DIRECTORY ${e} AND NOT name IN_LIST IMPACTDEM_LAYERS)
+    string(APPEND violations "\n  ${e}: folder not in cmake/layers.cmake")
+  endif()
+endforeach()
+if(violations)
+  message(FATAL_ERROR "layering violated (cmake/layers.cmake):${violations}")
+endif()

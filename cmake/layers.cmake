@@ -1,0 +1,31 @@
+# The layers of src/ (docs/architecture.md): one folder = one library target,
+# and a folder may include only its own headers and those of the layers listed
+# after it (and, transitively, theirs). This table is the one home of the
+# layering: src/CMakeLists.txt builds the targets from it, and
+# cmake/check_layers.cmake (run by every build and by the CTest test
+# `layering`) fails when a source includes a header of a layer it may not use.
+set(IMPACTDEM_LAYERS physics scene engine output bed fewbody runs validation study cli)
+set(IMPACTDEM_LAYER_DEPS_physics "")
+set(IMPACTDEM_LAYER_DEPS_scene physics)
+set(IMPACTDEM_LAYER_DEPS_engine physics)
+set(IMPACTDEM_LAYER_DEPS_output engine scene)
+set(IMPACTDEM_LAYER_DEPS_bed engine scene output)
+set(IMPACTDEM_LAYER_DEPS_fewbody physics scene)
+set(IMPACTDEM_LAYER_DEPS_runs bed fewbody output)
+set(IMPACTDEM_LAYER_DEPS_validation fewbody output)
+set(IMPACTDEM_LAYER_DEPS_study runs)
+set(IMPACTDEM_LAYER_DEPS_cli study validation)
+
+# IMPACTDEM_LAYER_CLOSURE_<layer>: every layer <layer> may include, itself first.
+foreach(layer IN LISTS IMPACTDEM_LAYERS)
+  set(closure ${layer})
+  set(todo ${IMPACTDEM_LAYER_DEPS_${layer}})
+  while(todo)
+    list(POP_FRONT todo dep)
+    if(NOT dep IN_LIST closure)
+      list(APPEND closure ${dep})
+      list(APPEND todo ${IMPACTDEM_LAYER_DEPS_${dep}})
+    endif()
+  endwhile()
+  set(IMPACTDEM_LAYER_CLOSURE_${layer} ${closure})
+endforeach()

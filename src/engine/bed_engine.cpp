@@ -1,0 +1,108 @@
+#include "engine/bed_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/verlet_step.hpp"
+
+namespace impactdem::bed {
+
+BedEngine::BedEngine(BedState state, const EngineConfig& config)
+    : state_(std::move(state)), config_(config) {
+  if (config_.threads < 1) config_.threads = 1;
+  state_.set_time_step(config_.dt);
+  state_.update_index_of_id();
+}
+
+void BedEngine::rebuild(bool wrap_and_sort) {
+  const int nt = config_.threads;
+  // The history leaves the slots (keyed by ids) before anything moves.
+  const ContactHistory history = list_.history(state_.id);
+  const Index n = state_.size();
+  if (wrap_and_sort) {
+    // x into [0, L) in x and y (the list and the minimum image assume it)
+#pragma omp parallel for schedule(static) num_threads(nt)
+    for (Index i = 0; i < n; ++i) config_.field.box.wrap(state_.x[i]);
+  }
+  grid_.build(state_.x, config_.field.box, cutoff());
+  if (wrap_and_sort && config_.sort_every > 0 && counters_.builds % config_.sort_every == 0) {
+    // Spatial sort: particles in cell order (a stable counting sort), so a
+    // particle's neighbours sit close to it in memory.
+    state_.permute(grid_.members(), nt);
+    grid_.build(state_.x, config_.field.box, cutoff());
+    ++counters_.sorts;
+  }
+  list_.build(state_.x, state_.id, grid_, config_.field.box, cutoff(), nt);
+  const std::size_t lost = list_.restore(history, state_.id, nt);
+  if (lost > 0)
+    throw EngineError("step " + std::to_string(counters_.step) + ": " + std::to_string(lost) +
+                      " touching pairs fell outside the neighbour cutoff — particles moved more "
+                      "than the skin in one step (explosion or far too large a time step)");
+  state_.x_ref = state_.x;
+  // the projectile's partners: grains within R_p + R_max + skin
+  if (projectile_) build_projectile_candidates(*projectile_, state_, config_.field.box, config_.max_radius + config_.skin);
+  ++counters_.builds;
+  force_rebuild_ = false;
+}
+
+void BedEngine::pair_pass(double dt_spring) {
+  evaluate_pairs(state_, list_, config_.field, dt_spring, pair_forces_, config_.threads);
+  // serially, before the grains' sums: a fixed order for the reactions
+  if (projectile_) add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
+}
+
+void BedEngine::start_phase() {
+  rebuild(true);
+  reset_forces(state_, config_.field, config_.threads);
+  pair_pass(0.0);
+  add_pair_forces(ParticleForceSum(state_, list_, pair_forces_, config_.field, 0.0), state_.size(), config_.threads);
+}
+
+void BedEngine::resume(const ContactHistory& history, const EngineCounters& counters) {
+  counters_ = counters;
+  grid_.build(state_.x_ref, config_.field.box, cutoff());
+  list_.build(state_.x_ref, state_.id, grid_, config_.field.box, cutoff(), config_.threads);
+  const std::size_t lost = list_.restore(history, state_.id, config_.threads);
+  if (lost > 0)
+    throw EngineError("checkpoint: " + std::to_string(lost) +
+                      " stored contacts have no pair in the rebuilt neighbour list (corrupt checkpoint)");
+  if (projectile_) build_projectile_candidates(*projectile_, state_, config_.field.box, config_.max_radius + config_.skin);
+}
+
+void BedEngine::advance(std::int64_t steps) {
+  if (steps <= 0) return;
+  const int nt = config_.threads;
+  const double dt = config_.dt;
+  const double limit2 = 0.25 * config_.skin * config_.skin;  // (skin/2)²
+  const ForceField& field = config_.field;
+  // the projectile's opening kick and drift, with the grains'
+  auto projectile_drift = [&](DriftResult& d) {
+    if (!projectile_) return;
+    kick_projectile(*projectile_, dt);
+    const double p2 = drift_projectile(*projectile_, dt);
+    d.max_displacement2 = std::max(d.max_displacement2, p2);
+    d.finite = d.finite && std::isfinite(p2);
+  };
+  DriftResult drift = kick_and_drift(state_, field, dt, growth_.radius_at(counters_.step + 1), nt);
+  projectile_drift(drift);
+  for (std::int64_t k = 0; k < steps; ++k) {
+    const std::int64_t s = counters_.step + 1;  // the step being completed
+    if (!drift.finite)
+      throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
+    if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
+    pair_pass(dt);
+    const ParticleForceSum sum(state_, list_, pair_forces_, field, dt);
+    if (k + 1 == steps) {
+      sum_and_kick(state_, sum, nt);
+      if (projectile_) kick_projectile(*projectile_, dt);
+    } else {
+      drift = sum_kick_kick_drift(state_, sum, field, dt, growth_.radius_at(s + 1), nt);
+      if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s
+      projectile_drift(drift);
+    }
+    counters_.step = s;
+  }
+}
+
+}  // namespace impactdem::bed

@@ -1,0 +1,112 @@
+#pragma once
+// The bed engine: owns the state, the cell grid and the neighbour list, and
+// fixes the order of a step in one place (advance()):
+//
+//   1. v += Δt/2 F/m, ω += Δt/2 τ/I; x += Δt v      (radius set if growing)
+//   2. if max |x − x_ref| > skin/2: rebuild (wrap, sort every k-th, list,
+//      history carried by ids)
+//   3. the pair pass from x(t+Δt) and the half-step v, ω (every list slot;
+//      springs advanced by v_s Δt inside evaluate_contact, pair_forces.hpp);
+//      then the projectile (impact phase, projectile.hpp) adds its forces
+//      and reactions, serially
+//   4. per particle: F, τ summed (walls, then its slots), then
+//      v += Δt/2 F/m, ω += Δt/2 τ/I
+//
+// Step 4 and step 1 of the next step run in one pass unless a sample falls
+// between.
+// Everything is a pure function of the state and the list, so results are
+// bitwise independent of the thread count.
+#include <cstdint>
+#include <stdexcept>
+
+#include "engine/bed_state.hpp"
+#include "engine/cell_grid.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/pair_forces.hpp"
+#include "engine/projectile.hpp"
+
+namespace impactdem::bed {
+
+class EngineError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EngineConfig {
+  ForceField field;
+  double dt = 5e-6;          // [s]
+  double skin = 0.2e-3;      // Verlet-list skin [m]
+  double max_radius = 1e-3;  // largest radius any grain reaches: cutoff = 2 R_max + skin
+  int threads = 1;
+  int sort_every = 1;        // spatial sort every k-th list build; 0 = never
+};
+
+// Growth: for steps first < s ≤ first + steps, every radius is
+//   R(s) = R_target · (s − first)/steps       (linear, R = R_target at the end)
+struct GrowthSchedule {
+  bool active = false;
+  std::int64_t first = 0;
+  std::int64_t steps = 0;
+  double target = 0.0;
+  double radius_at(std::int64_t s) const {
+    if (!active || s <= first || s > first + steps) return -1.0;
+    return target * (static_cast<double>(s - first) / static_cast<double>(steps));
+  }
+};
+
+struct EngineCounters {
+  std::int64_t step = 0;      // completed steps
+  std::int64_t builds = 0;    // neighbour-list builds so far
+  std::int64_t sorts = 0;     // spatial sorts so far
+};
+
+class BedEngine {
+ public:
+  BedEngine(BedState state, const EngineConfig& config);
+
+  // Start of a phase: rebuild the list and evaluate forces with Δt = 0 for
+  // the springs (the project's "initial forces").
+  void start_phase();
+  // Resume: the list is rebuilt from the stored x_ref (no wrap, no sort —
+  // exactly the list the interrupted run had) and the history reattached.
+  void resume(const ContactHistory& history, const EngineCounters& counters);
+
+  void advance(std::int64_t steps);
+
+  void set_field(const ForceField& field) { config_.field = field; }
+  const ForceField& field() const { return config_.field; }
+  void set_growth(const GrowthSchedule& g) { growth_ = g; }
+  void set_threads(int threads) { config_.threads = threads; }
+  // The impact phase's projectile (owned by the caller; nullptr: none). It
+  // joins every step: kicks and drift with the grains, its candidates
+  // rebuilt with the list, its forces after the grains' pass.
+  void set_projectile(Projectile* p) { projectile_ = p; }
+  void force_rebuild() { force_rebuild_ = true; }  // at the next step (tests)
+  void rebuild_now() { rebuild(true); }            // wrap, sort if due, list, history
+
+  const BedState& state() const { return state_; }
+  BedState& mutable_state() { return state_; }
+  const NeighborList& list() const { return list_; }
+  const CellGrid& grid() const { return grid_; }
+  const EngineConfig& config() const { return config_; }
+  const EngineCounters& counters() const { return counters_; }
+  double cutoff() const { return 2.0 * config_.max_radius + config_.skin; }
+  ContactHistory history() const { return list_.history(state_.id); }
+  std::size_t bytes() const { return state_.bytes() + grid_.bytes() + list_.bytes() + pair_forces_.bytes(); }
+
+ private:
+  void rebuild(bool wrap_and_sort);
+  void pair_pass(double dt_spring);
+
+  BedState state_;
+  EngineConfig config_;
+  GrowthSchedule growth_;
+  EngineCounters counters_;
+  CellGrid grid_;
+  NeighborList list_;
+  PairForces pair_forces_;
+  bool force_rebuild_ = false;
+  Projectile* projectile_ = nullptr;
+};
+
+}  // namespace impactdem::bed

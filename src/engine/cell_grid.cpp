@@ -1,0 +1,92 @@
+#include "engine/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace impactdem::bed {
+
+void CellGrid::build(const std::vector<Vec3>& x, const PeriodicBox& box, double cutoff) {
+  // The minimum image is unique only while r_c < L/2.
+  if (!(2.0 * cutoff < box.lx && 2.0 * cutoff < box.ly))
+    throw std::runtime_error("bed box " + std::to_string(box.lx) + " x " + std::to_string(box.ly) +
+                             " m is too small for the neighbour cutoff " + std::to_string(cutoff) +
+                             " m: each period must exceed twice the cutoff (2 (2R + skin))");
+  const Index n = static_cast<Index>(x.size());
+  nx_ = std::max(1, static_cast<int>(std::floor(box.lx / cutoff)));
+  ny_ = std::max(1, static_cast<int>(std::floor(box.ly / cutoff)));
+  cx_ = box.lx / nx_;
+  cy_ = box.ly / ny_;
+  cz_ = cutoff;
+  double zmax = 0.0;
+  for (Index i = 0; i < n; ++i) zmax = std::max(zmax, x[i].z());
+  const long layers_cap = std::max<long>(1, (4L * n + 64) / (static_cast<long>(nx_) * ny_));
+  const double layers = std::floor(zmax / cz_) + 1.0;
+  nz_ = static_cast<int>(std::min<double>(layers, static_cast<double>(layers_cap)));
+
+  // Cell order: tiles of two y rows (one if ny is odd, the last tile takes
+  // three), then z, then the tile's rows, then x — so a particle's
+  // neighbours above and beside it are close in memory too (the spatial
+  // sort follows this order).
+  const int nc = cell_count();
+  rank_.resize(nc);
+  const int tiles = std::max(1, ny_ / 2);
+  int r = 0;
+  for (int s = 0; s < tiles; ++s) {
+    const int y0 = static_cast<int>(static_cast<long>(ny_) * s / tiles);
+    const int y1 = static_cast<int>(static_cast<long>(ny_) * (s + 1) / tiles);
+    for (int iz = 0; iz < nz_; ++iz)
+      for (int iy = y0; iy < y1; ++iy)
+        for (int ix = 0; ix < nx_; ++ix) rank_[(iz * ny_ + iy) * nx_ + ix] = r++;
+  }
+
+  // Stable counting sort of the particle indices by cell rank.
+  cell_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
+  cell_.resize(n);
+  for (Index i = 0; i < n; ++i) {
+    cell_[i] = rank_[cell_of(x[i])];
+    ++cell_start_[cell_[i] + 1];
+  }
+  for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
+  members_.resize(n);
+  std::vector<Index> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (Index i = 0; i < n; ++i) members_[fill[cell_[i]]++] = i;
+}
+
+int CellGrid::cell_of(const Vec3& p) const {
+  // ix = ⌊x/c_x⌋ clamped to [0, n_x − 1] (x is wrapped; the clamp only
+  // catches x = L − ε rounding up); iz clamped at the floor and the cap.
+  const int ix = std::clamp(static_cast<int>(p.x() / cx_), 0, nx_ - 1);
+  const int iy = std::clamp(static_cast<int>(p.y() / cy_), 0, ny_ - 1);
+  const double fz = std::floor(p.z() / cz_);
+  const int iz = fz < 0.0 ? 0 : (fz >= nz_ - 1 ? nz_ - 1 : static_cast<int>(fz));
+  return (iz * ny_ + iy) * nx_ + ix;
+}
+
+int CellGrid::stencil(int c, std::array<int, 27>& out) const {
+  const int ix = c % nx_, iy = (c / nx_) % ny_, iz = c / (nx_ * ny_);
+  int m = 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int z = iz + dz;
+    if (z < 0 || z >= nz_) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = (iy + dy + ny_) % ny_;
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = (ix + dx + nx_) % nx_;
+        const int cell = (z * ny_ + y) * nx_ + xx;
+        if ((nx_ < 3 || ny_ < 3) && std::find(out.begin(), out.begin() + m, cell) != out.begin() + m)
+          continue;  // the same cell reached twice through the period
+        out[m++] = cell;
+      }
+    }
+  }
+  return m;
+}
+
+std::size_t CellGrid::bytes() const {
+  return cell_start_.capacity() * sizeof(Index) + members_.capacity() * sizeof(Index) +
+         cell_.capacity() * sizeof(int) + rank_.capacity() * sizeof(int);
+}
+
+}  // namespace impactdem::bed

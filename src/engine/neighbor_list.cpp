@@ -1,0 +1,143 @@
+#include "engine/neighbor_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace impactdem::bed {
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& id, const CellGrid& grid,
+                         const PeriodicBox& box, double cutoff_in, int threads) {
+  cutoff = cutoff_in;
+  const Index n = static_cast<Index>(x.size());
+  const double cut2 = cutoff * cutoff;
+  const std::vector<Index>& members = grid.members();
+  scratch_.resize(threads);
+  scratch_count_.resize(n);
+
+  // Each thread lists the pairs of one contiguous range of owners; the
+  // ranges are then concatenated in owner order, so the list does not
+  // depend on the thread count.
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const Index begin = static_cast<Index>(static_cast<long>(n) * t / nt);
+    const Index end = static_cast<Index>(static_cast<long>(n) * (t + 1) / nt);
+    std::vector<Index>& buf = scratch_[t];
+    buf.clear();
+    std::array<int, 27> cells;
+    for (Index i = begin; i < end; ++i) {
+      const Vec3 xi = x[i];
+      const Index idi = id[i];
+      const int m = grid.stencil(grid.cell_of(xi), cells);
+      Index count = 0;
+      for (int c = 0; c < m; ++c) {
+        for (Index k = grid.begin(cells[c]); k < grid.end(cells[c]); ++k) {
+          const Index j = members[k];
+          // owner = lower id; |x_i − x_j| < r_c (nearest images)
+          if (id[j] <= idi) continue;
+          if (box.separation(xi, x[j]).squaredNorm() < cut2) {
+            buf.push_back(j);
+            ++count;
+          }
+        }
+      }
+      scratch_count_[i] = count;
+    }
+  }
+  offset.resize(static_cast<std::size_t>(n) + 1);
+  offset[0] = 0;
+  long total = 0;
+  for (Index i = 0; i < n; ++i) {
+    total += scratch_count_[i];
+    if (total > std::numeric_limits<Index>::max())
+      throw std::runtime_error("neighbour list: more than 2^31 pairs");
+    offset[i + 1] = static_cast<Index>(total);
+  }
+  pairs_ = static_cast<std::size_t>(total);
+  const Index padded = static_cast<Index>((total + kSlotBlock - 1) / kSlotBlock * kSlotBlock);
+  owner.assign(padded, 0);
+  partner.assign(padded, 0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const Index begin = static_cast<Index>(static_cast<long>(n) * t / nt);
+    const Index end = static_cast<Index>(static_cast<long>(n) * (t + 1) / nt);
+    std::copy(scratch_[t].begin(), scratch_[t].end(), partner.begin() + offset[begin]);
+    for (Index i = begin; i < end; ++i) std::fill(owner.begin() + offset[i], owner.begin() + offset[i + 1], i);
+  }
+  for (auto& component : spring) component.assign(padded, 0.0);
+  touching.assign(padded, 0);
+
+  // The reverse index, a counting sort of the slots by partner (ascending
+  // slot order within each partner).
+  incoming_offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (Index p = 0; p < offset[n]; ++p) ++incoming_offset[partner[p] + 1];
+  for (Index j = 0; j < n; ++j) incoming_offset[j + 1] += incoming_offset[j];
+  incoming.resize(offset[n]);
+  std::vector<Index>& fill = scratch_count_;  // reused as the fill pointer
+  std::copy(incoming_offset.begin(), incoming_offset.end() - 1, fill.begin());
+  for (Index p = 0; p < offset[n]; ++p) incoming[fill[partner[p]]++] = p;
+}
+
+ContactHistory NeighborList::history(const std::vector<Index>& id) const {
+  ContactHistory h;
+  if (offset.empty()) {  // never built: no history
+    h.offset.assign(id.size() + 1, 0);
+    return h;
+  }
+  const Index n = owners();
+  h.offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (Index i = 0; i < n; ++i)
+    for (Index p = offset[i]; p < offset[i + 1]; ++p) h.offset[id[i] + 1] += touching[p];
+  for (Index k = 0; k < n; ++k) h.offset[k + 1] += h.offset[k];
+  h.partner_id.resize(h.offset[n]);
+  h.spring.resize(h.offset[n]);
+  for (Index i = 0; i < n; ++i) {
+    Index q = h.offset[id[i]];
+    for (Index p = offset[i]; p < offset[i + 1]; ++p) {
+      if (!touching[p]) continue;
+      h.partner_id[q] = id[partner[p]];
+      h.spring[q] = spring_at(p);
+      ++q;
+    }
+  }
+  return h;
+}
+
+std::size_t NeighborList::restore(const ContactHistory& h, const std::vector<Index>& id, int threads) {
+  const Index n = owners();
+  long found = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : found)
+  for (Index i = 0; i < n; ++i) {
+    const Index owner = id[i];
+    const Index hb = h.offset[owner], he = h.offset[owner + 1];
+    if (hb == he) continue;
+    for (Index p = offset[i]; p < offset[i + 1]; ++p) {
+      const Index pid = id[partner[p]];
+      for (Index q = hb; q < he; ++q) {
+        if (h.partner_id[q] == pid) {
+          for (int d = 0; d < 3; ++d) spring[d][p] = h.spring[q][d];
+          touching[p] = 1;
+          ++found;
+          break;
+        }
+      }
+    }
+  }
+  return h.size() - static_cast<std::size_t>(found);
+}
+
+std::size_t NeighborList::bytes() const {
+  std::size_t b = (offset.capacity() + owner.capacity() + partner.capacity() + incoming_offset.capacity() +
+                   incoming.capacity() + scratch_count_.capacity()) *
+                      sizeof(Index) +
+                  touching.capacity();
+  for (const auto& component : spring) b += component.capacity() * sizeof(double);
+  for (const auto& s : scratch_) b += s.capacity() * sizeof(Index);
+  return b;
+}
+
+}  // namespace impactdem::bed

@@ -1,0 +1,81 @@
+#include "engine/pair_forces.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "engine/pair_kernel.hpp"
+#include "engine/thread_share.hpp"
+
+namespace impactdem::bed {
+
+void PairForces::resize(Index slots) {
+  for (auto* group : {&force, &moment})
+    for (auto& component : *group) {
+      // grow by 1/8 at a time, not the vector's doubling: the list's size
+      // drifts by a few slots from build to build
+      if (static_cast<std::size_t>(slots) > component.capacity()) component.reserve(slots + slots / 8);
+      component.resize(slots);
+    }
+}
+
+std::size_t PairForces::bytes() const {
+  std::size_t b = 0;
+  for (const auto* group : {&force, &moment})
+    for (const auto& component : *group) b += component.capacity() * sizeof(double);
+  return b;
+}
+
+void reset_forces(BedState& s, const ForceField& field, int threads) {
+  const Index n = s.size();
+#pragma omp parallel num_threads(threads)
+  {
+    const IndexRange mine = thread_share(n);
+    for (Index i = mine.begin; i < mine.end; ++i) {
+      s.f[i] = field.gravity_on ? Vec3(s.mass[i] * field.gravity) : Vec3::Zero();
+      s.t[i].setZero();
+    }
+  }
+}
+
+void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
+                    PairForces& out, int threads) {
+  const Index slots = list.padded_slots();
+  out.resize(slots);
+  PairSlots v;
+  v.owner = list.owner.data();
+  v.partner = list.partner.data();
+  v.x = s.x.data()->data();
+  v.v = s.v.data()->data();
+  v.w = s.w.data()->data();
+  v.radius = s.radius.data();
+  v.lx = field.box.lx;
+  v.ly = field.box.ly;
+  v.touching = list.touching.data();
+  for (int d = 0; d < 3; ++d) {
+    v.spring[d] = list.spring[d].data();
+    v.force[d] = out.force[d].data();
+    v.moment[d] = out.moment[d].data();
+  }
+  const PairKernel kernel = pair_kernel().run;
+  const Index n = s.size();
+#pragma omp parallel num_threads(threads)
+  {
+    // the slots owned by this thread's particles (thread_share.hpp), cut
+    // at whole blocks: the ranges tile [0, slots)
+    const IndexRange mine = thread_share(n);
+    const auto block_start = [&](Index i) { return list.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock; };
+    const std::int64_t begin = mine.begin == 0 ? 0 : block_start(mine.begin);
+    const std::int64_t end = mine.end == n ? slots : block_start(mine.end);
+    if (end > begin) kernel(v, begin, end, field.contact, dt_spring);
+  }
+}
+
+void add_pair_forces(const ParticleForceSum& forces, Index n, int threads) {
+#pragma omp parallel num_threads(threads)
+  {
+    const IndexRange mine = thread_share(n);
+    for (Index i = mine.begin; i < mine.end; ++i) forces.add(i);
+  }
+}
+
+}  // namespace impactdem::bed

@@ -1,0 +1,57 @@
+// The portable kernels (built with the project's flags) and the choice of
+// kernel at run time.
+#include <cstdlib>
+#include <stdexcept>
+
+#include "engine/pair_kernel_impl.hpp"
+
+namespace impactdem::bed {
+
+void pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+                        double dt) {
+  evaluate_slot_range<double>(s, begin, end, p, dt);
+}
+void pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
+  evaluate_slot_range<stdx::native_simd<double>>(s, begin, end, p, dt);
+}
+
+std::vector<PairKernelInfo> available_pair_kernels() {
+  std::vector<PairKernelInfo> k{{"scalar", pair_kernel_scalar, 1},
+                                {"base", pair_kernel_base, static_cast<int>(stdx::native_simd<double>::size())}};
+#if defined(IMPACTDEM_X86_KERNELS)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2")) k.push_back({"avx2", pair_kernel_avx2, 4});
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma")) k.push_back({"avx512", pair_kernel_avx512, 8});
+#endif
+  return k;
+}
+
+namespace {
+
+PairKernelInfo find_kernel(const std::string& name) {
+  for (const PairKernelInfo& k : available_pair_kernels())
+    if (k.name == name) return k;
+  throw std::runtime_error("pair kernel '" + name + "' is not available in this build or on this CPU");
+}
+
+PairKernelInfo choose_kernel() {
+  if (const char* env = std::getenv("IMPACTDEM_PAIR_KERNEL"); env && *env) return find_kernel(env);
+  return available_pair_kernels().back();
+}
+
+PairKernelInfo& chosen_kernel() {
+  static PairKernelInfo chosen = choose_kernel();
+  return chosen;
+}
+
+}  // namespace
+
+const PairKernelInfo& pair_kernel() { return chosen_kernel(); }
+void use_pair_kernel(const std::string& name) { chosen_kernel() = find_kernel(name); }
+
+void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
+                    const ContactParams& p, double dt) {
+  find_kernel(kernel).run(s, begin, end, p, dt);
+}
+
+}  // namespace impactdem::bed

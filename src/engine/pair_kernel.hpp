@@ -1,0 +1,76 @@
+#pragma once
+// The contact evaluator of the bed's pair pass, W neighbour-list slots per
+// instruction. A kernel reads a block of slots straight from the list and
+// the particle arrays (gathers by the owner and partner indices), evaluates
+// every slot — touching or not, no filter and no compaction — and writes
+// the slot's results into per-slot arrays, zero where the pair does not
+// touch; each particle then sums its slots (engine/pair_forces.hpp). The
+// kernel is the foundation's evaluator (physics/contact_force.hpp)
+// instantiated on a SIMD type — no second copy of the law — and gives
+// bitwise the same results on every instruction set, lane by lane
+// (physics/lanes.hpp), so the choice below never changes a trajectory.
+//
+// Kernels (pair_kernel_*.cpp):
+//   scalar   T = double, one slot at a time (the reference)
+//   base     native_simd<double> of the baseline build (SSE2 on x86-64: 2 lanes)
+//   avx2     4 lanes, a translation unit built with -mavx2 (x86-64 only)
+//   avx512   8 lanes, -mavx512f -mfma (x86-64 only; no FMA is emitted:
+//            -ffp-contract=off), hardware gathers
+// The widest the CPU supports is taken at the first call; the environment
+// variable IMPACTDEM_PAIR_KERNEL (scalar, base, avx2, avx512) overrides it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "physics/contact_params.hpp"
+
+namespace impactdem::bed {
+
+// One pass's view of the slots and the particles (raw pointers, SI units).
+// Particle vectors are packed xyz triplets by particle index (BedState).
+struct PairSlots {
+  const std::int32_t* owner = nullptr;    // i of each slot
+  const std::int32_t* partner = nullptr;  // j of each slot
+  const double* x = nullptr;              // positions [m]
+  const double* v = nullptr;              // velocities [m/s]
+  const double* w = nullptr;              // angular velocities [1/s]
+  const double* radius = nullptr;         // [m]
+  double lx = 0.0, ly = 0.0;              // periods of the box [m] (minimum image)
+  double* spring[3] = {};                 // in: ξ_s (history); out: updated, 0 where not touching
+  std::uint8_t* touching = nullptr;       // out: 1 if ξ_n > 0 (and |x_ij| > 0)
+  double* force[3] = {};                  // out: F_i, on i (on j: −F_i) [N]; 0 where not touching
+  double* moment[3] = {};                 // out: u = n̂ × F_s [N]: τ_i = −R_i u, τ_j = −R_j u
+};
+
+// Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock.
+using PairKernel = void (*)(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+                            double dt);
+
+struct PairKernelInfo {
+  std::string name;
+  PairKernel run = nullptr;
+  int lanes = 1;
+};
+
+// The kernels this build has and this CPU can run, narrowest first.
+std::vector<PairKernelInfo> available_pair_kernels();
+// The one the pair pass uses (chosen once; see above).
+const PairKernelInfo& pair_kernel();
+// From now on the pair pass uses the named kernel (tests, benchmarks; not
+// while a pass runs); throws if it is not available.
+void use_pair_kernel(const std::string& name);
+// Runs one named kernel; throws if it is not available.
+void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
+                    const ContactParams& p, double dt);
+
+// The instantiations, one per translation unit (pair_kernel_*.cpp).
+void pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+                        double dt);
+void pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
+#if defined(IMPACTDEM_X86_KERNELS)
+void pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
+void pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+                        double dt);
+#endif
+
+}  // namespace impactdem::bed

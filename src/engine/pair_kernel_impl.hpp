@@ -1,0 +1,91 @@
+#pragma once
+// The body of every pair kernel: contact_force.hpp's evaluator on a scalar
+// type T (double or a std::experimental::simd of doubles), over neighbour-
+// list slots in steps of W = lanes(T). Included only by pair_kernel_*.cpp,
+// each built with its own instruction-set flags.
+#include <cstdint>
+
+#include "engine/pair_kernel.hpp"
+#include "engine/periodic_box.hpp"
+#include "physics/contact_force.hpp"
+#include "physics/contact_kinematics.hpp"
+#include "physics/lanes.hpp"
+#include "physics/lanes_simd.hpp"
+
+namespace impactdem::bed {
+
+// Contiguous loads and stores of W lanes, and the contact flags as bytes.
+template <class T> struct LaneIO;
+template <> struct LaneIO<double> {
+  static constexpr int lanes = 1;
+  static double load(const double* p) { return *p; }
+  static void store(double v, double* p) { *p = v; }
+  static void store_flags(bool m, std::uint8_t* p) { *p = m; }
+};
+template <class Abi> struct LaneIO<stdx::simd<double, Abi>> {
+  using T = stdx::simd<double, Abi>;
+  static constexpr int lanes = static_cast<int>(T::size());
+  IMPACTDEM_LANES_INLINE static T load(const double* p) { return T(p, stdx::element_aligned); }
+  IMPACTDEM_LANES_INLINE static void store(const T& v, double* p) { v.copy_to(p, stdx::element_aligned); }
+  IMPACTDEM_LANES_INLINE static void store_flags(const typename T::mask_type& m, std::uint8_t* p) {
+    for (int l = 0; l < lanes; ++l) p[l] = m[l];
+  }
+};
+
+// Indexed loads: lane l gets a[idx[l]] (stride 1) or component d of the
+// packed triplet idx[l] (a[3 idx[l] + d]). A kernel may specialise it
+// (hardware gathers, pair_kernel_avx512.cpp); it only moves data.
+template <class T> struct SlotGather;
+template <> struct SlotGather<double> {
+  static double one(const double* a, const std::int32_t* idx) { return a[idx[0]]; }
+  static V3<double> three(const double* a, const std::int32_t* idx) {
+    const double* p = a + 3 * static_cast<std::int64_t>(idx[0]);
+    return {p[0], p[1], p[2]};
+  }
+};
+template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
+  using T = stdx::simd<double, Abi>;
+  IMPACTDEM_LANES_INLINE static T one(const double* a, const std::int32_t* idx) {
+    return T([&](auto l) { return a[idx[l]]; });
+  }
+  IMPACTDEM_LANES_INLINE static V3<T> three(const double* a, const std::int32_t* idx) {
+    const auto component = [&](int d) { return T([&](auto l) { return a[3 * static_cast<std::int64_t>(idx[l]) + d]; }); };
+    return {component(0), component(1), component(2)};
+  }
+};
+
+// Slots [begin, end): x_ij = x_i − x_j of the nearest images, the
+// kinematics, the evaluator; a slot touches when ξ_n > 0 and |x_ij| > 0 (a
+// padding self-pair has |x_ij| = 0). Outside contact every output is 0 and
+// the spring is deleted (SPEC §1).
+template <class T, class G = SlotGather<T>>
+IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t begin, std::int64_t end,
+                                                const ContactParams& p, double dt) {
+  using IO = LaneIO<T>;
+  const auto load3 = [](double* const (&a)[3], std::int64_t c) {
+    return V3<T>{IO::load(a[0] + c), IO::load(a[1] + c), IO::load(a[2] + c)};
+  };
+  const auto store3 = [](const V3<T>& v, double* const (&a)[3], std::int64_t c) {
+    IO::store(v.x, a[0] + c);
+    IO::store(v.y, a[1] + c);
+    IO::store(v.z, a[2] + c);
+  };
+  for (std::int64_t c = begin; c < end; c += IO::lanes) {
+    const std::int32_t* i = s.owner + c;
+    const std::int32_t* j = s.partner + c;
+    const V3<T> xi = G::three(s.x, i), xj = G::three(s.x, j);
+    const V3<T> dx{min_image(xi.x - xj.x, s.lx), min_image(xi.y - xj.y, s.ly), xi.z - xj.z};
+    const Kinematics<T> k = sphere_sphere_kinematics(dx, G::one(s.radius, i), G::one(s.radius, j),
+                                                     G::three(s.v, i), G::three(s.v, j), G::three(s.w, i),
+                                                     G::three(s.w, j));
+    V3<T> spring = load3(s.spring, c);
+    const ContactForceT<T> f = evaluate_contact(p, k, spring, T(dt));
+    const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
+    store3(select(in, spring, zero3<T>()), s.spring, c);
+    store3(select(in, f.force_i, zero3<T>()), s.force, c);
+    store3(select(in, f.n_cross_fs, zero3<T>()), s.moment, c);
+    IO::store_flags(in, s.touching + c);
+  }
+}
+
+}  // namespace impactdem::bed

@@ -1,0 +1,24 @@
+#pragma once
+// Beds reused by many impacts (sweeps): a bed run whose final checkpoint is
+// kept as the settled bed, and an impact run that starts from it.
+#include <filesystem>
+
+#include "runs/run_options.hpp"
+#include "scene/scene.hpp"
+
+namespace impactdem {
+
+// Growth + settling only (the scene's [projectile]/[impact] are ignored);
+// leaves DIR/bed.checkpoint, the settled state. Returns the exit code.
+int prepare_bed(const Scene& scene, const RunOptions& options);
+bool bed_ready(const std::filesystem::path& bed_dir);
+
+// The scene's impact phase on the settled bed of `bed_dir` (which must come
+// from the same bed keys, contact law and Δt: checked). Returns the exit code.
+int run_impact_from_bed(const Scene& scene, const std::filesystem::path& bed_dir, const RunOptions& options);
+
+// `impactdem run` on a scene with [projectile] and [impact]: the bed in
+// DIR/bed (prepared, resumed or reused), then the impact into DIR.
+int run_bed_and_impact(const Scene& scene, const RunOptions& options);
+
+}  // namespace impactdem
