@@ -9,15 +9,17 @@ foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
   target_link_libraries(${name} PRIVATE impactdem_core GTest::gtest_main)
   if(name MATCHES "^unit_")
     set(label unit)
+    set(timeout 300)
   else()
     set(label validation)
+    set(timeout 1500)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label}
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # CLI end-to-end tests drive the built executable.
-foreach(t unit_cli unit_sweep)
+foreach(t unit_cli unit_sweep unit_cli_integrators)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
     add_dependencies(${t} impactdem)

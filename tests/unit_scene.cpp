@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"gamma too big", "gamma_n = 0.6", "gamma_n = 1.0", "gamma_n", 5},
                       BadCase{"gamma negative", "gamma_n = 0.6", "gamma_n = -0.1", "gamma_n", 5},
                       BadCase{"array length", "g = [0.0, 0.0, -9.8]", "g = [0.0, -9.8]", "g", 8},
-                      BadCase{"bad method", "method = \"verlet\"", "method = \"euler\"", "method", 10},
+                      BadCase{"bad method", "method = \"verlet\"", "method = \"leapfrog\"", "method", 10},
                       BadCase{"missing required", "radius = 1e-3\n", "", "radius", 19}));
 
 TEST(Scene, MissingDurationIsNamed) {

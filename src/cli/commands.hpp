@@ -6,6 +6,7 @@ namespace impactdem::cli {
 
 void add_run_command(CLI::App& app);
 void add_contact_command(CLI::App& app);
+void add_integrators_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_export_lammps_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);

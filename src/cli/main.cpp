@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::add_run_command(app);
   cli::add_contact_command(app);
+  cli::add_integrators_command(app);
   cli::add_bench_command(app);
   cli::add_export_lammps_command(app);
   cli::add_sweep_command(app);

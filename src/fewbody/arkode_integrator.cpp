@@ -19,6 +19,7 @@
 #include "fewbody/arkode_model.hpp"
 #include "fewbody/arkode_stepper.hpp"
 #include "fewbody/sundials_check.hpp"
+#include "scene/integrator_names.hpp"
 
 namespace impactdem {
 namespace {
@@ -69,8 +70,8 @@ void check_inputs(const FewBodySystem& sys, const FewBodyState& s,
   if (!(options.duration > 0.0)) fail("duration must be > 0");
   if (!(settings.rtol > 0.0)) fail("rtol must be > 0");
   if (!(settings.atol > 0.0)) fail("atol must be > 0");
-  if (settings.scheme != "explicit" && settings.scheme != "implicit")
-    fail("scheme must be \"explicit\" or \"implicit\" (got \"" + settings.scheme + "\")");
+  if (!find_arkode_table(settings.scheme))
+    fail("unknown scheme \"" + settings.scheme + "\"; valid: " + arkode_scheme_list());
 }
 
 }  // namespace
@@ -109,14 +110,16 @@ ArkodeRun integrate_arkode_with_events(const FewBodySystem& sys, const FewBodySt
   const double length = model.length_scale(e);
   std::vector<arkode::Root> roots = arkode::build_roots(model);
   Evaluation root_eval;
+  const ArkodeTable table = *find_arkode_table(settings.scheme);  // checked above
   arkode::Stepper stepper(
-      settings.scheme == "implicit" ? arkode::Scheme::implicit_dirk : arkode::Scheme::explicit_rk,
+      table.implicit ? arkode::Scheme::implicit_dirk : arkode::Scheme::explicit_rk,
       settings.rtol, [&model](double, const double* yy, double* yd) { return model.rhs(yy, yd); },
       [&](double, const double* yy, double* g) {
         model.decode(yy, root_eval);
         model.evaluate(root_eval);
         arkode::evaluate_roots(model, roots, root_eval, g);
       });
+  if (settings.scheme != "explicit" && settings.scheme != "implicit") stepper.use_table(std::string(table.name));
   auto restart = [&]() {
     std::vector<int> directions;
     for (const auto& r : roots) directions.push_back(r.direction);
@@ -208,6 +211,7 @@ ArkodeRun integrate_arkode_with_events(const FewBodySystem& sys, const FewBodySt
   res.final_state = model.particles(e);
   res.energy_final = mechanical_energy(sys, res.final_state, model.springs(e));
   res.steps = stepper.steps();
+  res.force_evals = stepper.rhs_evals();
   res.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;

@@ -69,7 +69,10 @@ void Stepper::create(double t, int n) {
     // failed on the spinning pair, where the slip direction is stiff.
     // Its degree-4 Hermite dense output (ARKODE caps the degree at q−1)
     // locates the events.
-    sundials_check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+    if (table_.empty())
+      sundials_check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+    else
+      sundials_check(ERKStepSetTableName(mem_, table_.c_str()), "ERKStepSetTableName");
     sundials_check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
     sundials_check(ERKStepSetErrHandlerFn(mem_, error_handler, this), "ERKStepSetErrHandlerFn");
     sundials_check(ERKStepSetMaxNumSteps(mem_, max_steps_per_output), "ERKStepSetMaxNumSteps");
@@ -78,7 +81,10 @@ void Stepper::create(double t, int n) {
     mem_ = sundials_check_ptr(ARKStepCreate(nullptr, rhs_callback, t, y_, ctx_), "ARKStepCreate");
     // order 5: ARK548L2SA_DIRK_8_4_5 (L-stable, stiffly accurate)
     // Pin the table (not just the order): ARK5(4)8L[2]SA, the DIRK half of ARK548L2SA.
-    sundials_check(ARKStepSetTableNum(mem_, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE), "ARKStepSetTableNum");
+    if (table_.empty())
+      sundials_check(ARKStepSetTableNum(mem_, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE), "ARKStepSetTableNum");
+    else
+      sundials_check(ARKStepSetTableName(mem_, table_.c_str(), "ARKODE_ERK_NONE"), "ARKStepSetTableName");
     jac_ = sundials_check_ptr(SUNDenseMatrix(n, n, ctx_), "SUNDenseMatrix");
     ls_ = sundials_check_ptr(SUNLinSol_Dense(y_, jac_, ctx_), "SUNLinSol_Dense");
     // no Jacobian function: ARKODE's difference-quotient dense Jacobian
@@ -187,6 +193,7 @@ long Stepper::steps() {
 
 int Stepper::rhs_callback(double t, N_Vector y, N_Vector ydot, void* self) {
   auto* s = static_cast<Stepper*>(self);
+  ++s->rhs_evals_;
   try {
     if (s->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot))) return 0;
     s->last_error_ = "the right-hand side is not finite at t = " + std::to_string(t);

@@ -50,6 +50,12 @@ class Stepper {
   std::vector<int> roots_found();
   // Internal steps over all restarts.
   long steps();
+  // Right-hand-side evaluations over all restarts (difference-quotient
+  // Jacobian evaluations of the implicit scheme included).
+  long rhs_evals() const { return rhs_evals_; }
+  // A SUNDIALS Butcher table by name (scene/integrator_names.hpp) instead of
+  // the default of the scheme; call before the first restart().
+  void use_table(std::string name) { table_ = std::move(name); }
 
   const std::string& last_error() const { return last_error_; }
 
@@ -79,6 +85,8 @@ class Stepper {
   long steps_done_ = 0;        // steps before the last restart
   long steps_at_restart_ = 0;  // ARKODE's count right after it
   std::string last_error_;
+  std::string table_;          // empty: the scheme's default table
+  long rhs_evals_ = 0;
 };
 
 }  // namespace impactdem::arkode

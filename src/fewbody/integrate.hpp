@@ -1,5 +1,5 @@
 #pragma once
-// The two few-particle integrators behind one call. Both use the contact
+// The few-particle integrators behind one call. Both use the contact
 // evaluators of physics/ — one source of truth for the force law.
 #include "fewbody/system.hpp"
 #include "scene/scene.hpp"
@@ -21,10 +21,16 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
 FewBodyResult integrate_arkode(const FewBodySystem& sys, const FewBodyState& initial,
                                const IntegratorSettings& settings, const IntegrateOptions& options);
 
+// Any other fixed-step scheme of src/schemes/ (docs/integrators.md), Δt = settings.dt.
+// Refuses a Δt above the scheme's own limit (StabilityError) unless settings.allow_unstable_dt.
+FewBodyResult integrate_fixed_step(const FewBodySystem& sys, const FewBodyState& initial,
+                                   const IntegratorSettings& settings, const IntegrateOptions& options);
+
 inline FewBodyResult integrate(const FewBodySystem& sys, const FewBodyState& initial,
                                const IntegratorSettings& settings, const IntegrateOptions& options) {
-  return settings.method == IntegratorMethod::arkode ? integrate_arkode(sys, initial, settings, options)
-                                                     : integrate_verlet(sys, initial, settings, options);
+  if (settings.method == IntegratorMethod::arkode) return integrate_arkode(sys, initial, settings, options);
+  if (settings.method == IntegratorMethod::verlet) return integrate_verlet(sys, initial, settings, options);
+  return integrate_fixed_step(sys, initial, settings, options);
 }
 
 class StabilityError : public std::runtime_error {
@@ -33,7 +39,10 @@ class StabilityError : public std::runtime_error {
 };
 
 // Throws StabilityError naming Δt_crit and a safe Δt when settings.dt is
-// above the limit and the override is off.
+// above the limit and the override is off: velocity Verlet's 2/ω_max for
+// verlet (check_time_step), the running scheme's K_crit/ω_max for the other
+// fixed-step schemes (check_scheme_time_step; both do nothing for arkode's).
 void check_time_step(const FewBodySystem& sys, const IntegratorSettings& settings);
+void check_scheme_time_step(const FewBodySystem& sys, const IntegratorSettings& settings);
 
 }  // namespace impactdem

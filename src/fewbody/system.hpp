@@ -66,6 +66,7 @@ struct FewBodyResult {
   std::vector<FewBodySample> samples;   // at the output interval, first and last included
   std::vector<ContactEpisode> contacts;
   std::int64_t steps = 0;               // Verlet steps, or ARKODE internal steps
+  std::int64_t force_evals = 0;         // force (right-hand-side) evaluations, the start's included
   double energy_initial = 0.0;          // E of mechanical_energy() [J]
   double energy_final = 0.0;
   double wall_seconds = 0.0;

@@ -220,6 +220,7 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
   if (step > steps) step = steps;
   if (result.samples.back().t != t) sample(t);
   result.steps = step;
+  result.force_evals = step + 1;  // one per step and the initial one
   result.contacts = tracker.episodes();
   result.energy_final = mechanical_energy(sys, s, springs_of(cand));
   result.final_state = s;

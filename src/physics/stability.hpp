@@ -1,5 +1,5 @@
 #pragma once
-// Critical time step of velocity Verlet for the stiffest contact mode
+// Critical time step of velocity Verlet (and, below, of any scheme) for the stiffest contact mode
 // (SPEC §3). Verlet on a harmonic oscillator is stable for ω Δt < 2, so
 //   Δt_crit = 2/ω_max,  ω_max² = max((1+γ_n)k_n/m*, 3.5 k_s/m*)
 // with m* the lightest effective mass of any contact the scene can form. The
@@ -28,6 +28,17 @@ inline StabilityLimit stability_limit(const ContactParams& p, double lightest_m_
   s.dt_critical = 2.0 / s.omega_max;
   s.dt_safe = 0.1 * s.dt_critical;
   s.mode = w2_tangential > w2_normal ? "tangential spring" : "normal loading";
+  return s;
+}
+
+// The same for a scheme whose stability limit on x'' = −ω²x is ω Δt < K
+// (docs/integrators.md: K = 2 for velocity Verlet, 2√2 for RK4, …):
+//   Δt_crit = K/ω_max, Δt_safe = Δt_crit/10. K = 0 (explicit Euler, unstable
+// at every Δt) gives Δt_crit = 0.
+inline StabilityLimit stability_limit(const ContactParams& p, double lightest_m_eff, double k_critical) {
+  StabilityLimit s = stability_limit(p, lightest_m_eff);
+  s.dt_critical = k_critical / s.omega_max;
+  s.dt_safe = 0.1 * s.dt_critical;
   return s;
 }
 

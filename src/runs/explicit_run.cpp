@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fewbody/integrate.hpp"
+#include "scene/integrator_names.hpp"
 #include "output/output_dir.hpp"
 
 namespace impactdem {
@@ -62,12 +63,13 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
   io.output_interval = scene.output.interval;
   // Refuse an unstable Δt before anything is written.
   if (scene.integrator.method == IntegratorMethod::verlet) check_time_step(sys, scene.integrator);
+  else check_scheme_time_step(sys, scene.integrator);  // the running scheme's own limit; none for arkode
   const FewBodyResult r = integrate(sys, make_initial_state(scene), scene.integrator, io);
 
   const OutputDir dir(options.out_dir);
   dir.write("trajectory.csv", trajectory_csv(r));
   nlohmann::json summary;
-  summary["integrator"] = scene.integrator.method == IntegratorMethod::arkode ? "arkode" : "verlet";
+  summary["integrator"] = std::string(to_string(scene.integrator.method));
   summary["steps"] = r.steps;
   summary["simulated_time"] = r.final_time;
   summary["wall_seconds"] = r.wall_seconds;

@@ -12,15 +12,32 @@
 
 namespace impactdem {
 
-enum class IntegratorMethod { verlet, arkode };
+// Few-body integrators (docs/integrators.md). verlet is the default and the
+// only one the bed engine runs; arkode is the adaptive reference; the others
+// are the fixed-step schemes of src/schemes/. Names: scene/integrator_names.hpp.
+enum class IntegratorMethod {
+  verlet,
+  arkode,
+  euler,
+  symplectic_euler,
+  position_verlet,
+  beeman,
+  gear3,
+  gear4,
+  gear5,
+  rk4,
+  forest_ruth,
+  omelyan
+};
 
 struct IntegratorSettings {
   IntegratorMethod method = IntegratorMethod::verlet;
-  double dt = 5e-6;                  // Verlet step [s]
+  double dt = 5e-6;                  // fixed step of verlet and the other fixed-step schemes [s]
   double rtol = 1e-8;                // ARKODE relative tolerance
   double atol = 1e-8;                // ARKODE absolute tolerance, dimensionless: scaled per component by
                                      // the contact length and time scales (docs/arkode.md)
-  std::string scheme = "explicit";   // ARKODE: "explicit" (ERKStep) or "implicit" (ARKStep DIRK)
+  std::string scheme = "explicit";   // ARKODE: "explicit" (ERKStep), "implicit" (ARKStep DIRK), or a
+                                     // SUNDIALS Butcher table name (scene/integrator_names.hpp)
   bool allow_unstable_dt = false;    // override of the stability refusal
 };
 

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene/integrator_names.hpp"
 #include "scene/scene.hpp"
 #include "scene/toml_section.hpp"
 
@@ -31,15 +32,14 @@ void read_integrator(const toml::table& t, const std::string& file, IntegratorSe
   TomlSection s(t, "[integrator]", file);
   std::string method = "verlet";
   if (s.read("method", method)) {
-    if (method == "verlet") in.method = IntegratorMethod::verlet;
-    else if (method == "arkode") in.method = IntegratorMethod::arkode;
-    else s.fail("method", "expected \"verlet\" or \"arkode\" (got \"" + method + "\")");
+    if (const auto m = parse_integrator_method(method)) in.method = *m;
+    else s.fail("method", "unknown method \"" + method + "\"; valid: " + integrator_method_list());
   }
   if (s.read("dt", in.dt)) s.check_positive("dt", in.dt);
   if (s.read("rtol", in.rtol)) s.check_positive("rtol", in.rtol);
   if (s.read("atol", in.atol)) s.check_positive("atol", in.atol);
-  if (s.read("scheme", in.scheme) && in.scheme != "explicit" && in.scheme != "implicit")
-    s.fail("scheme", "expected \"explicit\" or \"implicit\" (got \"" + in.scheme + "\")");
+  if (s.read("scheme", in.scheme) && !find_arkode_table(in.scheme))
+    s.fail("scheme", "unknown ARKODE scheme \"" + in.scheme + "\"; valid: " + arkode_scheme_list());
   s.read("allow_unstable_dt", in.allow_unstable_dt);
   s.finish();
 }

@@ -1,0 +1,31 @@
+#pragma once
+// Helpers shared by the two files of the integrator study's cases
+// (integrator_cases.cpp: single contacts; integrator_cases_multi.cpp: the
+// other scenes).
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "validation/integrator_cases.hpp"
+
+namespace impactdem::study_cases {
+
+inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+using Values = std::vector<double>;
+
+const ContactEpisode* first_contact(const FewBodyResult& r);
+// The setup of contact_cases()' case `contact_name`, renamed, with T.
+StudyCase from_contact_case(const std::string& contact_name, const std::string& name);
+// "restitution", "duration", "max_overlap" of the first episode.
+void add_episode_observables(StudyCase& c, std::optional<double> e, std::optional<double> duration,
+                             std::optional<double> max_overlap);
+// "velocities": every v and ω R after the run, error relative to v_scale.
+StudyObservable velocities_after(std::optional<Values> closed, double v_scale);
+
+StudyCase oblique_sliding();
+StudyCase bounce_to_rest();
+StudyCase newton_cradle();
+StudyCase column();
+
+}  // namespace impactdem::study_cases

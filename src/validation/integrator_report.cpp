@@ -1,0 +1,153 @@
+#include "validation/integrator_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "output/gnuplot.hpp"
+#include "output/output_dir.hpp"
+
+namespace impactdem {
+namespace {
+
+std::string fmt(double v, const char* f = "%.3g") {
+  if (!std::isfinite(v)) return "—";
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// "<case>_<scheme>.dat": parameter, wall time, force evaluations, max error (runs with an error only).
+std::string dat_file(const std::vector<StudyRun>& runs, const std::string& c, const std::string& s) {
+  std::string out = "# dt_or_rtol wall_seconds force_evals max_error\n";
+  for (const auto& r : runs)
+    if (r.case_name == c && r.scheme == s && std::isfinite(r.max_error) && r.max_error > 0.0)
+      out += fmt(r.dt ? *r.dt : *r.rtol, "%.6e") + " " + fmt(r.wall_seconds, "%.6e") + " " +
+             std::to_string(r.force_evals) + " " + fmt(r.max_error, "%.6e") + "\n";
+  return out;
+}
+
+std::string plot_body(const StudyCase& c, const std::vector<SchemeSummary>& schemes, bool by_evals) {
+  std::string b = "set title '" + gnuplot_text(c.title) + ": error against " +
+                  (by_evals ? "force evaluations" : "wall time") +
+                  "'\nset logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel '" +
+                  (by_evals ? "force evaluations per run" : "wall time per run [s]") +
+                  "'\nset ylabel 'largest error of the case'\nset grid\nset key outside right\nplot ";
+  for (std::size_t k = 0; k < schemes.size(); ++k)
+    b += (k ? ", " : "") + ("'" + c.name + "_" + schemes[k].name + ".dat' using " + (by_evals ? "3" : "2") +
+                            ":4 with linespoints title '" + gnuplot_text(schemes[k].name) + "'");
+  return b + "\n";
+}
+
+// The cheapest run (by wall time, and by force evaluations) with max error ≤ target.
+std::string cheapest(const std::vector<StudyRun>& runs, const std::string& c, double target, bool by_evals) {
+  const StudyRun* best = nullptr;
+  for (const auto& r : runs) {
+    if (r.case_name != c || !std::isfinite(r.max_error) || r.max_error > target) continue;
+    const bool better = !best || (by_evals ? r.force_evals < best->force_evals : r.wall_seconds < best->wall_seconds);
+    if (better) best = &r;
+  }
+  if (!best) return "none";
+  return best->scheme + " (" + (best->dt ? "Δt " + fmt(*best->dt) + " s" : "rtol " + fmt(*best->rtol)) + ", " +
+         (by_evals ? std::to_string(best->force_evals) + " evals" : fmt(best->wall_seconds) + " s") + ")";
+}
+
+void write_stability_table(std::ostringstream& md, const std::vector<SchemeSummary>& schemes) {
+  md << "## Schemes and measured stability limits\n\n"
+     << "K = ω Δt at the bounded-amplitude limit over 1000 periods (bisection to 1e-4): undamped x'' = −ω²x, "
+        "and the hysteretic law with γ_n = 0.6 (K in units of the stiff branch ω+; docs/integrators.md §4). "
+        "K = 0: the amplitude grows already at K = 0.05.\n\n"
+     << "| scheme | nominal order | force evals / step | doubles / particle | K theory | K measured | "
+        "K damped |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& s : schemes) {
+    if (!s.force_evals_per_step) continue;
+    md << "| " << s.name << " | " << s.order_nominal << " | " << *s.force_evals_per_step << " | "
+       << s.doubles_per_particle << " | " << (s.k_theory ? fmt(*s.k_theory, "%.4f") : "—") << " | "
+       << fmt(s.k_critical.value_or(NAN), "%.4f") << " | " << fmt(s.k_critical_damped.value_or(NAN), "%.4f")
+       << " |\n";
+  }
+  md << "\n";
+}
+
+void write_order_table(std::ostringstream& md, const std::vector<StudyCase>& cases,
+                       const std::vector<SchemeSummary>& schemes) {
+  md << "## Fitted convergence order\n\n"
+     << "Least-squares slope of log(error) against log(Δt) over the rungs Δt ≤ T/20 whose error is above "
+        "1e-13 and whose run did not stop; the error fitted is the case's `order_key` observable (named "
+        "in the header). Each cell: order (points, Δt range as T/k).\n\n| scheme |";
+  for (const auto& c : cases) md << " " << c.name << " (" << c.order_key << ") |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < cases.size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& s : schemes) {
+    if (s.orders.empty()) continue;
+    md << "| " << s.name << " |";
+    for (const auto& o : s.orders)
+      md << " " << fmt(o.order, "%.2f") << " (" << o.points << ", T/" << fmt(o.dt_lo, "%.0f") << "–T/"
+         << fmt(o.dt_hi, "%.0f") << ") |";
+    md << "\n";
+  }
+  md << "\n";
+}
+
+}  // namespace
+
+void write_integrator_report(const IntegratorStudyOptions& options, const std::vector<StudyCase>& cases,
+                             const std::vector<SchemeSummary>& schemes, const std::vector<StudyRun>& runs) {
+  const OutputDir dir(options.out_dir);
+  dir.write_json("integrators.json", study_json(schemes, runs));
+  std::ostringstream md;
+  md << "# Integrator comparison\n\nGenerated by `impactdem integrators" << (options.fast ? " --fast" : "")
+     << "`. Every fixed-step scheme runs each case at Δt = T/k, k ∈ {";
+  for (double k : dt_fractions(options.fast)) md << fmt(k, "%.0f") << (k == dt_fractions(options.fast).back() ? "" : ", ");
+  md << "} (T: closed-form duration of the case's stiffest contact), ARKODE (Dormand–Prince 5(4)) at rtol = atol ∈ {";
+  for (double r : rtol_ladder(options.fast)) md << fmt(r) << (r == rtol_ladder(options.fast).back() ? "" : ", ");
+  md << "}. Errors are against the closed forms where they exist, else against ARKODE at rtol = atol = 1e-12; "
+        "scale-relative observables (velocities: the impact speed; rest overlaps and heights: the width of the "
+        "rest band) are marked in docs/integrators.md. Wall times: medians of up to 3 repeats on this machine. "
+        "Runs past a scheme's stability limit are made anyway (allow_unstable_dt); a run the guards stopped "
+        "has no error.\n\n";
+  write_stability_table(md, schemes);
+  write_order_table(md, cases, schemes);
+
+  md << "## Cheapest scheme for a target error\n\nThe cheapest run whose largest error is at or below the target "
+        "(by wall time; by force evaluations in the second line of each cell).\n\n| case | 1e-2 | 1e-4 | 1e-6 |\n"
+        "|---|---|---|---|\n";
+  for (const auto& c : cases) {
+    md << "| " << c.name << " |";
+    for (double target : {1e-2, 1e-4, 1e-6})
+      md << " " << cheapest(runs, c.name, target, false) << "<br>" << cheapest(runs, c.name, target, true) << " |";
+    md << "\n";
+  }
+  md << "\n";
+
+  const bool plots = gnuplot_available();
+  if (!plots) std::cerr << "impactdem: warning: gnuplot not found, the report will have no plots\n";
+  for (const auto& c : cases) {
+    md << "## " << c.title << " (`" << c.name << "`)\n\nT = " << fmt(c.contact_time) << " s, duration "
+       << fmt(c.duration) << " s. Observables:";
+    for (const auto& o : c.observables)
+      md << " `" << o.key << "` (" << (o.closed_form ? "closed form" : "ARKODE reference")
+         << (o.scale > 0.0 ? ", relative to a scale of " + fmt(o.scale) : "") << ")";
+    md << ".\n\n";
+    for (const auto& s : schemes) dir.write(c.name + "_" + s.name + ".dat", dat_file(runs, c.name, s.name));
+    if (plots) {
+      if (render_png(dir.path(), c.name + "_wall", plot_body(c, schemes, false), 1000, 650))
+        md << "![" << c.name << ": error against wall time](" << c.name << "_wall.png)\n\n";
+      if (render_png(dir.path(), c.name + "_evals", plot_body(c, schemes, true), 1000, 650))
+        md << "![" << c.name << ": error against force evaluations](" << c.name << "_evals.png)\n\n";
+    }
+    md << "| scheme | Δt [s] or rtol | force evals | wall [s] | largest error | stopped |\n|---|---|---|---|---|---|\n";
+    for (const auto& r : runs)
+      if (r.case_name == c.name)
+        md << "| " << r.scheme << " | " << (r.dt ? "Δt " + fmt(*r.dt) : "rtol " + fmt(*r.rtol)) << " | "
+           << r.force_evals << " | " << fmt(r.wall_seconds) << " | " << fmt(r.max_error) << " | "
+           << (r.failure.empty() ? "" : r.failure.substr(0, 120)) << " |\n";
+    md << "\n";
+  }
+  dir.write("report.md", md.str());
+  std::cerr << "integrators: report in " << (dir.path() / "report.md").string() << "\n";
+}
+
+}  // namespace impactdem

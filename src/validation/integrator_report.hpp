@@ -1,0 +1,14 @@
+#pragma once
+// integrators.json, report.md and the work–precision diagrams of
+// `impactdem integrators` (docs/integrators.md §3).
+#include <vector>
+
+#include "validation/integrator_cases.hpp"
+#include "validation/integrator_study.hpp"
+
+namespace impactdem {
+
+void write_integrator_report(const IntegratorStudyOptions& options, const std::vector<StudyCase>& cases,
+                             const std::vector<SchemeSummary>& schemes, const std::vector<StudyRun>& runs);
+
+}  // namespace impactdem
