@@ -30,9 +30,9 @@ namespace {
 // doubles per particle: (N+1) values of x and of θ-with-ω (the θ value itself is not needed: 3N)
 const SchemeInfo info3{IntegratorMethod::gear3, "gear3", 3, 1, 21, std::nullopt, 1.41, false,
                        "Gear 1971 §9; Allen & Tildesley 1987, App. E (4-value)"};
-const SchemeInfo info4{IntegratorMethod::gear4, "gear4", 4, 1, 27, std::nullopt, 0.42, false,
+const SchemeInfo info4{IntegratorMethod::gear4, "gear4", 4, 1, 27, std::nullopt, 0.32, false,
                        "Gear 1971 §9; Allen & Tildesley 1987, App. E (5-value)"};
-const SchemeInfo info5{IntegratorMethod::gear5, "gear5", 5, 1, 33, std::nullopt, 0.48, false,
+const SchemeInfo info5{IntegratorMethod::gear5, "gear5", 5, 1, 33, std::nullopt, 0.40, false,
                        "Gear 1971 §9; Allen & Tildesley 1987, App. E (6-value)"};
 
 constexpr std::array<std::array<double, 6>, 3> c_second = {{

@@ -1,0 +1,94 @@
+// `impactdem integrators` end to end on a small subset (two schemes and
+// ARKODE, two cases, --fast): the fields of integrators.json other tools
+// read, the report, and an unknown scheme refused with the valid names.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result sh(const std::string& cmd) {
+  Result r{0, ""};
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(CliIntegrators, FastSubsetWritesTheDocumentedFields) {
+  const fs::path dir = fs::temp_directory_path() / "impactdem_cli_integrators";
+  fs::remove_all(dir);
+  const Result r = sh(std::string(IMPACTDEM_EXE) + " integrators -o " + dir.string() +
+                      " --fast --schemes verlet,rk4,arkode --cases binary,elastic");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(slurp(dir / "integrators.json"));
+  ASSERT_EQ(j["schemes"].size(), 3u);
+  const std::vector<std::string> names = {"verlet", "rk4", "arkode"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& s = j["schemes"][k];
+    EXPECT_EQ(s["name"], names[k]);
+    for (const char* key : {"order_nominal", "force_evals_per_step", "k_critical", "k_critical_damped", "orders"})
+      EXPECT_TRUE(s.contains(key)) << names[k] << " lacks " << key;
+  }
+  EXPECT_EQ(j["schemes"][0]["order_nominal"], 2);
+  EXPECT_EQ(j["schemes"][0]["force_evals_per_step"], 1);
+  EXPECT_NEAR(j["schemes"][0]["k_critical"].get<double>(), 2.0, 0.04);
+  EXPECT_EQ(j["schemes"][1]["force_evals_per_step"], 4);
+  EXPECT_NEAR(j["schemes"][1]["k_critical"].get<double>(), 2.0 * std::sqrt(2.0), 0.06);
+  EXPECT_TRUE(j["schemes"][2]["k_critical"].is_null());
+  EXPECT_TRUE(j["schemes"][0]["orders"].contains("binary"));
+  EXPECT_TRUE(j["schemes"][0]["orders"].contains("elastic"));
+  // 2 cases × (2 schemes × 5 Δt + 3 tolerances)
+  ASSERT_EQ(j["runs"].size(), 26u);
+  for (const auto& run : j["runs"]) {
+    for (const char* key : {"scheme", "case", "dt", "rtol", "wall_seconds", "force_evals", "errors"})
+      ASSERT_TRUE(run.contains(key)) << run.dump();
+    EXPECT_NE(run["dt"].is_null(), run["rtol"].is_null()) << run.dump();  // one or the other
+    EXPECT_GT(run["force_evals"].get<long>(), 0) << run.dump();
+    for (const char* key : {"restitution", "duration", "max_overlap", "velocities"})
+      EXPECT_TRUE(run["errors"].contains(key)) << run.dump();
+    if (run["case"] == "elastic") {
+      EXPECT_TRUE(run["errors"].contains("energy_drift"));
+    }
+  }
+  const std::string md = slurp(dir / "report.md");
+  for (const char* s : {"Cheapest scheme for a target error", "Fitted convergence order", "K measured"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  if (md.find("binary_wall.png") != std::string::npos) {
+    EXPECT_TRUE(fs::exists(dir / "binary_wall.png"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrators, UnknownSchemeIsRefusedWithTheValidNames) {
+  const fs::path dir = fs::temp_directory_path() / "impactdem_cli_integrators_bad";
+  fs::remove_all(dir);
+  const Result r = sh(std::string(IMPACTDEM_EXE) + " integrators -o " + dir.string() + " --fast --schemes leapfrog");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("leapfrog"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("forest_ruth"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
