@@ -71,14 +71,19 @@ struct EnergyGuard {
 
 }  // namespace
 
-// One function for the run loop, as integrate_verlet: guards and sampling
-// read the same locals.
 FewBodyResult integrate_fixed_step(const FewBodySystem& sys, const FewBodyState& initial,
                                    const IntegratorSettings& settings, const IntegrateOptions& options) {
   check_scheme_time_step(sys, settings);
+  return integrate_with_scheme(sys, initial, schemes::make_scheme(settings.method), settings, options);
+}
+
+// One function for the run loop, as integrate_verlet: guards and sampling
+// read the same locals.
+FewBodyResult integrate_with_scheme(const FewBodySystem& sys, const FewBodyState& initial,
+                                    std::unique_ptr<schemes::Scheme> scheme, const IntegratorSettings& settings,
+                                    const IntegrateOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = settings.dt;
-  const std::unique_ptr<schemes::Scheme> scheme = schemes::make_scheme(settings.method);
   FewBodyDynamics dyn(sys);
   const bool dissipative = sys.contact.gamma_n > 0.0 || sys.contact.mu > 0.0;
   double min_radius = sys.radius.empty() ? 0.0 : sys.radius[0];
@@ -130,13 +135,13 @@ FewBodyResult integrate_fixed_step(const FewBodySystem& sys, const FewBodyState&
       m << "overlap " << deepest << " m exceeds " << max_overlap_fraction << " of the smallest radius ("
         << min_radius << " m)";
       failure = m.str();
-    } else if (dissipative) {
+    } else if (dissipative && options.energy_guard) {
       const FewBodyState st = dyn.to_state(p);
       failure = guard.check(mechanical_energy(sys, st, dyn.springs(p)), kinetic_max(st), any_contact, dt);
     }
     if (!failure.empty()) {
       std::ostringstream m;
-      m << to_string(settings.method) << " stopped at t = " << t << " s (step " << step << "): " << failure;
+      m << scheme->info().name << " stopped at t = " << t << " s (step " << step << "): " << failure;
       result.failure = RunFailure{m.str(), t};
       p = last_good;
       t -= dt;

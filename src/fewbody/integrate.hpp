@@ -3,6 +3,7 @@
 // evaluators of physics/ — one source of truth for the force law.
 #include "fewbody/system.hpp"
 #include "scene/scene.hpp"
+#include "schemes/scheme.hpp"
 
 namespace impactdem {
 
@@ -10,6 +11,8 @@ struct IntegrateOptions {
   double duration = 0.0;          // simulated time [s]
   double output_interval = 1e-5;  // between samples [s]; 0 = every step (Verlet) / every internal step (ARKODE)
   bool record_samples = true;     // false: only the first and last sample (validation sweeps)
+  bool energy_guard = true;       // fixed-step: stop a dissipative scene whose energy grows (off: the
+                                  // integrator study, which records what the scheme does)
 };
 
 // Fixed-step velocity Verlet (translation + rotation), Δt = settings.dt.
@@ -25,6 +28,11 @@ FewBodyResult integrate_arkode(const FewBodySystem& sys, const FewBodyState& ini
 // Refuses a Δt above the scheme's own limit (StabilityError) unless settings.allow_unstable_dt.
 FewBodyResult integrate_fixed_step(const FewBodySystem& sys, const FewBodyState& initial,
                                    const IntegratorSettings& settings, const IntegrateOptions& options);
+
+// The same with a scheme object (the study's variants): no Δt check.
+FewBodyResult integrate_with_scheme(const FewBodySystem& sys, const FewBodyState& initial,
+                                    std::unique_ptr<schemes::Scheme> scheme, const IntegratorSettings& settings,
+                                    const IntegrateOptions& options);
 
 inline FewBodyResult integrate(const FewBodySystem& sys, const FewBodyState& initial,
                                const IntegratorSettings& settings, const IntegrateOptions& options) {

@@ -186,7 +186,7 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
         << " of the smallest radius (" << min_radius << " m): the contact is too soft for this "
         << "impact (raise kn or lower the speed)";
       failure = m.str();
-    } else if (dissipative) {
+    } else if (dissipative && options.energy_guard) {
       const double e = mechanical_energy(sys, s, springs_of(cand));
       for (std::size_t i = 0; i < n; ++i)
         e_scale = std::max(e_scale, 0.5 * sys.mass[i] * s.v[i].squaredNorm());

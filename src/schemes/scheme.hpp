@@ -54,4 +54,9 @@ const SchemeInfo& scheme_info(IntegratorMethod method);
 // The fixed-step methods, in the order of the report.
 const std::vector<IntegratorMethod>& fixed_step_methods();
 
+// Study-only variant, not a method (docs/integrators.md §6): velocity Verlet
+// whose spring moves with the start-of-step slip velocity,
+// ξ_s(n+1) = ξ_s(n) + Δt v_s(t_n), an inconsistent time level (Xue et al. 2022).
+std::unique_ptr<Scheme> make_velocity_verlet_lagged_spring();
+
 }  // namespace impactdem::schemes

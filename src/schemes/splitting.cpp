@@ -11,11 +11,12 @@ void SplittingScheme::start(SecondOrderSystem& sys, Phase& p, double) {
 }
 
 void SplittingScheme::step(SecondOrderSystem& sys, Phase& p, double dt) {
+  if (lagged_ && !p.s.empty()) sys.spring_rate(p.q, p.u, p.s, r_);  // r(q_n, u_n, s_n) for the whole step
   for (const SplitOp& op : ops_) {
     if (op.drift) {
       // q += c Δt u;  s += c Δt r(q, u, s) (the spring moves with the same drift)
       if (!p.s.empty()) {
-        sys.spring_rate(p.q, p.u, p.s, r_);
+        if (!lagged_) sys.spring_rate(p.q, p.u, p.s, r_);
         axpy(op.c * dt, r_, p.s);
       }
       axpy(op.c * dt, p.u, p.q);

@@ -20,7 +20,11 @@ struct SplitOp {
 
 class SplittingScheme : public Scheme {
  public:
-  SplittingScheme(const SchemeInfo& info, std::vector<SplitOp> ops) : info_(info), ops_(std::move(ops)) {}
+  // spring_rate_at_step_start: every drift of a step moves s with the rate
+  // of the step's start, r(q_n, u_n, s_n), instead of the current one — an
+  // inconsistent time level (Xue et al. 2022), for the study only.
+  SplittingScheme(const SchemeInfo& info, std::vector<SplitOp> ops, bool spring_rate_at_step_start = false)
+      : info_(info), ops_(std::move(ops)), lagged_(spring_rate_at_step_start) {}
   const SchemeInfo& info() const override { return info_; }
   void start(SecondOrderSystem& sys, Phase& p, double dt) override;
   void step(SecondOrderSystem& sys, Phase& p, double dt) override;
@@ -28,6 +32,7 @@ class SplittingScheme : public Scheme {
  private:
   const SchemeInfo& info_;
   std::vector<SplitOp> ops_;
+  bool lagged_;
   Vector a_, r_;
   bool force_current_ = false;  // a_ belongs to the current q
 };

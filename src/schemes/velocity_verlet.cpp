@@ -15,6 +15,15 @@ namespace impactdem::schemes {
 namespace {
 const SchemeInfo info{IntegratorMethod::verlet, "verlet", 2, 1, 15, 2.0, 2.0, true,
                       "Swope, Andersen, Berens & Wilson 1982, J. Chem. Phys. 76, 637"};
+const SchemeInfo lagged_info{IntegratorMethod::verlet, "verlet_lagged_spring", 2, 1, 15, 2.0, 2.0, true,
+                             "velocity Verlet with s_{n+1} = s_n + Δt r(q_n, u_n, s_n) (Xue et al. 2022)"};
+}
+
+// The spring at an inconsistent time level: s_{n+1} = s_n + Δt r(q_n, u_n, s_n)
+// (explicit Euler on ξ_s' = v_s) while x takes the midpoint velocity.
+std::unique_ptr<Scheme> make_velocity_verlet_lagged_spring() {
+  return std::make_unique<SplittingScheme>(
+      lagged_info, std::vector<SplitOp>{{false, 0.5}, {true, 1.0}, {false, 0.5}}, true);
 }
 
 std::unique_ptr<Scheme> make_velocity_verlet() {

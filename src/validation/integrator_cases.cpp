@@ -113,6 +113,7 @@ std::vector<StudyCase> integrator_cases() {
   out.push_back(head_on("wall_impact", "wall", 0.5, m));
   out.push_back(head_on("binary_unequal", "projectile_grain", 1.0, closed_form::effective_mass(m, m_proj)));
   out.push_back(oblique_sliding());
+  out.push_back(oblique_sticking());
   out.push_back(bounce_to_rest());
   {
     StudyCase c = head_on("elastic", "elastic", 0.5, 0.5 * m);

@@ -35,8 +35,8 @@ struct StudyCase {
   std::string order_key;      // the observable whose error the convergence order is fitted on
 };
 
-// binary, wall, projectile_grain, oblique_sliding, bounce_to_rest, elastic,
-// newton_cradle, column.
+// binary, wall, projectile_grain, oblique_sliding, oblique_sticking,
+// bounce_to_rest, elastic, newton_cradle, column.
 std::vector<StudyCase> integrator_cases();
 
 }  // namespace impactdem

@@ -24,6 +24,7 @@ void add_episode_observables(StudyCase& c, std::optional<double> e, std::optiona
 StudyObservable velocities_after(std::optional<Values> closed, double v_scale);
 
 StudyCase oblique_sliding();
+StudyCase oblique_sticking();
 StudyCase bounce_to_rest();
 StudyCase newton_cradle();
 StudyCase column();

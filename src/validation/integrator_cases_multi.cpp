@@ -39,6 +39,27 @@ StudyCase oblique_sliding() {
   return c;
 }
 
+// v_n = 0.5, v_t = 0.1 m/s, μ = 10, and γ_n = 0: the contact sticks for
+// most of its duration (it slips only at the end, as the cap μ F_n goes to
+// 0), and no branch switch moves the cap, so the outcome depends on the
+// elastic tangential spring and on the time level at which ξ_s is advanced
+// (docs/integrators.md §6). Normal outcome in closed form (e = 1), the
+// tangential velocity and spin against ARKODE.
+StudyCase oblique_sticking() {
+  StudyCase c = from_contact_case("oblique_sticking", "oblique_sticking");
+  c.title = "Oblique wall impact, sticking (μ = 10, γ_n = 0)";
+  c.system.contact.gamma_n = 0.0;
+  const ContactParams& p = c.system.contact;
+  const double vn = 0.5, m = c.system.mass[0];
+  c.contact_time = closed_form::contact_duration(p, c.system.lightest_effective_mass());
+  c.duration = 1e-6 / vn + 2.0 * c.contact_time;
+  add_episode_observables(c, closed_form::restitution(p), closed_form::contact_duration(p, m),
+                          closed_form::max_overlap(p, vn, m));
+  c.observables.push_back(velocities_after(std::nullopt, vn));
+  c.order_key = "velocities";
+  return c;
+}
+
 // Dropped 0.2 mm onto the floor under gravity. First bounce: e_W and
 // ξ_max = c+ + sqrt(c+² + (v₀/ω+)²), c+ = W/((1+γ)k_n) (closed_forms.hpp);
 // its duration and the rest overlap against ARKODE (the rest overlap is any

@@ -40,11 +40,21 @@ std::string plot_body(const StudyCase& c, const std::vector<SchemeSummary>& sche
   return b + "\n";
 }
 
-// The cheapest run (by wall time, and by force evaluations) with max error ≤ target.
-std::string cheapest(const std::vector<StudyRun>& runs, const std::string& c, double target, bool by_evals) {
+double error_of(const StudyRun& r, const std::string& key) {
+  if (key.empty()) return r.max_error;
+  for (const auto& [k, e] : r.errors)
+    if (k == key) return e;
+  return std::nan("");
+}
+
+// The cheapest run (by wall time, or by force evaluations) whose error
+// (the largest of the case, or that of `key`) is ≤ target.
+std::string cheapest(const std::vector<StudyRun>& runs, const std::string& c, double target, bool by_evals,
+                     const std::string& key = "") {
   const StudyRun* best = nullptr;
   for (const auto& r : runs) {
-    if (r.case_name != c || !std::isfinite(r.max_error) || r.max_error > target) continue;
+    const double err = error_of(r, key);
+    if (r.case_name != c || !std::isfinite(err) || err > target) continue;
     const bool better = !best || (by_evals ? r.force_evals < best->force_evals : r.wall_seconds < best->wall_seconds);
     if (better) best = &r;
   }
@@ -118,6 +128,18 @@ void write_integrator_report(const IntegratorStudyOptions& options, const std::v
     md << "| " << c.name << " |";
     for (double target : {1e-2, 1e-4, 1e-6})
       md << " " << cheapest(runs, c.name, target, false) << "<br>" << cheapest(runs, c.name, target, true) << " |";
+    md << "\n";
+  }
+  md << "\nThe same on the observable the order is fitted on alone (velocities after the last contact, or the "
+        "case's `order_key`): `duration` and `max_overlap` are read off the step sequence (linear interpolation "
+        "of the crossings, largest ξ_n at a step), an O(Δt²) measurement by itself, which caps every fixed-step "
+        "scheme in the table above (docs/integrators.md §5).\n\n| case | key | 1e-2 | 1e-4 | 1e-6 |\n"
+        "|---|---|---|---|---|\n";
+  for (const auto& c : cases) {
+    md << "| " << c.name << " | " << c.order_key << " |";
+    for (double target : {1e-2, 1e-4, 1e-6})
+      md << " " << cheapest(runs, c.name, target, false, c.order_key) << "<br>"
+         << cheapest(runs, c.name, target, true, c.order_key) << " |";
     md << "\n";
   }
   md << "\n";

@@ -26,18 +26,32 @@ struct Measured {
   double wall_seconds = 0.0;
 };
 
+// A scheme of the study: a method, or (no method) the study-only variant
+// verlet_lagged_spring (schemes/scheme.hpp).
+struct StudyScheme {
+  std::string name;
+  std::optional<IntegratorMethod> method;
+};
+
+FewBodyResult integrate_study(const StudyCase& c, const StudyScheme& scheme, const IntegratorSettings& s,
+                              const IntegrateOptions& io) {
+  if (scheme.method) return integrate(c.system, c.initial, s, io);
+  return integrate_with_scheme(c.system, c.initial, schemes::make_velocity_verlet_lagged_spring(), s, io);
+}
+
 // Median wall time of up to 3 repeats while the total stays under 20 ms
 // (tiny runs are noisy); the last result is kept.
-Measured run_once(const StudyCase& c, const IntegratorSettings& s, bool fast) {
+Measured run_once(const StudyCase& c, const StudyScheme& scheme, const IntegratorSettings& s, bool fast) {
   IntegrateOptions io;
   io.duration = c.duration;
   io.output_interval = 0.0;
   io.record_samples = false;
+  io.energy_guard = false;  // a scheme's energy error is measured, not stopped (NaN and overlap guards stay)
   std::vector<double> times;
   Measured m;
   double total = 0.0;
   do {
-    m.result = integrate(c.system, c.initial, s, io);
+    m.result = integrate_study(c, scheme, s, io);
     times.push_back(m.result.wall_seconds);
     total += m.result.wall_seconds;
   } while (!fast && total < 0.02 && times.size() < 3 && !m.result.failure);
@@ -142,21 +156,23 @@ std::vector<double> rtol_ladder(bool fast) {
 // One loop over cases × schemes, then the summaries; kept together so the
 // order of the runs (and of integrators.json) is visible in one place.
 int run_integrator_study(const IntegratorStudyOptions& options) {
-  std::vector<IntegratorMethod> all_methods = schemes::fixed_step_methods();
-  all_methods.push_back(IntegratorMethod::arkode);
-  const auto methods = select_by_name(all_methods, options.schemes,
-                                      [](IntegratorMethod m) { return std::string(to_string(m)); }, "scheme");
+  std::vector<StudyScheme> all;
+  for (IntegratorMethod m : schemes::fixed_step_methods()) all.push_back({std::string(to_string(m)), m});
+  all.push_back({"verlet_lagged_spring", std::nullopt});
+  all.push_back({"arkode", IntegratorMethod::arkode});
+  const auto methods = select_by_name(all, options.schemes, [](const StudyScheme& s) { return s.name; }, "scheme");
   const auto cases = select_by_name(integrator_cases(), options.cases,
                                     [](const StudyCase& c) { return c.name; }, "case");
   std::vector<StudyRun> runs;
   std::vector<SchemeSummary> summaries;
-  for (IntegratorMethod m : methods) {
+  for (const StudyScheme& scheme : methods) {
     SchemeSummary s;
-    s.name = std::string(to_string(m));
+    s.name = scheme.name;
+    const IntegratorMethod m = scheme.method.value_or(IntegratorMethod::verlet);
     if (m == IntegratorMethod::arkode) {
       s.order_nominal = 5;  // Dormand–Prince 5(4), the default explicit table
     } else {
-      const auto& info = schemes::scheme_info(m);
+      const auto& info = schemes::scheme_info(m);  // the lagged variant: Verlet's (the same x, v update)
       s.order_nominal = info.order_nominal;
       s.force_evals_per_step = info.force_evals_per_step;
       s.doubles_per_particle = info.doubles_per_particle;
@@ -171,28 +187,28 @@ int run_integrator_study(const IntegratorStudyOptions& options) {
     IntegratorSettings ref_settings;
     ref_settings.method = IntegratorMethod::arkode;
     ref_settings.rtol = ref_settings.atol = reference_rtol;
-    const Measured reference = run_once(c, ref_settings, true);
+    const Measured reference = run_once(c, {"arkode", IntegratorMethod::arkode}, ref_settings, true);
     const auto ref_values = measure_all(c, reference.result);
     std::vector<std::vector<double>> ref;
     for (std::size_t k = 0; k < c.observables.size(); ++k)
       ref.push_back(c.observables[k].closed_form ? *c.observables[k].closed_form : ref_values[k]);
     for (std::size_t mi = 0; mi < methods.size(); ++mi) {
       std::vector<StudyRun> mine;
-      if (methods[mi] == IntegratorMethod::arkode) {
+      if (methods[mi].method == IntegratorMethod::arkode) {
         for (double rtol : rtol_ladder(options.fast)) {
           IntegratorSettings s;
           s.method = IntegratorMethod::arkode;
           s.rtol = s.atol = rtol;
-          mine.push_back(make_run(summaries[mi].name, c, run_once(c, s, options.fast), ref));
+          mine.push_back(make_run(summaries[mi].name, c, run_once(c, methods[mi], s, options.fast), ref));
           mine.back().rtol = rtol;
         }
       } else {
         for (double k : dt_fractions(options.fast)) {
           IntegratorSettings s;
-          s.method = methods[mi];
+          s.method = methods[mi].method.value_or(IntegratorMethod::verlet);
           s.dt = c.contact_time / k;
           s.allow_unstable_dt = true;  // the ladder measures what happens past the limit too
-          mine.push_back(make_run(summaries[mi].name, c, run_once(c, s, options.fast), ref));
+          mine.push_back(make_run(summaries[mi].name, c, run_once(c, methods[mi], s, options.fast), ref));
           mine.back().dt = s.dt;
         }
         summaries[mi].orders.push_back(fit_order(mine, c));
