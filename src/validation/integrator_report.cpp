@@ -34,9 +34,13 @@ std::string plot_body(const StudyCase& c, const std::vector<SchemeSummary>& sche
                   "'\nset logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel '" +
                   (by_evals ? "force evaluations per run" : "wall time per run [s]") +
                   "'\nset ylabel 'largest error of the case'\nset grid\nset key outside right\nplot ";
+  // one colour and point type per scheme (gnuplot's default cycle repeats after 8)
+  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+                                  "#7f7f7f", "#bcbd22", "#17becf", "#000000", "#aec7e8", "#ffbb78", "#98df8a"};
   for (std::size_t k = 0; k < schemes.size(); ++k)
     b += (k ? ", " : "") + ("'" + c.name + "_" + schemes[k].name + ".dat' using " + (by_evals ? "3" : "2") +
-                            ":4 with linespoints title '" + gnuplot_text(schemes[k].name) + "'");
+                            ":4 with linespoints lc rgb '" + colours[k % 14] + "' pt " + std::to_string(k % 13 + 1) +
+                            " title '" + gnuplot_text(schemes[k].name) + "'");
   return b + "\n";
 }
 
