@@ -248,10 +248,74 @@ TEST_F(Sweep, ReproduceRunsThreeSweepsAsOnePoolAndReports) {
   ASSERT_EQ(fits["depth_vs_inverse_density"].size(), 1u);
   EXPECT_EQ(fits["depth_vs_inverse_density"][0]["n"].get<int>(), 2);
   const std::string report = slurp(dir_ / "r" / "report.md");
-  // the Δt table: 10, 5 and 2.5 µs, the errors against 2.5 µs
-  EXPECT_NE(report.find("errors against the smallest Δt (2.5 µs)"), std::string::npos) << report;
+  // the Δt table: 10, 5 and 2.5 µs, the differences against 2.5 µs
+  EXPECT_NE(report.find("against the smallest Δt (2.5 µs)"), std::string::npos) << report;
   for (const char* row : {"\n| 10 | ", "\n| 5 | ", "\n| 2.5 | "}) EXPECT_NE(report.find(row), std::string::npos) << row;
   // Run again: everything is finished, nothing reruns.
   ASSERT_EQ(sh(exe() + " reproduce --inputs " + in.string() + " -o " + (dir_ / "r").string() + " --jobs 2 --quiet", &log), 0);
   EXPECT_NE(log.find("6 cases (6 finished already), 0 beds to prepare"), std::string::npos) << log;
+}
+
+// The seed axis (docs/impact.md, "Ensembles"): derived seeds s + k or a
+// list, in the bed and case ids; `--seeds N` replaces the grid's axis (also
+// in the child processes of --jobs); one bed per (density, seed); a sweep
+// run again resumes, and one with more seeds runs only the new ones.
+TEST_F(Sweep, SeedAxisNamesBedsAndCasesAndResumes) {
+  const std::string grid = "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\nspeed = [0.5]\n"
+                           "grain_density = [200.0]\n";
+  std::ofstream(dir_ / "seeds.toml") << grid << "seeds = 2\n";
+  const SweepSpec s = load_sweep(dir_ / "seeds.toml");
+  ASSERT_EQ(s.cases.size(), 2u);
+  // the scene's seed is 11: s_k = 11 + k
+  EXPECT_EQ(s.cases[0].id, "rho0200-s11-m0.20g-u0.50");
+  EXPECT_EQ(s.cases[1].id, "rho0200-s12-m0.20g-u0.50");
+  EXPECT_EQ(s.cases[1].seed, 12u);
+  EXPECT_EQ(s.bed_ids(), (std::vector<std::string>{"rho0200-s11", "rho0200-s12"}));
+  const auto bo = s.bed_overrides("rho0200-s12");
+  EXPECT_NE(std::find(bo.begin(), bo.end(), "bed.seed=12"), bo.end());
+  // A list, sorted by seed; and --seeds 3 replacing it.
+  std::ofstream(dir_ / "list.toml") << grid << "seed = [7, 3]\n";
+  const SweepSpec l = load_sweep(dir_ / "list.toml");
+  ASSERT_EQ(l.cases.size(), 2u);
+  EXPECT_EQ(l.cases[0].id, "rho0200-s3-m0.20g-u0.50");
+  EXPECT_EQ(l.cases[1].id, "rho0200-s7-m0.20g-u0.50");
+  EXPECT_EQ(load_sweep(dir_ / "list.toml", 3).cases.back().id, "rho0200-s13-m0.20g-u0.50");
+  std::string out;
+  ASSERT_EQ(sh(exe() + " sweep " + (dir_ / "seeds.toml").string() + " --list --seeds 3", &out), 0);
+  EXPECT_EQ(out, "rho0200-s11-m0.20g-u0.50\nrho0200-s12-m0.20g-u0.50\nrho0200-s13-m0.20g-u0.50\n");
+  // Bad seed axes name the key and the line.
+  for (const char* bad : {"seeds = 2\nseed = [1]\n", "seeds = 0\n", "seed = [1, 1]\n", "seed = [-1]\n", "seeds = 1.5\n"}) {
+    std::ofstream(dir_ / "bad.toml") << grid << bad;
+    try {
+      load_sweep(dir_ / "bad.toml");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.toml:"), std::string::npos) << e.what();
+    }
+  }
+  // Run both seeds two at a time: two beds, each impact on its own.
+  const fs::path o = dir_ / "s";
+  const std::string sweep = "OMP_WAIT_POLICY=passive " + exe() + " sweep " + (dir_ / "seeds.toml").string() + " -o " +
+                            o.string() + " --jobs 2 --threads 1 --quiet";
+  std::string log;
+  ASSERT_EQ(sh(sweep, &log), 0) << log;
+  EXPECT_NE(log.find("2 cases (0 finished already), 2 beds to prepare"), std::string::npos) << log;
+  for (int seed : {11, 12}) {
+    const auto sum = nlohmann::json::parse(
+        slurp(o / "runs" / ("rho0200-s" + std::to_string(seed) + "-m0.20g-u0.50") / "summary.json"));
+    EXPECT_EQ(sum["bed_seed"].get<int>(), seed);
+    EXPECT_EQ(sum["status"], "completed");
+    for (const char* k : {"time_to_rest", "final_depth", "surface_height", "rest_rule", "rest_criterion"})
+      EXPECT_TRUE(sum.contains(k)) << k;
+  }
+  EXPECT_NE(slurp(o / "beds" / "rho0200-s11" / "checkpoint.bin"), slurp(o / "beds" / "rho0200-s12" / "checkpoint.bin"));
+  const auto kept = fs::last_write_time(o / "runs" / "rho0200-s11-m0.20g-u0.50" / "summary.json");
+  ASSERT_EQ(sh(sweep, &log), 0) << log;
+  EXPECT_NE(log.find("2 cases (2 finished already), 0 beds to prepare"), std::string::npos) << log;
+  // One more seed: only its bed and its case run (the children read --seeds too).
+  ASSERT_EQ(sh(sweep + " --seeds 3", &log), 0) << log;
+  EXPECT_NE(log.find("3 cases (2 finished already), 1 beds to prepare"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(o / "runs" / "rho0200-s13-m0.20g-u0.50" / "summary.json"));
+  EXPECT_EQ(fs::last_write_time(o / "runs" / "rho0200-s11-m0.20g-u0.50" / "summary.json"), kept);
 }

@@ -1,4 +1,4 @@
-// impactdem reproduce [--scale quick|paper] -o DIR [--jobs N] [--threads T]
+// impactdem reproduce [--scale quick|paper] -o DIR [--jobs N] [--threads T] [--seeds N]
 #include "cli/commands.hpp"
 #include "study/reproduce.hpp"
 
@@ -17,6 +17,8 @@ void add_reproduce_command(CLI::App& app) {
   c->add_option("--inputs", *inputs, "Folder with <scale>-mass-speed.toml and <scale>-density.toml");
   c->add_option("--jobs", o->jobs, "Independent runs in parallel")->check(CLI::PositiveNumber);
   c->add_option("--threads", o->threads, "Threads per run (default: cores / jobs)")->check(CLI::NonNegativeNumber);
+  c->add_option("--seeds", o->seeds, "Every grid with N derived bed seeds (default: the sweep files' own)")
+      ->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", *quiet, "No progress lines");
   c->callback([o, out, inputs, quiet] {
     o->out_dir = *out;

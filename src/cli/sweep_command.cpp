@@ -1,4 +1,4 @@
-// impactdem sweep SWEEP.toml -o DIR [--jobs N] [--threads T] [--list] [--case ID]
+// impactdem sweep SWEEP.toml -o DIR [--jobs N] [--threads T] [--list] [--case ID] [--seeds N]
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -9,7 +9,7 @@ namespace impactdem::cli {
 void add_sweep_command(CLI::App& app) {
   struct Args {
     std::string file, out, case_id, bed_id;
-    int jobs = 1, threads = 0;
+    int jobs = 1, threads = 0, seeds = 0;
     bool list = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -21,9 +21,11 @@ void add_sweep_command(CLI::App& app) {
   c->add_flag("--list", a->list, "Print the case ids, one per line, and exit");
   c->add_option("--case", a->case_id, "Run one case (preparing or waiting for its bed): for job arrays");
   c->add_option("--bed", a->bed_id, "Prepare one bed only");
+  c->add_option("--seeds", a->seeds, "Every grid with N derived bed seeds (s + k, k < N) instead of its own")
+      ->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", a->quiet, "No progress lines");
   c->callback([a] {
-    const SweepSpec spec = load_sweep(a->file);
+    const SweepSpec spec = load_sweep(a->file, a->seeds);
     if (a->list) {
       for (const auto& k : spec.cases) std::cout << k.id << "\n";
       return;

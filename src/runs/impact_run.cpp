@@ -8,9 +8,9 @@
 // starting overlap of up to a grain diameter would fire grains off at
 // k_n ξ/m ≈ 10⁶ m/s²). Depth is always measured from h_s:
 //   z(t) = h_s − (z_p(t) − R_p)        (lowest point; centre depth h_s − z_p)
-// Rest: |v_p| < 5 mm/s and the projectile's kinetic energy below 1e-6 of
-// ½ m (u₀² + 2 g R_p), both held for 20 ms; time_to_rest is the start of
-// that window, final_depth the depth there. The run stops at rest unless
+// Rest: the rule of src/runs/rest_rule.hpp (its speed relative to the grains
+// around it, or its depth change over a window); time_to_rest is the start of
+// the window that fired, final_depth the depth there. The run stops at rest unless
 // [impact] stop_at_rest = false; without rest, D is the depth at the end of
 // the phase and summary.json says so.
 #include "runs/impact_run.hpp"
@@ -30,6 +30,7 @@
 #include "bed/bed_observables.hpp"
 #include "bed/bed_protocol.hpp"
 #include "runs/bed_run.hpp"
+#include "runs/rest_rule.hpp"
 #include "output/checkpoint.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
@@ -39,10 +40,6 @@
 namespace impactdem {
 namespace fs = std::filesystem;
 namespace {
-
-constexpr double kRestSpeed = 5e-3;     // m/s
-constexpr double kRestWindow = 0.02;    // s
-constexpr double kRestEnergyRatio = 1e-6;
 
 nlohmann::json read_json_file(const fs::path& p) {
   std::ifstream in(p);
@@ -192,15 +189,12 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
       scene.output.interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.interval / dt)) : 1;
   const std::int64_t vtk_every = scene.output.vtk_every;
   const std::int64_t splash_step = std::llround(scene.impact.splash_time / dt);
-  const double g = scene.gravity.norm();
-  const double rest_energy = kRestEnergyRatio * 0.5 * p.mass * (ps.speed * ps.speed + 2.0 * g * p.radius);
-  const std::int64_t window_steps = std::max<std::int64_t>(1, std::llround(kRestWindow / dt));
+  RestDetector rest(scene.impact.rest, p.radius);
 
   std::string series = "t,projectile_x,projectile_y,projectile_z,depth,center_depth,projectile_vx,projectile_vy,"
                        "projectile_vz,projectile_speed,projectile_ke,grain_ke,projectile_contacts,grain_contacts\n";
   std::vector<VtkEntry> snapshots, p_snapshots;
   double max_depth = -1e300;
-  std::int64_t quiet_since = -1, rest_step = -1;
   std::string failure;
   Progress progress(total, b.count + 1, opt.progress);
   auto depth_of = [&] { return h_s - (p.x.z() - p.radius); };
@@ -257,13 +251,9 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
       if (k % sample_every == 0 || k == total) {
         sample(k);
         max_depth = std::max(max_depth, depth_of());
-        const double ke = 0.5 * p.mass * p.v.squaredNorm();
-        if (p.v.norm() < kRestSpeed && ke < rest_energy) {
-          if (quiet_since < 0) quiet_since = k;
-          if (k - quiet_since >= window_steps && rest_step < 0) rest_step = quiet_since;
-        } else {
-          quiet_since = -1;
-        }
+        const auto around = shell_velocity(engine.state(), engine.field().box, p.x,
+                                           (1.0 + scene.impact.rest.shell) * p.radius);
+        rest.add({k * dt, depth_of(), p.v.norm(), (p.v - around.value_or(Vec3::Zero())).norm()});
       }
       if (vtk_every > 0 && k % vtk_every == 0) snapshot(k);
       if (!failure.empty()) break;
@@ -271,7 +261,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
       char status[96];
       std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * depth_of(), p.v.norm());
       progress.update(k, k * dt, status);
-      if (rest_step >= 0 && scene.impact.stop_at_rest) break;
+      if (rest.verdict() && scene.impact.stop_at_rest) break;
     }
   } catch (const EngineError& e) {
     failure = e.what();
@@ -279,23 +269,9 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   if (splash_step > k) splash();  // the run ended before the splash time: the last state
   out.write("series.csv", series);
 
-  // Final depth: at the start of the rest window, read back from the series.
-  double final_depth = depth_of();
-  if (rest_step >= 0) {
-    // the depth changes by < kRestSpeed · window over the window; take the rest-start row
-    std::istringstream in(series);
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      const double t = std::strtod(line.c_str(), nullptr);
-      if (std::llround(t / dt) == rest_step) {
-        std::size_t pos = 0;
-        for (int c = 0; c < 4; ++c) pos = line.find(',', pos) + 1;
-        final_depth = std::strtod(line.c_str() + pos, nullptr);
-        break;
-      }
-    }
-  }
+  // Final depth: at the start of the rest window (the rule's verdict).
+  const std::optional<RestVerdict>& at_rest = rest.verdict();
+  const double final_depth = at_rest ? at_rest->depth : depth_of();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   nlohmann::json s;
   s["kind"] = "impact";
@@ -314,10 +290,12 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   s["depth_definition"] = "z = h_s − (z_projectile − R): free surface to the projectile's lowest point";
   s["final_depth"] = final_depth;
   s["max_depth"] = max_depth;
-  s["at_rest"] = rest_step >= 0;
-  s["time_to_rest"] = rest_step >= 0 ? nlohmann::json(rest_step * dt) : nlohmann::json(nullptr);
-  s["final_depth_at"] = rest_step >= 0 ? "rest (start of the rest window)" : "end of the impact phase: NOT at rest";
-  s["rest_criterion"] = "|v_p| < 5 mm/s and ½ m v_p² < 1e-6 · ½ m (u0² + 2 g R), both for 20 ms";
+  s["at_rest"] = at_rest.has_value();
+  s["time_to_rest"] = at_rest ? nlohmann::json(at_rest->time) : nlohmann::json(nullptr);
+  s["rest_rule"] = at_rest ? nlohmann::json(at_rest->rule) : nlohmann::json(nullptr);
+  s["final_depth_at"] = at_rest ? "rest (start of the rest window)" : "end of the impact phase: NOT at rest";
+  s["rest_criterion"] = rest_rule_text(scene.impact.rest);
+  s["bed_seed"] = b.seed;
   s["steps"] = k;
   s["simulated_time"] = k * dt;
   s["wall_seconds"] = wall;
@@ -328,7 +306,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   out.write_json("provenance.json", prov);
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
-                 rest_step >= 0 ? "at rest" : "NOT at rest", wall);
+                 at_rest ? at_rest->rule.c_str() : "NOT at rest", wall);
   if (!failure.empty()) {
     std::cerr << "impactdem: impact stopped: " << failure << "\n";
     return 3;

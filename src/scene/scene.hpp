@@ -62,10 +62,25 @@ struct PhaseSettings {
   std::int64_t steps = 0;
 };
 
+// The rule that says the projectile is at rest (docs/impact.md, "Rest"):
+// (a) |v_p| < speed and |v_p − v̄_shell| < relative_speed, both for `window`
+//     (v̄_shell: mean velocity of the grains whose centres lie within
+//     (1 + shell)·R_p of the projectile's centre), or
+// (b) max − min of the depth over `depth_window` < depth_fraction·max(z, R_p).
+struct RestSettings {
+  double speed = 1e-2;               // [m/s] the projectile's own speed
+  double relative_speed = 2e-3;      // [m/s] relative to the grains around it
+  double window = 0.01;              // [s] (a) must hold this long
+  double shell = 1.0;                // [projectile radii] beyond its surface
+  double depth_fraction = 1e-3;      // (b); 0: rule (b) off
+  double depth_window = 0.02;        // [s]
+};
+
 struct ImpactSettings {
   std::int64_t steps = 0;
   double splash_time = 0.02;         // s after the start: splash.csv snapshot
   bool stop_at_rest = true;          // end the phase once the projectile is at rest
+  RestSettings rest;                 // [impact] rest_speed, rest_relative_speed, …
 };
 
 struct ProjectileSettings {

@@ -141,6 +141,17 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
   sec->as_table()->insert_or_assign(key, *parsed.get("v"));
 }
 
+// [impact] rest_* keys: the constants of the rest rule (docs/impact.md, "Rest").
+void read_rest(TomlSection& s, RestSettings& r) {
+  if (s.read("rest_speed", r.speed)) s.check_positive("rest_speed", r.speed);
+  if (s.read("rest_relative_speed", r.relative_speed)) s.check_positive("rest_relative_speed", r.relative_speed);
+  if (s.read("rest_window", r.window)) s.check_positive("rest_window", r.window);
+  if (s.read("rest_shell", r.shell)) s.check_positive("rest_shell", r.shell);
+  if (s.read("rest_depth_fraction", r.depth_fraction))
+    s.check_non_negative("rest_depth_fraction", r.depth_fraction);
+  if (s.read("rest_depth_window", r.depth_window)) s.check_positive("rest_depth_window", r.depth_window);
+}
+
 Scene build_scene(toml::table& root, const std::string& file, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(root, o, file);
   Scene scene;
@@ -191,6 +202,7 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
     if (scene.impact.steps < 0) s.fail("steps", "must be ≥ 0");
     if (s.read("splash_time", scene.impact.splash_time)) s.check_non_negative("splash_time", scene.impact.splash_time);
     s.read("stop_at_rest", scene.impact.stop_at_rest);
+    read_rest(s, scene.impact.rest);
     s.finish();
   }
 

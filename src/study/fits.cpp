@@ -57,6 +57,46 @@ LinearFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   return f;
 }
 
+WeightedLinearFit fit_line_weighted(const std::vector<double>& x, const std::vector<double>& y,
+                                    const std::vector<double>& sigma) {
+  if (x.size() != y.size() || x.size() != sigma.size() || x.size() < 2)
+    throw std::invalid_argument("fit_line_weighted: need ≥ 2 points, each with its σ");
+  std::vector<double> w;
+  for (double s : sigma) {
+    if (!(std::isfinite(s) && s > 0.0)) throw std::invalid_argument("fit_line_weighted: every σ must be finite and > 0");
+    w.push_back(1.0 / (s * s));
+  }
+  WeightedLinearFit f;
+  f.n = static_cast<int>(x.size());
+  double cov00, cov01, cov11;
+  gsl_check(gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &f.intercept, &f.slope, &cov00, &cov01,
+                            &cov11, &f.chi2),
+            "gsl_fit_wlinear");
+  f.intercept_stderr = std::sqrt(cov00);
+  f.slope_stderr = std::sqrt(cov11);
+  f.chi2_reduced = f.n > 2 ? f.chi2 / (f.n - 2) : nan;
+  double sw = 0.0, swy = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) sw += w[i], swy += w[i] * y[i];
+  const double ybar = swy / sw;
+  double ss_tot = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    f.residuals.push_back(y[i] - (f.intercept + f.slope * x[i]));
+    ss_tot += w[i] * (y[i] - ybar) * (y[i] - ybar);
+  }
+  f.r2 = ss_tot > 0.0 ? 1.0 - f.chi2 / ss_tot : nan;
+  return f;
+}
+
+WeightedLinearFit fit_inverse_density_weighted(const std::vector<double>& density, const std::vector<double>& depth,
+                                               const std::vector<double>& sigma) {
+  std::vector<double> inv;
+  for (double rho : density) {
+    if (!(rho > 0.0)) throw std::invalid_argument("fit_inverse_density_weighted: densities must be > 0");
+    inv.push_back(1.0 / rho);
+  }
+  return fit_line_weighted(inv, depth, sigma);
+}
+
 InverseDensityFit fit_inverse_density(const std::vector<double>& density, const std::vector<double>& depth) {
   std::vector<double> inv;
   for (double rho : density) {

@@ -22,6 +22,25 @@ struct LinearFit {
 // n = 2 the standard errors are undefined (NaN).
 LinearFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
+// Weighted least squares y = intercept + slope·x with weights w_i = 1/σ_i²
+// (gsl_fit_wlinear; σ_i: the standard error of the ensemble mean at x_i).
+// The parameter errors are GSL's covariance (XᵀWX)⁻¹, i.e. they take the σ_i
+// as the true errors; χ² = Σ w_i r_i², χ²_red = χ²/(n − 2) says whether the
+// line and the σ_i agree (≈ 1) — multiply the errors by √χ²_red to rescale.
+// R² is the weighted one: 1 − Σ w r² / Σ w (y − ȳ_w)², ȳ_w = Σ w y / Σ w.
+struct WeightedLinearFit {
+  double slope = 0.0, slope_stderr = 0.0;
+  double intercept = 0.0, intercept_stderr = 0.0;
+  double r2 = 0.0;
+  double chi2 = 0.0, chi2_reduced = 0.0;  // χ²_red NaN for n = 2
+  int n = 0;
+  std::vector<double> residuals;
+};
+
+// Needs n ≥ 2 distinct x and every σ_i finite and > 0.
+WeightedLinearFit fit_line_weighted(const std::vector<double>& x, const std::vector<double>& y,
+                                    const std::vector<double>& sigma);
+
 struct InverseDensityFit {
   double A = 0.0, A_stderr = 0.0;  // [m]
   double B = 0.0, B_stderr = 0.0;  // [m·kg/m³]
@@ -32,6 +51,9 @@ struct InverseDensityFit {
 
 // D = A + B/ρ: a straight line in x = 1/ρ.
 InverseDensityFit fit_inverse_density(const std::vector<double>& density, const std::vector<double>& depth);
+// The same with weights 1/σ²: slope B, intercept A.
+WeightedLinearFit fit_inverse_density_weighted(const std::vector<double>& density, const std::vector<double>& depth,
+                                               const std::vector<double>& sigma);
 
 struct KatsuragiDurianFit {
   double k = 0.0, k_stderr = 0.0;    // [N/m]

@@ -61,6 +61,8 @@ std::optional<ImpactRecord> read_impact_record(const std::filesystem::path& dir)
   r.time_to_rest = s["time_to_rest"].is_number() ? s["time_to_rest"].get<double>() : -1.0;
   r.at_rest = s.value("at_rest", false);
   r.wall_seconds = s.value("wall_seconds", 0.0);
+  r.rest_rule = s["rest_rule"].is_string() ? s["rest_rule"].get<std::string>() : "";
+  r.bed_seed = s["bed_seed"].is_number_integer() ? s["bed_seed"].get<long long>() : -1;
   auto cols = read_csv_columns(dir / "series.csv");
   r.t = cols["t"];
   r.depth = cols["depth"];
@@ -83,8 +85,8 @@ std::vector<ImpactRecord> find_impact_records(const std::filesystem::path& root)
     for (const auto& d : dirs) consider(d);
   }
   std::sort(out.begin(), out.end(), [](const ImpactRecord& a, const ImpactRecord& b) {
-    return std::tie(a.grain_density, a.projectile_mass, a.speed, a.dt, a.id) <
-           std::tie(b.grain_density, b.projectile_mass, b.speed, b.dt, b.id);
+    return std::tie(a.grain_density, a.projectile_mass, a.speed, a.dt, a.bed_seed, a.id) <
+           std::tie(b.grain_density, b.projectile_mass, b.speed, b.dt, b.bed_seed, b.id);
   });
   return out;
 }

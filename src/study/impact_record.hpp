@@ -22,6 +22,8 @@ struct ImpactRecord {
   double max_depth = 0.0;         // m
   double time_to_rest = -1.0;     // s after first touch; < 0: not at rest by the end
   bool at_rest = false;
+  std::string rest_rule;          // the rule that ended the run ("" if none)
+  long long bed_seed = -1;        // the bed's seed (< 0: not recorded)
   double wall_seconds = 0.0;
   // z(t), v(t) of the projectile from series.csv, t from the start of impact.
   std::vector<double> t, depth, vz;

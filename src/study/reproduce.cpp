@@ -23,7 +23,7 @@ int reproduce(const ReproduceOptions& o) {
   for (const char* part : {"mass-speed", "density", "dt"}) {
     const fs::path f = inputs / (o.scale + "-" + part + ".toml");
     if (!fs::exists(f)) throw std::runtime_error(f.string() + ": sweep file not found (set --inputs)");
-    specs.push_back(load_sweep(f));
+    specs.push_back(load_sweep(f, o.seeds));
   }
   SweepOptions so;
   so.out_dir = o.out_dir / "study";

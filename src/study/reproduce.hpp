@@ -17,6 +17,7 @@ struct ReproduceOptions {
   std::filesystem::path inputs;        // folder with the sweep files (default: the source tree's sweeps/)
   int jobs = 0;                        // runs in parallel; 0 = one per core
   int threads = 0;                     // per run; 0 = cores / jobs
+  int seeds = 0;                       // > 0: every grid with this many derived bed seeds
   bool progress = true;
   std::string command_line;
 };

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
 #include "output/gnuplot.hpp"
 #include "output/output_dir.hpp"
+#include "study/report_sections.hpp"
 
 namespace impactdem {
 namespace fs = std::filesystem;
@@ -31,9 +33,19 @@ std::string series_dat(const ImpactRecord& r) {
 }
 
 std::string label(const ImpactRecord& r) {
-  return fmt(r.projectile_mass * 1e3, "%.1f") + " g, " + fmt(r.speed, "%.2f") + " m/s, ρ = " +
+  return fmt(r.projectile_mass * 1e3, "%.2f") + " g, " + fmt(r.speed, "%.2f") + " m/s, ρ = " +
          fmt(r.grain_density / 1000.0, "%.3g") + " g/cm³";
 }
+
+// "3, 3, 3": realisations per fit point.
+std::string n_list(const std::vector<int>& n) {
+  std::string s;
+  for (int k : n) s += (s.empty() ? "" : ", ") + std::to_string(k);
+  return s;
+}
+
+// A standard error in cm for a gnuplot error bar (0 where unknown: N = 1).
+std::string se_cm(double se_m) { return fmt(std::isfinite(se_m) ? se_m * 100 : 0.0, "%.6g"); }
 
 // The reference impact of Figs. 3/4: heaviest, fastest, at the density
 // closest to the paper's 0.2 g/cm³.
@@ -73,9 +85,14 @@ ReportInputs report_inputs(const fs::path& dir) {
     if (record_key(r.dt * 1e6) == main_dt) in.runs.push_back(r);
     cases[{record_key(r.grain_density), record_key(r.projectile_mass), record_key(r.speed)}].push_back(&r);
   }
+  // the Δt study: the case run at the most distinct Δt (≥ 2), over all its seeds
   const std::vector<const ImpactRecord*>* widest = nullptr;
-  for (const auto& [k, group] : cases)
-    if (group.size() >= 2 && (!widest || group.size() > widest->size())) widest = &group;
+  std::size_t widest_dts = 1;
+  for (const auto& [k, group] : cases) {
+    std::set<double> dts;
+    for (const auto* r : group) dts.insert(record_key(r->dt * 1e6));
+    if (dts.size() > widest_dts) widest = &group, widest_dts = dts.size();
+  }
   if (widest)
     for (const auto* r : *widest) in.dt_study.push_back(*r);
   // The splash picture (Fig. 2) of the reference impact, else of any run that has one.
@@ -93,6 +110,7 @@ StudyFits write_study_report(const ReportInputs& in) {
   dir.write_json("fits.json", fits_to_json(fits));
   const bool plots = gnuplot_available();
   std::ostringstream md;
+  ReportPage page{dir, md, plots};
   md << "# Impact study report\n\n";
   if (!in.scale.empty()) md << "Scale: **" << in.scale << "**. ";
   md << in.runs.size() << " impact runs. Units in the tables: depth in cm, mass in g, ρ in g/cm³ (the paper's); "
@@ -110,7 +128,8 @@ StudyFits write_study_report(const ReportInputs& in) {
     dir.write("fig3_reference.dat", series_dat(*ref));
     md << "## Figs. 3 and 4 — depth and velocity of the reference impact (" << label(*ref) << ")\n\n"
        << "Final depth " << fmt(ref->final_depth * 100, "%.2f") << " cm, maximum " << fmt(ref->max_depth * 100, "%.2f")
-       << " cm, " << (ref->at_rest ? "at rest after " + fmt(ref->time_to_rest, "%.3f") + " s" : "not at rest by the end")
+       << " cm (bed seed " << ref->bed_seed << "), " << (ref->at_rest ? "at rest after " + fmt(ref->time_to_rest, "%.3f") + " s (rule: " + ref->rest_rule + ")"
+                      : "not at rest by the end")
        << ". The speed " << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
        << " (within 5% of u₀ between samples), as in the paper.\n\n";
     image("fig3_4_reference", "z(t) and v(t)",
@@ -120,47 +139,41 @@ StudyFits write_study_report(const ReportInputs& in) {
           "unset multiplot",
           1100, 450);
 
-    // Figs. 5/7: the reference mass at every speed.
-    std::string zplot, vplot;
-    int k = 0;
-    for (const auto& r : in.runs) {
-      if (std::abs(r.projectile_mass - ref->projectile_mass) > 1e-9 || std::abs(r.grain_density - ref->grain_density) > 1e-9)
-        continue;
-      const std::string f = "fig5_u" + fmt(r.speed, "%.2f") + ".dat";
-      dir.write(f, series_dat(r));
-      const std::string t = "u_0 = " + fmt(r.speed, "%.2f") + " m/s";
-      zplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:($2*100) with lines lw 2 title '" + t + "'");
-      vplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:3 with lines lw 2 title '" + t + "'");
-      ++k;
-    }
-    if (k > 1) {
-      md << "## Figs. 5 and 7 — " << fmt(ref->projectile_mass * 1e3, "%.1f") << " g at every impact speed\n\n";
-      image("fig5_7_speeds", "z(t), v(t) for every u0",
-            "set multiplot layout 1,2\nset grid\nset key bottom right\nset xlabel 't [s]'\nset ylabel 'depth z [cm]'\n" +
-                zplot + "\nset key top right\nset ylabel 'v_z [m/s]'\n" + vplot + "\nunset multiplot",
-            1100, 450);
-    }
+    // Figs. 5/7: the reference mass at every speed, D with error bars.
+    write_fig5_speeds(page, fits, *ref, in.runs);
   }
 
   // Fig. 9: D against mass.
   if (!fits.depth_vs_mass.empty()) {
     md << "## Fig. 9 — final depth against projectile mass\n\n"
-       << "| ρ [g/cm³] | u₀ [m/s] | slope [cm/g] | ± | intercept [cm] | ± | R² | n |\n|---|---|---|---|---|---|---|---|\n";
+       << "Points: the ensemble mean of D at each mass (error bars: its standard error). Weighted: least squares "
+       << "with weights 1/se² (GSL gsl_fit_wlinear), errors from the se; unweighted: the same means, errors from "
+       << "the scatter. N: realisations per point.\n\n"
+       << "| ρ [g/cm³] | u₀ [m/s] | weighted slope [cm/g] | intercept [cm] | χ²_red | unweighted slope [cm/g] | "
+          "intercept [cm] | R² | N per point |\n|---|---|---|---|---|---|---|---|---|\n";
     std::string plot, data;
     int k = 0;
     for (const auto& m : fits.depth_vs_mass) {
+      // slope [m/kg] → cm/g: ×100/1000
       md << "| " << fmt(m.grain_density / 1000, "%.3g") << " | " << fmt(m.speed, "%.2f") << " | "
-         << fmt(m.fit.slope * 100 / 1000) << " | " << fmt(m.fit.slope_stderr * 100 / 1000) << " | "
-         << fmt(m.fit.intercept * 100) << " | " << fmt(m.fit.intercept_stderr * 100) << " | " << fmt(m.fit.r2, "%.4f")
-         << " | " << m.fit.n << " |\n";
+         << (m.weighted ? plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") + " | " +
+                              plus_minus(m.weighted->intercept * 100, m.weighted->intercept_stderr * 100, "%.3g") +
+                              " | " + fmt(m.weighted->chi2_reduced, "%.2f")
+                        : std::string("— | — | —"))
+         << " | " << plus_minus(m.fit.slope * 0.1, m.fit.slope_stderr * 0.1, "%.3g") << " | "
+         << plus_minus(m.fit.intercept * 100, m.fit.intercept_stderr * 100, "%.3g") << " | " << fmt(m.fit.r2, "%.4f")
+         << " | " << n_list(m.points.n) << " |\n";
       const std::string f = "fig9_u" + fmt(m.speed, "%.2f") + "_rho" + fmt(m.grain_density, "%.0f") + ".dat";
-      std::string d = "# mass[g] depth[cm]\n";
-      for (std::size_t i = 0; i < m.mass.size(); ++i) d += fmt(m.mass[i] * 1e3, "%.6g") + " " + fmt(m.depth[i] * 100, "%.6g") + "\n";
+      std::string d = "# mass[g] depth[cm] se[cm]\n";
+      for (std::size_t i = 0; i < m.mass.size(); ++i)
+        d += fmt(m.mass[i] * 1e3, "%.6g") + " " + fmt(m.depth[i] * 100, "%.6g") + " " + se_cm(m.points.se[i]) + "\n";
       dir.write(f, d);
       const std::string lc = "lc " + std::to_string(k + 1);
-      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2 with points pt 7 ps 1.3 " + lc + " title 'u_0 = " +
-                                      fmt(m.speed, "%.2f") + " m/s', " + fmt(m.fit.intercept * 100, "%.10g") + " + " +
-                                      fmt(m.fit.slope * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
+      const double a = m.weighted ? m.weighted->intercept : m.fit.intercept;
+      const double b = m.weighted ? m.weighted->slope : m.fit.slope;
+      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title 'u_0 = " +
+                                      fmt(m.speed, "%.2f") + " m/s', " + fmt(a * 100, "%.10g") + " + " +
+                                      fmt(b * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
       ++k;
     }
     md << "\n";
@@ -171,23 +184,32 @@ StudyFits write_study_report(const ReportInputs& in) {
   // Fig. 10: D against grain density.
   if (!fits.depth_vs_inverse_density.empty()) {
     md << "## Fig. 10 — final depth against grain density, D = A + B/ρ\n\n"
-       << "| mass [g] | u₀ [m/s] | A [cm] | ± | B [cm·g/cm³] | ± | R² | n |\n|---|---|---|---|---|---|---|---|\n";
+       << "Points: ensemble means ± se; weighted and unweighted fits as for Fig. 9.\n\n"
+       << "| mass [g] | u₀ [m/s] | weighted A [cm] | B [cm·g/cm³] | χ²_red | unweighted A [cm] | B [cm·g/cm³] | R² | "
+          "N per point |\n|---|---|---|---|---|---|---|---|---|\n";
     std::string plot;
     int k = 0;
     for (const auto& d : fits.depth_vs_inverse_density) {
       // B [m·kg/m³] → cm·g/cm³: ×100 (m→cm) ×1e-3 (kg/m³ → g/cm³)
-      md << "| " << fmt(d.mass * 1e3, "%.1f") << " | " << fmt(d.speed, "%.2f") << " | " << fmt(d.fit.A * 100) << " | "
-         << fmt(d.fit.A_stderr * 100) << " | " << fmt(d.fit.B * 0.1) << " | " << fmt(d.fit.B_stderr * 0.1) << " | "
-         << fmt(d.fit.r2, "%.4f") << " | " << d.fit.n << " |\n";
-      const std::string f = "fig10_m" + fmt(d.mass * 1e3, "%.1f") + "_u" + fmt(d.speed, "%.2f") + ".dat";
-      std::string data = "# rho[g/cm3] depth[cm]\n";
+      md << "| " << fmt(d.mass * 1e3, "%.2f") << " | " << fmt(d.speed, "%.2f") << " | "
+         << (d.weighted ? plus_minus(d.weighted->intercept * 100, d.weighted->intercept_stderr * 100, "%.3g") + " | " +
+                              plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " | " +
+                              fmt(d.weighted->chi2_reduced, "%.2f")
+                        : std::string("— | — | —"))
+         << " | " << plus_minus(d.fit.A * 100, d.fit.A_stderr * 100, "%.3g") << " | "
+         << plus_minus(d.fit.B * 0.1, d.fit.B_stderr * 0.1, "%.3g") << " | " << fmt(d.fit.r2, "%.4f") << " | "
+         << n_list(d.points.n) << " |\n";
+      const std::string f = "fig10_m" + fmt(d.mass * 1e3, "%.2f") + "_u" + fmt(d.speed, "%.2f") + ".dat";
+      std::string data = "# rho[g/cm3] depth[cm] se[cm]\n";
       for (std::size_t i = 0; i < d.density.size(); ++i)
-        data += fmt(d.density[i] / 1000, "%.6g") + " " + fmt(d.depth[i] * 100, "%.6g") + "\n";
+        data += fmt(d.density[i] / 1000, "%.6g") + " " + fmt(d.depth[i] * 100, "%.6g") + " " + se_cm(d.points.se[i]) + "\n";
       dir.write(f, data);
       const std::string lc = "lc " + std::to_string(k + 1);
-      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2 with points pt 7 ps 1.3 " + lc + " title '" +
-                                      fmt(d.mass * 1e3, "%.1f") + " g, " + fmt(d.speed, "%.2f") + " m/s', " +
-                                      fmt(d.fit.A * 100, "%.10g") + " + " + fmt(d.fit.B * 0.1, "%.10g") +
+      const double a = d.weighted ? d.weighted->intercept : d.fit.A;
+      const double b = d.weighted ? d.weighted->slope : d.fit.B;
+      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title '" +
+                                      fmt(d.mass * 1e3, "%.2f") + " g, " + fmt(d.speed, "%.2f") + " m/s', " +
+                                      fmt(a * 100, "%.10g") + " + " + fmt(b * 0.1, "%.10g") +
                                       "/x with lines " + lc + " notitle");
       ++k;
     }
@@ -217,7 +239,7 @@ StudyFits write_study_report(const ReportInputs& in) {
        << "| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | k [N/m] | ± | d₁ [cm] | ± | RMS [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
     std::string data = "# mass[g] speed rho[g/cm3] k[N/m] d1[cm]\n";
     for (const auto& k : fits.katsuragi_durian) {
-      md << "| " << k.run->id << " | " << fmt(k.run->projectile_mass * 1e3, "%.1f") << " | " << fmt(k.run->speed, "%.2f")
+      md << "| " << k.run->id << " | " << fmt(k.run->projectile_mass * 1e3, "%.2f") << " | " << fmt(k.run->speed, "%.2f")
          << " | " << fmt(k.run->grain_density / 1000, "%.3g") << " | " << fmt(k.fit.k) << " | " << fmt(k.fit.k_stderr)
          << " | " << fmt(k.fit.d1 * 100) << " | " << fmt(k.fit.d1_stderr * 100) << " | " << fmt(k.fit.rms * 1000, "%.2f")
          << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
@@ -234,42 +256,12 @@ StudyFits write_study_report(const ReportInputs& in) {
           "plot 'kd_fits.dat' using 3:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
           "plot 'kd_fits.dat' using 3:5 with points pt 7 notitle\nunset multiplot",
           1000, 750);
+    write_kd_ensemble(page, fits);
   }
 
-  // Δt study.
-  if (in.dt_study.size() >= 2) {
-    std::vector<const ImpactRecord*> v;
-    for (const auto& r : in.dt_study) v.push_back(&r);
-    std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->dt < b->dt; });
-    const ImpactRecord& best = *v.front();
-    md << "## Does the paper's 5 µs change the answer? Bed-scale error against run time\n\n"
-       << "One impact (" << label(best) << ") at several Δt; errors against the smallest Δt ("
-       << fmt(best.dt * 1e6, "%.3g") << " µs). z(t) error: largest |z − z_ref| over the common samples, relative to D_ref.\n\n"
-       << "| Δt [µs] | D [cm] | D error | z(t) error | wall time [s] |\n|---|---|---|---|---|\n";
-    std::string data = "# dt[us] wall[s] D_error z_error\n";
-    for (const auto* r : v) {
-      const double d_err = std::abs(r->final_depth - best.final_depth) / best.final_depth;
-      double z_err = 0.0;
-      for (std::size_t i = 0; i < r->t.size(); ++i) {
-        // best's sample at the same time (same output interval: same t values)
-        auto it = std::lower_bound(best.t.begin(), best.t.end(), r->t[i] - 1e-12);
-        if (it == best.t.end() || std::abs(*it - r->t[i]) > 1e-9) continue;
-        z_err = std::max(z_err, std::abs(r->depth[i] - best.depth[it - best.t.begin()]) / best.final_depth);
-      }
-      md << "| " << fmt(r->dt * 1e6, "%.3g") << " | " << fmt(r->final_depth * 100, "%.3f") << " | "
-         << (r == &best ? "(reference)" : fmt(d_err, "%.2e")) << " | " << (r == &best ? "—" : fmt(z_err, "%.2e"))
-         << " | " << fmt(r->wall_seconds, "%.1f") << " |\n";
-      if (r != &best)
-        data += fmt(r->dt * 1e6, "%.4g") + " " + fmt(r->wall_seconds, "%.4g") + " " + fmt(std::max(d_err, 1e-16), "%.4e") +
-                " " + fmt(std::max(z_err, 1e-16), "%.4e") + "\n";
-    }
-    dir.write("dt_study.dat", data);
-    md << "\n";
-    image("dt_study", "error vs wall time",
-          "set logscale xy\nset grid\nset xlabel 'wall time [s]'\nset ylabel 'relative error vs smallest Δt'\n"
-          "set key top right\nplot 'dt_study.dat' using 2:3:(sprintf('%g µs',$1)) with labels offset 2,1 notitle, "
-          "'' using 2:3 with linespoints pt 7 title 'final depth D', '' using 2:4 with linespoints pt 5 title 'z(t), max over t'");
-  }
+  // Δt study, with uncertainties; the spread of every case.
+  write_dt_study(page, in.dt_study);
+  write_ensemble_table(page, fits);
 
   // Comparison with the paper.
   md << "## Against the paper\n\n| paper reports | here |\n|---|---|\n";
@@ -280,18 +272,25 @@ StudyFits write_study_report(const ReportInputs& in) {
   double min_r2 = 1.0;
   for (const auto& m : fits.depth_vs_mass) min_r2 = std::min(min_r2, m.fit.r2);
   if (!fits.depth_vs_mass.empty())
-    md << "| D linear in mass at every u₀ | lowest R² over speeds " << fmt(min_r2, "%.4f") << " |\n";
+    md << "| D linear in mass at every u₀ | lowest R² over speeds " << fmt(min_r2, "%.4f") << " (unweighted, on the means) |\n";
+  for (const auto& m : fits.depth_vs_mass)
+    if (m.weighted)
+      md << "| D grows with mass (u₀ = " << fmt(m.speed, "%.2f") << " m/s) | weighted slope "
+         << plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") << " cm/g, χ²_red "
+         << fmt(m.weighted->chi2_reduced, "%.2f") << " |\n";
   for (const auto& d : fits.depth_vs_inverse_density)
-    md << "| D = A + B/ρ with B > 0 (" << fmt(d.mass * 1e3, "%.1f") << " g, " << fmt(d.speed, "%.2f") << " m/s) | B = "
-       << fmt(d.fit.B * 0.1) << " ± " << fmt(d.fit.B_stderr * 0.1) << " cm·g/cm³, R² " << fmt(d.fit.r2, "%.4f") << " |\n";
-  md << "\n## Runs\n\n| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | Δt [µs] | h_s [cm] | D [cm] | max [cm] | rest |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+    md << "| D = A + B/ρ with B > 0 (" << fmt(d.mass * 1e3, "%.2f") << " g, " << fmt(d.speed, "%.2f") << " m/s) | B = "
+       << (d.weighted ? plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " cm·g/cm³ weighted, "
+                      : std::string())
+       << fmt(d.fit.B * 0.1) << " ± " << fmt(d.fit.B_stderr * 0.1) << " cm·g/cm³ unweighted, R² " << fmt(d.fit.r2, "%.4f") << " |\n";
+  md << "\n## Runs\n\n| run | seed | mass [g] | u₀ [m/s] | ρ [g/cm³] | Δt [µs] | h_s [cm] | D [cm] | max [cm] | rest | "
+        "rule |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : in.runs)
-    md << "| " << r.id << " | " << fmt(r.projectile_mass * 1e3, "%.1f") << " | " << fmt(r.speed, "%.2f") << " | "
+    md << "| " << r.id << " | " << r.bed_seed << " | " << fmt(r.projectile_mass * 1e3, "%.2f") << " | " << fmt(r.speed, "%.2f") << " | "
        << fmt(r.grain_density / 1000, "%.3g") << " | " << fmt(r.dt * 1e6, "%.3g") << " | "
        << fmt(r.surface_height * 100, "%.2f") << " | " << fmt(r.final_depth * 100, "%.2f") << " | "
        << fmt(r.max_depth * 100, "%.2f") << " | " << (r.at_rest ? fmt(r.time_to_rest, "%.3f") + " s" : "no (end of phase)")
-       << " |\n";
+       << " | " << (r.rest_rule.empty() ? "—" : r.rest_rule) << " |\n";
   dir.write("report.md", md.str());
   return fits;
 }

@@ -125,9 +125,13 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
       if (it == tasks.end()) break;
       const Task t = *it;
       tasks.erase(it);
-      const pid_t pid = spawn_self({"sweep", t.spec->file.string(), "-o", o.out_dir.string(), t.kind, t.id,
-                                    "--threads", std::to_string(default_threads(o)), "--quiet"},
-                                   logs / (t.id + ".log"));
+      std::vector<std::string> args{"sweep", t.spec->file.string(), "-o", o.out_dir.string(), t.kind, t.id,
+                                    "--threads", std::to_string(default_threads(o)), "--quiet"};
+      if (t.spec->seeds_override > 0) {  // the child must read the same cases
+        args.push_back("--seeds");
+        args.push_back(std::to_string(t.spec->seeds_override));
+      }
+      const pid_t pid = spawn_self(args, logs / (t.id + ".log"));
       running[pid] = {t, std::chrono::steady_clock::now()};
     }
     if (running.empty()) {
@@ -244,7 +248,7 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
     for (const auto& c : spec->cases)
       j["cases"].push_back({{"id", c.id}, {"bed", c.bed_id}, {"grain_density", c.grain_density},
                             {"projectile_density", c.projectile_density}, {"projectile_mass", c.projectile_mass},
-                            {"speed", c.speed}, {"dt", c.dt}, {"overrides", c.overrides}});
+                            {"speed", c.speed}, {"dt", c.dt}, {"seed", c.seed}, {"overrides", c.overrides}});
     // several sweeps may share one directory (reproduce): one file each
     OutputDir(o.out_dir).write_json("sweep-" + spec->file.stem().string() + ".json", j);
     for (const auto& b : spec->bed_ids())

@@ -27,6 +27,10 @@ std::string fmt(const char* f, double v) {
 
 std::string bed_id_for(double grain_density) { return "rho" + fmt("%04.0f", grain_density); }
 
+std::string bed_id_for(double grain_density, std::uint64_t seed) {
+  return bed_id_for(grain_density) + "-s" + std::to_string(seed);
+}
+
 std::vector<std::string> SweepSpec::bed_ids() const {
   std::vector<std::string> ids;
   for (const auto& c : cases)
@@ -39,6 +43,7 @@ std::vector<std::string> SweepSpec::bed_overrides(const std::string& bed_id) con
     if (c.bed_id == bed_id) {
       std::vector<std::string> o = set;
       o.push_back("bed.density=" + fmt("%.17g", c.grain_density));
+      if (c.seed_axis) o.push_back("bed.seed=" + std::to_string(c.seed));
       return o;
     }
   throw std::runtime_error(file.string() + ": no bed '" + bed_id + "' in this sweep");
@@ -52,7 +57,46 @@ const SweepCase& SweepSpec::find(const std::string& id) const {
   throw std::runtime_error(file.string() + ": no case '" + id + "' (known: " + known + ")");
 }
 
-SweepSpec load_sweep(const std::filesystem::path& file) {
+namespace {
+
+// The grid's bed seeds (docs/impact.md, "Ensembles"): `seed = [s, …]` lists
+// them, `seeds = N` derives s_k = s_scene + k (k = 0 … N−1) from the scene's
+// [bed] seed; `--seeds N` (override > 0) replaces either. Empty: no seed
+// axis (the scene's seed, ids without it).
+std::vector<std::uint64_t> grid_seeds(const toml::table& t, TomlSection& gs, std::uint64_t scene_seed,
+                                      int seeds_override) {
+  auto derived = [&](std::int64_t n) {
+    std::vector<std::uint64_t> v;
+    for (std::int64_t k = 0; k < n; ++k) v.push_back(scene_seed + static_cast<std::uint64_t>(k));
+    return v;
+  };
+  const toml::node* list = t.get("seed");
+  const toml::node* count = t.get("seeds");
+  if (list && count) gs.fail("seeds", "give either seed = [list] or seeds = N, not both");
+  std::vector<std::uint64_t> v;
+  if (count) {
+    const auto n = count->value_exact<std::int64_t>();
+    if (!n || *n < 1) gs.fail("seeds", "expected an integer ≥ 1 (the number of derived bed seeds)");
+    v = derived(*n);
+  }
+  if (list) {
+    const toml::array* a = list->as_array();
+    if (!a || a->empty()) gs.fail("seed", "expected a non-empty array of integer seeds ≥ 0");
+    std::set<std::uint64_t> seen;
+    for (const auto& e : *a) {
+      const auto s = e.value_exact<std::int64_t>();
+      if (!s || *s < 0) gs.fail("seed", "expected a non-empty array of integer seeds ≥ 0");
+      if (!seen.insert(static_cast<std::uint64_t>(*s)).second) gs.fail("seed", "a seed is listed twice");
+      v.push_back(static_cast<std::uint64_t>(*s));
+    }
+  }
+  if (seeds_override > 0) v = derived(seeds_override);
+  return v;
+}
+
+}  // namespace
+
+SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
   const std::string name = file.string();
   std::ifstream in(file);
   if (!in) throw SceneError(name + ": cannot open the sweep file");
@@ -73,6 +117,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
   if (!sweep) throw SceneError(name + ": [sweep]: required section is missing");
   SweepSpec spec;
   spec.file = file;
+  spec.seeds_override = seeds_override;
   TomlSection s(*sweep, "[sweep]", name);
   std::string scene;
   s.require("scene", scene);
@@ -130,33 +175,40 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
       if (!(v > 0.0)) gs.fail("dt", "every value must be > 0 (seconds)");
     for (auto&& [key, node] : t)
       if (key.str() != "projectile_density" && key.str() != "speed" && key.str() != "grain_density" &&
-          key.str() != "dt")
-        gs.fail(key.str(), "unknown key (expected projectile_density, speed, grain_density, dt)");
+          key.str() != "dt" && key.str() != "seed" && key.str() != "seeds")
+        gs.fail(key.str(), "unknown key (expected projectile_density, speed, grain_density, dt, seed, seeds)");
+    const std::vector<std::uint64_t> seed_list = grid_seeds(t, gs, base.bed->seed, seeds_override);
+    const bool axis = !seed_list.empty();
+    const std::vector<std::uint64_t> bed_seeds = axis ? seed_list : std::vector<std::uint64_t>{base.bed->seed};
     for (double rho_g : gd)
-      for (double rho_p : pd)
-        for (double u : speeds)
-          for (double dt : dts) {
-          SweepCase c;
-          c.grain_density = rho_g;
-          c.projectile_density = rho_p;
-          c.projectile_mass = rho_p * volume;
-          c.speed = u;
-          c.bed_id = bed_id_for(rho_g);
-          c.dt = dt;
-          c.id = c.bed_id + "-m" + fmt("%.2f", c.projectile_mass * 1e3) + "g-u" + fmt("%.2f", u);
-          if (dt != base.integrator.dt) c.id += "-dt" + fmt("%g", dt * 1e6) + "us";
-          if (!seen.insert(c.id).second) continue;
-          c.overrides = spec.set;
-          c.overrides.push_back("bed.density=" + fmt("%.17g", rho_g));
-          c.overrides.push_back("projectile.density=" + fmt("%.17g", rho_p));
-          c.overrides.push_back("projectile.speed=" + fmt("%.17g", u));
-          if (dt != base.integrator.dt) c.overrides.push_back("integrator.dt=" + fmt("%.17g", dt));
-          spec.cases.push_back(c);
-          }
+      for (std::uint64_t seed : bed_seeds)
+        for (double rho_p : pd)
+          for (double u : speeds)
+            for (double dt : dts) {
+              SweepCase c;
+              c.grain_density = rho_g;
+              c.projectile_density = rho_p;
+              c.projectile_mass = rho_p * volume;
+              c.speed = u;
+              c.seed = seed;
+              c.seed_axis = axis;
+              c.bed_id = axis ? bed_id_for(rho_g, seed) : bed_id_for(rho_g);
+              c.dt = dt;
+              c.id = c.bed_id + "-m" + fmt("%.2f", c.projectile_mass * 1e3) + "g-u" + fmt("%.2f", u);
+              if (dt != base.integrator.dt) c.id += "-dt" + fmt("%g", dt * 1e6) + "us";
+              if (!seen.insert(c.id).second) continue;
+              c.overrides = spec.set;
+              c.overrides.push_back("bed.density=" + fmt("%.17g", rho_g));
+              if (axis) c.overrides.push_back("bed.seed=" + std::to_string(seed));
+              c.overrides.push_back("projectile.density=" + fmt("%.17g", rho_p));
+              c.overrides.push_back("projectile.speed=" + fmt("%.17g", u));
+              if (dt != base.integrator.dt) c.overrides.push_back("integrator.dt=" + fmt("%.17g", dt));
+              spec.cases.push_back(c);
+            }
   }
   std::sort(spec.cases.begin(), spec.cases.end(), [](const SweepCase& a, const SweepCase& b) {
-    return std::tie(a.grain_density, a.projectile_mass, a.speed, b.dt) <
-           std::tie(b.grain_density, b.projectile_mass, b.speed, a.dt);  // Δt descending
+    return std::tie(a.grain_density, a.seed, a.projectile_mass, a.speed, b.dt) <
+           std::tie(b.grain_density, b.seed, b.projectile_mass, b.speed, a.dt);  // Δt descending
   });
   // Every case's scene must load (bad overrides fail now, not mid-sweep).
   // An unstable Δt is refused here too, with the limit and a safe value.

@@ -11,12 +11,20 @@
 //   speed = [0.0, 1.73]                     # m/s, downward
 //   grain_density = [200.0]                 # kg/m³
 //   dt = [10e-6, 5e-6, 2.5e-6]              # optional: time steps [s] (the Δt study)
+//   seed = [2013, 2014]                     # optional: bed seeds (an ensemble), or
+//   seeds = 3                               # N derived seeds: s_k = s_scene + k, k = 0 … N−1
 //
-// One settled bed is prepared per grain density and reused by every impact
-// on it (at the scene's own Δt). Case ids spell the physics:
+// One settled bed is prepared per (grain density, seed) and reused by every
+// impact on it (at the scene's own Δt). Case ids spell the physics:
 // "rho0200-m11.30g-u1.73", and "rho0200-m11.30g-u1.73-dt2.5us" for a Δt
 // other than the scene's (a case at the scene's Δt has no suffix, so a Δt
-// series shares that run with the mass × speed grid).
+// series shares that run with the mass × speed grid). A grid with a seed
+// axis names the seed in the bed id and so in the case id:
+// "rho0200-s2014" and "rho0200-s2014-m11.30g-u1.73" (docs/impact.md,
+// "Ensembles"). The seed derivation s_k = s + k is safe because the bed's
+// generator expands its seed by SplitMix64 (src/bed/bed_random.hpp):
+// neighbouring seeds give unrelated streams.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -33,6 +41,8 @@ struct SweepCase {
   double projectile_mass = 0.0;  // kg, from the scene's projectile diameter
   double speed = 0.0;            // m/s
   double dt = 0.0;               // s (the scene's unless a grid sets it)
+  std::uint64_t seed = 0;        // the bed's [bed] seed
+  bool seed_axis = false;        // the grid lists seeds: the seed is in the ids
   std::vector<std::string> overrides;  // --set strings that make the case's scene
 };
 
@@ -40,7 +50,8 @@ struct SweepSpec {
   std::filesystem::path file;
   std::filesystem::path scene;         // resolved base scene path
   std::vector<std::string> set;        // common overrides
-  std::vector<SweepCase> cases;        // sorted by bed, then mass, then speed
+  std::vector<SweepCase> cases;        // sorted by density, seed, mass, speed, Δt (descending)
+  int seeds_override = 0;              // > 0: every grid used this many derived seeds (--seeds)
   std::vector<std::string> bed_ids() const;
   // The overrides that make the bed scene of `bed_id` (no projectile phase).
   std::vector<std::string> bed_overrides(const std::string& bed_id) const;
@@ -50,8 +61,12 @@ struct SweepSpec {
 // Parses and validates (errors name file, key, line; the base scene is
 // loaded once with every case's overrides so a bad case fails here, before
 // anything runs).
-SweepSpec load_sweep(const std::filesystem::path& file);
+// seeds_override > 0 (`--seeds N`): every grid gets the N derived seeds
+// s_scene + k instead of its own seed axis (or its lack of one).
+SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override = 0);
 
 std::string bed_id_for(double grain_density);
+// With a seed axis: "rho0200-s2014".
+std::string bed_id_for(double grain_density, std::uint64_t seed);
 
 }  // namespace impactdem

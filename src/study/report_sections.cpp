@@ -1,0 +1,168 @@
+#include "study/report_sections.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "output/gnuplot.hpp"
+#include "study/dt_study.hpp"
+
+namespace impactdem {
+
+void ReportPage::image(const std::string& name, const std::string& caption, const std::string& body, int w, int h) {
+  if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
+}
+
+std::string report_number(double v, const char* f) {
+  if (!std::isfinite(v)) return "—";
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string report_mass(double kg) { return report_number(kg * 1e3, "%.2f") + " g"; }
+
+std::string plus_minus(double v, double e, const char* f) {
+  return std::isfinite(e) ? report_number(v, f) + " ± " + report_number(e, f) : report_number(v, f);
+}
+
+namespace {
+
+// z(t) and v_z(t) of one run as a gnuplot data file.
+std::string series_columns(const ImpactRecord& r) {
+  std::string s = "# t[s] depth[m] vz[m/s]\n";
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    s += report_number(r.t[i], "%.6e") + " " + report_number(r.depth[i], "%.6e") + " " +
+         (i < r.vz.size() ? report_number(r.vz[i], "%.6e") : "0") + "\n";
+  return s;
+}
+
+bool same(double a, double b) { return record_key(a) == record_key(b); }
+
+std::string rules_of(const CaseGroup& g) {
+  std::map<std::string, int> n;
+  for (const auto* r : g.runs) ++n[r->rest_rule.empty() ? "end of phase" : r->rest_rule];
+  std::string s;
+  for (const auto& [rule, k] : n) s += (s.empty() ? "" : ", ") + rule + " ×" + std::to_string(k);
+  return s;
+}
+
+}  // namespace
+
+void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactRecord& ref,
+                       const std::vector<ImpactRecord>& runs) {
+  std::vector<const CaseGroup*> groups;
+  for (const auto& c : fits.cases)
+    if (same(c.projectile_mass, ref.projectile_mass) && same(c.grain_density, ref.grain_density))
+      groups.push_back(&c);
+  if (groups.size() < 2) return;
+  page.md << "## Figs. 5 and 7 — " << report_mass(ref.projectile_mass) << " at every impact speed (ρ = "
+          << report_number(ref.grain_density / 1000, "%.3g") << " g/cm³)\n\n"
+          << "Curves: the runs on bed seed " << ref.bed_seed << "; D: mean ± standard error over the seeds "
+          << "(u₀ = 0: released at rest just touching the surface).\n\n"
+          << "| u₀ [m/s] | N | D [cm] mean ± se | sd [cm] | time to rest [s] | rest rule |\n|---|---|---|---|---|---|\n";
+  std::string zplot, vplot, depth = "# u0[m/s] D[cm] se[cm] sd[cm] N\n";
+  int k = 0;
+  for (const CaseGroup* g : groups) {
+    page.md << "| " << report_number(g->speed, "%.2f") << " | " << g->depth.n << " | "
+            << plus_minus(g->depth.mean * 100, g->depth.se * 100) << " | " << report_number(g->depth.sd * 100, "%.3f")
+            << " | " << plus_minus(g->time_to_rest.mean, g->time_to_rest.se) << " | " << rules_of(*g) << " |\n";
+    depth += report_number(g->speed, "%.4g") + " " + report_number(g->depth.mean * 100, "%.6g") + " " +
+             report_number(std::isfinite(g->depth.se) ? g->depth.se * 100 : 0.0, "%.6g") + " " +
+             report_number(g->depth.sd * 100, "%.6g") + " " + std::to_string(g->depth.n) + "\n";
+    const ImpactRecord* curve = g->runs.front();
+    for (const auto* r : g->runs)
+      if (r->bed_seed == ref.bed_seed) curve = r;
+    const std::string f = "fig5_u" + report_number(g->speed, "%.2f") + ".dat";
+    page.dir.write(f, series_columns(*curve));
+    const std::string t = "u_0 = " + report_number(g->speed, "%.2f") + " m/s";
+    zplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:($2*100) with lines lw 2 title '" + t + "'");
+    vplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:3 with lines lw 2 title '" + t + "'");
+    ++k;
+  }
+  page.md << "\n";
+  (void)runs;
+  page.dir.write("fig5_depth_vs_speed.dat", depth);
+  page.image("fig5_7_speeds", "z(t), v(t) for every u0 and D(u0) with error bars",
+             "set multiplot layout 1,3\nset grid\nset key bottom right\nset xlabel 't [s]'\nset ylabel 'depth z [cm]'\n" +
+                 zplot + "\nset key top right\nset ylabel 'v_z [m/s]'\n" + vplot +
+                 "\nset xlabel 'u_0 [m/s]'\nset ylabel 'final depth D [cm]'\nset xrange [-0.1:*]\n"
+                 "plot 'fig5_depth_vs_speed.dat' using 1:2:3 with yerrorbars pt 7 ps 1.3 title 'mean ± se'\n"
+                 "unset multiplot",
+             1500, 450);
+}
+
+void write_ensemble_table(ReportPage& page, const StudyFits& fits) {
+  page.md << "## Ensembles — the spread of D over the bed seeds\n\n"
+          << "Every case on N beds of different seed (docs/impact.md, \"Ensembles\"); sd: the sample standard "
+          << "deviation of D, se = sd/√N.\n\n"
+          << "| ρ [g/cm³] | mass [g] | u₀ [m/s] | Δt [µs] | N | D [cm] | sd [cm] | se [cm] | sd/D | at rest | rest rules |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : fits.cases)
+    page.md << "| " << report_number(c.grain_density / 1000, "%.3g") << " | " << report_number(c.projectile_mass * 1e3, "%.2f")
+            << " | " << report_number(c.speed, "%.2f") << " | " << report_number(c.dt * 1e6, "%.3g") << " | " << c.depth.n
+            << " | " << report_number(c.depth.mean * 100, "%.3f") << " | " << report_number(c.depth.sd * 100, "%.3f")
+            << " | " << report_number(c.depth.se * 100, "%.3f") << " | " << report_number(c.depth.sd / c.depth.mean, "%.3f")
+            << " | " << c.at_rest << "/" << c.depth.n << " | " << rules_of(c) << " |\n";
+  page.md << "\n";
+}
+
+void write_kd_ensemble(ReportPage& page, const StudyFits& fits) {
+  if (fits.katsuragi_durian_ensemble.empty()) return;
+  page.md << "### Katsuragi–Durian parameters over the seeds (mean ± sd of the converged fits)\n\n"
+          << "| ρ [g/cm³] | mass [g] | u₀ [m/s] | N | k [N/m] | d₁ [cm] |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : fits.katsuragi_durian_ensemble) {
+    const CaseGroup& g = fits.cases[k.group];
+    page.md << "| " << report_number(g.grain_density / 1000, "%.3g") << " | " << report_number(g.projectile_mass * 1e3, "%.2f")
+            << " | " << report_number(g.speed, "%.2f") << " | " << k.k.n << " | " << plus_minus(k.k.mean, k.k.sd, "%.4g")
+            << " | " << plus_minus(k.d1.mean * 100, k.d1.sd * 100, "%.4g") << " |\n";
+  }
+  page.md << "\n";
+}
+
+void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs) {
+  const std::vector<DtPoint> pts = dt_study_points(dt_runs);
+  if (pts.size() < 2) return;
+  const ImpactRecord& any = dt_runs.front();
+  const DtPoint& ref = pts.front();
+  page.md << "## Does the paper's 5 µs change the answer? D against Δt, with uncertainties\n\n"
+          << "One case (" << report_mass(any.projectile_mass) << ", " << report_number(any.speed, "%.2f") << " m/s, ρ = "
+          << report_number(any.grain_density / 1000, "%.3g") << " g/cm³) on the same bed seeds at every Δt; differences "
+          << "against the smallest Δt (" << report_number(ref.dt * 1e6, "%.3g") << " µs). Unpaired: D̄ − D̄_ref ± "
+          << "√(se² + se_ref²); paired: the mean ± se of D − D_ref seed by seed (the bed's scatter cancels). "
+          << "Distinguishable: |difference| > 2σ (paired where ≥ 2 seeds are common).\n\n"
+          << "| Δt [µs] | N | D [cm] mean ± se | D − D_ref [cm] | paired D − D_ref [cm] | distinguishable at 2σ | wall time per run [s] |\n"
+          << "|---|---|---|---|---|---|---|\n";
+  std::string data = "# dt[us] wall[s] |dD|/D_ref err\n";
+  for (const auto& p : pts) {
+    const bool paired = p.paired.n >= 2 && std::isfinite(p.paired.se);
+    page.md << "| " << report_number(p.dt * 1e6, "%.3g") << " | " << p.depth.n << " | "
+            << plus_minus(p.depth.mean * 100, p.depth.se * 100) << " | "
+            << (p.is_reference ? "(reference)" : plus_minus(p.diff * 100, p.diff_se * 100)) << " | "
+            << (p.is_reference ? "—" : plus_minus(p.paired.mean * 100, p.paired.se * 100) + " (N = " +
+                                           std::to_string(p.paired.n) + ")")
+            << " | " << (p.is_reference ? "—" : (p.distinguishable ? "**yes**" : "no")) << " | "
+            << report_number(p.wall_seconds, "%.1f") << " |\n";
+    if (!p.is_reference) {
+      const double d = paired ? p.paired.mean : p.diff, e = paired ? p.paired.se : p.diff_se;
+      data += report_number(p.dt * 1e6, "%.4g") + " " + report_number(p.wall_seconds, "%.4g") + " " +
+              report_number(std::max(std::abs(d) / ref.depth.mean, 1e-6), "%.4e") + " " +
+              report_number(std::isfinite(e) ? e / ref.depth.mean : 0.0, "%.4e") + "\n";
+    }
+  }
+  for (const auto& p : pts)
+    if (std::abs(p.dt - 5e-6) < 1e-9 && !p.is_reference)
+      page.md << "\nAt N = " << p.depth.n << ", Δt = 5 µs is " << (p.distinguishable ? "" : "**not** ")
+              << "distinguishable from " << report_number(ref.dt * 1e6, "%.3g") << " µs: difference "
+              << plus_minus(p.paired.n >= 2 ? p.paired.mean * 100 : p.diff * 100,
+                            p.paired.n >= 2 ? p.paired.se * 100 : p.diff_se * 100)
+              << " cm against a bed-to-bed spread (sd) of " << report_number(ref.depth.sd * 100, "%.3f") << " cm.\n";
+  page.md << "\n";
+  page.dir.write("dt_study.dat", data);
+  page.image("dt_study", "D difference vs wall time",
+             "set logscale x\nset grid\nset xlabel 'wall time per run [s]'\nset ylabel '|D − D_{ref}| / D_{ref}'\n"
+             "set key top right\nplot 'dt_study.dat' using 2:3:4 with yerrorbars pt 7 title 'final depth D (± 1σ)', "
+             "'' using 2:3:(sprintf('%g µs',$1)) with labels offset 2,1 notitle");
+}
+
+}  // namespace impactdem
