@@ -49,8 +49,7 @@ std::string rules_of(const CaseGroup& g) {
 
 }  // namespace
 
-void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactRecord& ref,
-                       const std::vector<ImpactRecord>& runs) {
+void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactRecord& ref) {
   std::vector<const CaseGroup*> groups;
   for (const auto& c : fits.cases)
     if (same(c.projectile_mass, ref.projectile_mass) && same(c.grain_density, ref.grain_density))
@@ -81,7 +80,6 @@ void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactReco
     ++k;
   }
   page.md << "\n";
-  (void)runs;
   page.dir.write("fig5_depth_vs_speed.dat", depth);
   page.image("fig5_7_speeds", "z(t), v(t) for every u0 and D(u0) with error bars",
              "set multiplot layout 1,3\nset grid\nset key bottom right\nset xlabel 't [s]'\nset ylabel 'depth z [cm]'\n" +

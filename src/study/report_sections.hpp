@@ -30,8 +30,7 @@ std::string plus_minus(double v, double e, const char* f = "%.3f");
 
 // Figs. 5 and 7: the reference mass and density at every speed — z(t), v(t)
 // of one seed, and D(u₀) as ensemble mean ± se.
-void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactRecord& ref,
-                       const std::vector<ImpactRecord>& runs);
+void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactRecord& ref);
 // The spread of D over the seeds, per case.
 void write_ensemble_table(ReportPage& page, const StudyFits& fits);
 // Katsuragi–Durian k and d₁ per case as mean ± sd over the seeds.

@@ -140,7 +140,7 @@ StudyFits write_study_report(const ReportInputs& in) {
           1100, 450);
 
     // Figs. 5/7: the reference mass at every speed, D with error bars.
-    write_fig5_speeds(page, fits, *ref, in.runs);
+    write_fig5_speeds(page, fits, *ref);
   }
 
   // Fig. 9: D against mass.
