@@ -1,4 +1,4 @@
-// Beds for sweeps and the impact phase (issue 4 §1).
+// Beds for sweeps and the impact phase (docs/impact.md).
 //
 // Impact set-up (docs/impact.md): the projectile (diameter D, density ρ_p,
 // m = ρ_p π D³/6, I = (2/5) m R²) is centred laterally (or at [projectile]
@@ -8,66 +8,362 @@
 // starting overlap of up to a grain diameter would fire grains off at
 // k_n ξ/m ≈ 10⁶ m/s²). Depth is always measured from h_s:
 //   z(t) = h_s − (z_p(t) − R_p)        (lowest point; centre depth h_s − z_p)
-// Rest: |v_p| < 5 mm/s and the projectile's kinetic energy below 1e-6 of
-// ½ m (u₀² + 2 g R_p), both held for 20 ms; time_to_rest is the start of
-// that window, final_depth the depth there. The run stops at rest unless
+// Rest: the rule of impact_rest.hpp; time_to_rest is the start of the rest
+// window, final_depth the depth there. The run stops at rest unless
 // [impact] stop_at_rest = false; without rest, D is the depth at the end of
 // the phase and summary.json says so.
+//
+// The pieces, in the order the run uses them: the bed check
+// (open_settled_bed), the projectile placement (place_projectile), the
+// recording (ImpactRecorder), the phase loop with the rest detection
+// (run_impact_phase, RestDetector) and the summary (impact_summary).
 #include "runs/impact_run.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
-#include "engine/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/bed_protocol.hpp"
-#include "runs/bed_run.hpp"
+#include "engine/bed_engine.hpp"
 #include "output/checkpoint.hpp"
+#include "output/json_file.hpp"
+#include "output/number_format.hpp"
+#include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
-#include "output/output_dir.hpp"
+#include "runs/bed_run.hpp"
+#include "runs/impact_rest.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {
 namespace fs = std::filesystem;
+using namespace bed;
 namespace {
 
-constexpr double kRestSpeed = 5e-3;     // m/s
-constexpr double kRestWindow = 0.02;    // s
-constexpr double kRestEnergyRatio = 1e-6;
+// ---- The bed check --------------------------------------------------------
 
-nlohmann::json read_json_file(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read");
-  return nlohmann::json::parse(in);
+// A settled bed read back from its directory, checked against the scene.
+struct SettledBed {
+  nlohmann::json summary;  // the bed run's summary.json
+  Checkpoint checkpoint;   // its final state
+  std::string dt_note;     // check_bed_time_step's note on this scene's Δt (empty: none)
+};
+
+// Every key that fixes the grains and the contact law must agree between the
+// scene and the bed's own scene (Δt may differ: the Δt study).
+void check_same_bed(const Scene& scene, const Scene& bed_scene, const fs::path& bed_dir) {
+  const BedSettings &b = *scene.bed, &bb = *bed_scene.bed;
+  const std::pair<const char*, std::pair<double, double>> keys[] = {
+      {"bed.count", {double(b.count), double(bb.count)}},
+      {"bed.radius", {b.radius, bb.radius}},
+      {"bed.density", {b.density, bb.density}},
+      {"bed.seed", {double(b.seed), double(bb.seed)}},
+      {"bed.size[0]", {b.size.x(), bb.size.x()}},
+      {"bed.size[1]", {b.size.y(), bb.size.y()}},
+      {"contact.kn", {scene.contact.kn, bed_scene.contact.kn}},
+      {"contact.ks", {scene.contact.ks, bed_scene.contact.ks}},
+      {"contact.gamma_n", {scene.contact.gamma_n, bed_scene.contact.gamma_n}},
+      {"contact.mu", {scene.contact.mu, bed_scene.contact.mu}},
+  };
+  for (const auto& [key, v] : keys)
+    if (std::abs(v.first - v.second) > 1e-12 * std::max(std::abs(v.first), std::abs(v.second))) {
+      std::ostringstream m;
+      m.precision(17);
+      m << scene.path << ": the bed in " << bed_dir.string() << " was prepared with " << key << " = " << v.second
+        << ", this scene has " << v.first << "; prepare a bed for this scene (or point --bed at one)";
+      throw SceneError(m.str());
+    }
 }
 
-std::string row(const std::vector<double>& v) {
-  std::string s;
-  char b[40];
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    std::snprintf(b, sizeof b, "%.10g", v[k]);
-    s += (k ? "," : "") + std::string(b);
+// Refuses (throws) before anything is written: a scene that is no impact, a
+// directory without a finished bed, a bed of other grains or contact law, an
+// unstable Δt.
+SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
+  if (!scene.bed || !scene.projectile || scene.impact.steps <= 0)
+    throw SceneError(scene.path + ": an impact needs [bed], [projectile] and [impact] steps > 0");
+  if (!bed_ready(bed_dir))
+    throw std::runtime_error(bed_dir.string() + ": no settled bed here (run the bed first: its summary.json must "
+                             "report a finished settling and checkpoint.bin must exist)");
+  SettledBed bed;
+  bed.summary = read_json_file(bed_dir / "summary.json");
+  const auto bed_prov = read_json_file(bed_dir / "provenance.json");
+  const Scene bed_scene =
+      load_scene_from_string(bed_prov.value("scene_resolved", ""), (bed_dir / "provenance.json").string());
+  check_same_bed(scene, bed_scene, bed_dir);
+  bed.dt_note =
+      check_bed_time_step(*scene.bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
+  bed.checkpoint = read_checkpoint(bed_dir / "checkpoint.bin");
+  return bed;
+}
+
+// ---- The projectile placement ---------------------------------------------
+
+// The lowest centre height ≥ h_s + R_p at which a sphere of radius R_p at
+// lateral position (px, py) overlaps no grain. Grain i forbids the centre
+// heights (z_i − s_i, z_i + s_i), s_i = √((R_p + R_i)² − ρ_i²) (ρ_i: lateral
+// distance); going up through those intervals in order of their lower ends
+// finds the lowest free height. A grain flying well above the surface (an
+// unsettled bed) does not lift the start: only grains the projectile would
+// overlap do.
+double lowest_free_centre(const BedState& s, const PeriodicBox& box, double px, double py, double radius,
+                          double h_s) {
+  std::vector<std::pair<double, double>> forbidden;
+  for (Index i = 0; i < s.size(); ++i) {
+    const Vec3 d = box.separation(s.x[i], Vec3(px, py, 0.0));
+    const double lateral = std::hypot(d.x(), d.y());
+    const double reach = radius + s.radius[i];
+    if (lateral >= reach) continue;
+    const double half = std::sqrt(reach * reach - lateral * lateral);
+    forbidden.push_back({s.x[i].z() - half, s.x[i].z() + half});
   }
-  return s + "\n";
+  std::sort(forbidden.begin(), forbidden.end());
+  double centre = h_s + radius;
+  for (const auto& [lo, hi] : forbidden) {
+    if (lo >= centre) break;
+    if (hi > centre) centre = hi + 1e-7;
+  }
+  return centre;
+}
+
+struct PlacedProjectile {
+  Projectile body;
+  double start_gap = 0.0;  // lowest point − h_s at the start (≥ 0) [m]
+};
+
+// The projectile at rest laterally, moving down at u₀, its lowest point at
+// h_s or just above the grains it would overlap there.
+PlacedProjectile place_projectile(const ProjectileSettings& ps, const BedSettings& b, const BedEngine& engine,
+                                  double h_s) {
+  PlacedProjectile placed;
+  Projectile& p = placed.body;
+  p.radius = 0.5 * ps.diameter;
+  p.mass = ps.density * std::numbers::pi / 6.0 * ps.diameter * ps.diameter * ps.diameter;
+  p.inertia = 0.4 * p.mass * p.radius * p.radius;
+  const double px = ps.lateral_x >= 0.0 ? ps.lateral_x : 0.5 * b.size.x();
+  const double py = ps.lateral_y >= 0.0 ? ps.lateral_y : 0.5 * b.size.y();
+  const double bottom = lowest_free_centre(engine.state(), engine.field().box, px, py, p.radius, h_s) - p.radius;
+  p.x = Vec3(px, py, bottom + p.radius);
+  p.v = Vec3(0.0, 0.0, -ps.speed);
+  placed.start_gap = bottom - h_s;
+  return placed;
+}
+
+// ---- The recording --------------------------------------------------------
+
+// What an impact writes while it runs: series.csv (kept in memory, with the
+// depth of every sample), the VTK snapshots of grains and projectile, and
+// the splash side view.
+class ImpactRecorder {
+ public:
+  ImpactRecorder(OutputDir& out, const Projectile& p, double h_s, double dt, double bed_width_y)
+      : out_(out), p_(p), h_s_(h_s), dt_(dt), width_y_(bed_width_y) {}
+
+  // z = h_s − (z_p − R_p): free surface to the projectile's lowest point [m].
+  double depth() const { return h_s_ - (p_.x.z() - p_.radius); }
+
+  // One row of series.csv at step k; returns the sample's observables.
+  BedObservables sample(std::int64_t k, const BedEngine& engine, const Vec3& gravity, int threads) {
+    const BedObservables o = observe(engine.state(), engine.list(), engine.field(), gravity, threads);
+    const double ke_p = 0.5 * p_.mass * p_.v.squaredNorm() + 0.5 * p_.inertia * p_.w.squaredNorm();
+    series_ += csv_row({static_cast<double>(k) * dt_, p_.x.x(), p_.x.y(), p_.x.z(), depth(), h_s_ - p_.x.z(),
+                        p_.v.x(), p_.v.y(), p_.v.z(), p_.v.norm(), ke_p, o.kinetic(),
+                        static_cast<double>(p_.contact_count()), static_cast<double>(o.contacts)});
+    depths_.push_back({k, depth()});
+    return o;
+  }
+
+  // The depth column of the sample at `step`, as series.csv has it (so that
+  // summary.json and series.csv agree to the digit).
+  std::optional<double> depth_at(std::int64_t step) const {
+    for (const auto& [k, z] : depths_)
+      if (k == step) return as_written(z, kSeriesFormat);
+    return std::nullopt;
+  }
+
+  void write_series() { out_.write("series.csv", series_); }
+
+  // Grains and projectile at step k, each a .vtp file listed in its .pvd.
+  void snapshot(std::int64_t k, const BedEngine& engine) {
+    char name[64];
+    std::snprintf(name, sizeof name, "vtk/impact_%07lld.vtp", static_cast<long long>(k));
+    out_.write(name, vtp_document(engine.state(), contact_counts(engine.state(), engine.list()), k * dt_));
+    snapshots_.push_back({k, k * dt_, name});
+    out_.write("impact.pvd", pvd_document(snapshots_));
+    BedState one;
+    one.resize(1);
+    one.id[0] = 0;
+    one.x[0] = p_.x;
+    one.v[0] = p_.v;
+    one.w[0] = p_.w;
+    one.radius[0] = p_.radius;
+    std::snprintf(name, sizeof name, "vtk/projectile_%07lld.vtp", static_cast<long long>(k));
+    out_.write(name, vtp_document(one, {p_.contact_count()}, k * dt_));
+    p_snapshots_.push_back({k, k * dt_, name});
+    out_.write("projectile.pvd", pvd_document(p_snapshots_));
+  }
+
+  // splash.csv, the side view: grains with y ≥ y_p (the y < y_p half cut
+  // away, periodic minimum image), with their speed; the projectile last.
+  void splash(const BedState& s) {
+    std::string csv = "x,y,z,radius,speed,kind\n";
+    for (Index i = 0; i < s.size(); ++i) {
+      const double dy = PeriodicBox::min_image(s.x[i].y() - p_.x.y(), width_y_);
+      if (dy < 0.0) continue;
+      csv += csv_row({s.x[i].x(), s.x[i].y(), s.x[i].z(), s.radius[i], s.v[i].norm(), 0.0}, kSeriesFormat);
+    }
+    csv += csv_row({p_.x.x(), p_.x.y(), p_.x.z(), p_.radius, p_.v.norm(), 1.0}, kSeriesFormat);
+    out_.write("splash.csv", csv);
+  }
+
+ private:
+  static constexpr const char* kSeriesFormat = "%.10g";
+  OutputDir& out_;
+  const Projectile& p_;
+  double h_s_, dt_, width_y_;
+  std::string series_ =
+      "t,projectile_x,projectile_y,projectile_z,depth,center_depth,projectile_vx,projectile_vy,"
+      "projectile_vz,projectile_speed,projectile_ke,grain_ke,projectile_contacts,grain_contacts\n";
+  std::vector<std::pair<std::int64_t, double>> depths_;  // (step, depth) of every row
+  std::vector<VtkEntry> snapshots_, p_snapshots_;
+};
+
+// ---- The phase loop -------------------------------------------------------
+
+// When the loop stops to look (in steps).
+struct ImpactSchedule {
+  std::int64_t total = 0;         // [impact] steps
+  std::int64_t sample_every = 1;  // series rows (and rest checks)
+  std::int64_t vtk_every = 0;     // snapshots (0: none)
+  std::int64_t splash_step = 0;   // splash.csv
+  bool stop_at_rest = true;
+};
+
+ImpactSchedule impact_schedule(const Scene& scene, double dt) {
+  ImpactSchedule s;
+  s.total = scene.impact.steps;
+  s.sample_every =
+      scene.output.interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.interval / dt)) : 1;
+  s.vtk_every = scene.output.vtk_every;
+  s.splash_step = std::llround(scene.impact.splash_time / dt);
+  s.stop_at_rest = scene.impact.stop_at_rest;
+  return s;
+}
+
+struct ImpactOutcome {
+  std::int64_t steps = 0;      // impact steps taken
+  double max_depth = -1e300;   // over the samples after the first [m]
+  std::optional<std::string> failure;
+};
+
+// Steps the engine through the impact, sampling, snapshotting and feeding
+// the rest detector; stops at the end, at rest (if asked) or on a failure
+// (the overlap guard of physics/run_guards.hpp, or an EngineError).
+ImpactOutcome run_impact_phase(BedEngine& engine, const Projectile& p, ImpactRecorder& rec, RestDetector& rest,
+                               const ImpactSchedule& when, const Scene& scene, int threads, bool show_progress) {
+  const double dt = engine.config().dt;
+  const double grain_radius = scene.bed->radius;
+  ImpactOutcome out;
+  Progress progress(when.total, scene.bed->count + 1, show_progress);
+  auto sample = [&](std::int64_t k) {
+    const BedObservables o = rec.sample(k, engine, scene.gravity, threads);
+    if (o.max_overlap > 0.5 * grain_radius) out.failure = "a grain–grain overlap exceeds half a radius";
+  };
+  std::int64_t& k = out.steps;
+  sample(0);
+  if (when.vtk_every > 0) rec.snapshot(0, engine);
+  try {
+    while (k < when.total) {
+      std::int64_t next = std::min(when.total, (k / when.sample_every + 1) * when.sample_every);
+      if (when.splash_step > k) next = std::min(next, when.splash_step);
+      engine.advance(next - k);
+      k = next;
+      if (k == when.splash_step) rec.splash(engine.state());
+      if (k % when.sample_every == 0 || k == when.total) {
+        sample(k);
+        out.max_depth = std::max(out.max_depth, rec.depth());
+        rest.observe(k, p.v);
+      }
+      if (when.vtk_every > 0 && k % when.vtk_every == 0) rec.snapshot(k, engine);
+      if (out.failure) break;
+      if (k % (200 * when.sample_every) == 0) rec.write_series();  // a killed run keeps its series
+      char status[96];
+      std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * rec.depth(), p.v.norm());
+      progress.update(k, k * dt, status);
+      if (rest.at_rest() && when.stop_at_rest) break;
+    }
+  } catch (const EngineError& e) {
+    out.failure = e.what();
+  }
+  if (when.splash_step > k) rec.splash(engine.state());  // the run ended before the splash time: the last state
+  rec.write_series();
+  return out;
+}
+
+// ---- The summary ----------------------------------------------------------
+
+struct ImpactFacts {
+  const Scene& scene;
+  const fs::path& bed_dir;
+  const nlohmann::json& bed_summary;
+  const PlacedProjectile& start;
+  double h_s, dt, final_depth, wall_seconds;
+  const ImpactOutcome& outcome;
+  const RestDetector& rest;
+};
+
+// summary.json of an impact (its fields: docs/scenes.md "Outputs").
+nlohmann::json impact_summary(const ImpactFacts& f) {
+  const BedSettings& b = *f.scene.bed;
+  const ProjectileSettings& ps = *f.scene.projectile;
+  const Projectile& p0 = f.start.body;
+  const std::int64_t k = f.outcome.steps;
+  const std::int64_t rest_step = f.rest.rest_step();
+  nlohmann::json s;
+  s["kind"] = "impact";
+  s["status"] = f.outcome.failure ? "stopped" : "completed";
+  if (f.outcome.failure) s["error"] = *f.outcome.failure;
+  s["bed_dir"] = fs::absolute(f.bed_dir).string();
+  s["grain_density"] = b.density;
+  s["grains"] = b.count;
+  s["dt"] = f.dt;
+  s["projectile"] = {{"diameter", ps.diameter}, {"density", ps.density}, {"mass", p0.mass}, {"speed", ps.speed},
+                     {"start_position", {p0.x.x(), p0.x.y(), p0.x.z()}},
+                     {"start_gap_above_surface", f.start.start_gap}};
+  s["surface_height"] = f.h_s;
+  s["bed_at_rest"] = f.bed_summary.value("at_rest", false);
+  s["surface_height_method"] = f.bed_summary.value("surface_height_method", "");
+  s["depth_definition"] = "z = h_s − (z_projectile − R): free surface to the projectile's lowest point";
+  s["final_depth"] = f.final_depth;
+  s["max_depth"] = f.outcome.max_depth;
+  s["at_rest"] = f.rest.at_rest();
+  s["time_to_rest"] = f.rest.at_rest() ? nlohmann::json(rest_step * f.dt) : nlohmann::json(nullptr);
+  s["final_depth_at"] = f.rest.at_rest() ? "rest (start of the rest window)" : "end of the impact phase: NOT at rest";
+  s["rest_criterion"] = rest_criterion_text();
+  s["steps"] = k;
+  s["simulated_time"] = k * f.dt;
+  s["wall_seconds"] = f.wall_seconds;
+  s["particle_steps_per_second"] =
+      f.wall_seconds > 0 ? static_cast<double>(k) * (b.count + 1) / f.wall_seconds : 0.0;
+  return s;
 }
 
 }  // namespace
 
 bool bed_ready(const fs::path& bed_dir) {
   if (!fs::exists(bed_dir / "checkpoint.bin") || !fs::exists(bed_dir / "summary.json")) return false;
+  const auto s = try_read_json_file(bed_dir / "summary.json");
+  if (!s) return false;
   try {
-    const auto s = read_json_file(bed_dir / "summary.json");
-    return s.value("kind", "") == "bed" && s["failure"].is_null() &&
-           s.value("steps", -1) == s.value("growth_steps", -2) + s.value("settle_steps", -2);
+    return s->value("kind", "") == "bed" && (*s)["failure"].is_null() &&
+           s->value("steps", -1) == s->value("growth_steps", -2) + s->value("settle_steps", -2);
   } catch (const std::exception&) {
     return false;
   }
@@ -92,42 +388,9 @@ int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
 }
 
 int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOptions& opt) {
-  using namespace bed;
-  const std::string f = scene.path;
-  if (!scene.bed || !scene.projectile || scene.impact.steps <= 0)
-    throw SceneError(f + ": an impact needs [bed], [projectile] and [impact] steps > 0");
-  if (!bed_ready(bed_dir))
-    throw std::runtime_error(bed_dir.string() + ": no settled bed here (run the bed first: its summary.json must "
-                             "report a finished settling and checkpoint.bin must exist)");
-  // The bed must be this scene's bed: same grains and contact law (Δt may differ: the Δt study).
-  const auto bed_summary = read_json_file(bed_dir / "summary.json");
-  const auto bed_prov = read_json_file(bed_dir / "provenance.json");
-  const Scene bed_scene = load_scene_from_string(bed_prov.value("scene_resolved", ""), (bed_dir / "provenance.json").string());
-  // Every key that fixes the grains and the contact law must agree (Δt may differ: the Δt study).
-  const BedSettings &b = *scene.bed, &bb = *bed_scene.bed;
-  const std::pair<const char*, std::pair<double, double>> keys[] = {
-      {"bed.count", {double(b.count), double(bb.count)}},
-      {"bed.radius", {b.radius, bb.radius}},
-      {"bed.density", {b.density, bb.density}},
-      {"bed.seed", {double(b.seed), double(bb.seed)}},
-      {"bed.size[0]", {b.size.x(), bb.size.x()}},
-      {"bed.size[1]", {b.size.y(), bb.size.y()}},
-      {"contact.kn", {scene.contact.kn, bed_scene.contact.kn}},
-      {"contact.ks", {scene.contact.ks, bed_scene.contact.ks}},
-      {"contact.gamma_n", {scene.contact.gamma_n, bed_scene.contact.gamma_n}},
-      {"contact.mu", {scene.contact.mu, bed_scene.contact.mu}},
-  };
-  for (const auto& [key, v] : keys)
-    if (std::abs(v.first - v.second) > 1e-12 * std::max(std::abs(v.first), std::abs(v.second))) {
-      std::ostringstream m;
-      m.precision(17);
-      m << f << ": the bed in " << bed_dir.string() << " was prepared with " << key << " = " << v.second
-        << ", this scene has " << v.first << "; prepare a bed for this scene (or point --bed at one)";
-      throw SceneError(m.str());
-    }
-  const std::string note = check_bed_time_step(b, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
-  Checkpoint ck = read_checkpoint(bed_dir / "checkpoint.bin");
-  if (!bed_summary.value("at_rest", false) && opt.progress)
+  SettledBed settled = open_settled_bed(scene, bed_dir);
+  const BedSettings& b = *scene.bed;
+  if (!settled.summary.value("at_rest", false) && opt.progress)
     std::cerr << "impactdem: warning: the bed in " << bed_dir.string()
               << " did not reach rest in settling (see its bed_report.md); the impact runs on it anyway\n";
 
@@ -136,201 +399,42 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   RunClock clock;
   OutputDir out(opt.out_dir);
   fs::create_directories(out.file("vtk"));
-  if (!note.empty() && opt.progress) std::cerr << "impactdem: " << note << "\n";
+  if (!settled.dt_note.empty() && opt.progress) std::cerr << "impactdem: " << settled.dt_note << "\n";
 
-  EngineConfig config = engine_config(scene, threads);
+  const EngineConfig config = engine_config(scene, threads);
+  Checkpoint& ck = settled.checkpoint;
   BedEngine engine(std::move(ck.state), config);
   engine.resume(ck.history, ck.counters);
   BedPhase phase{"impact", ck.counters.step, ck.counters.step + scene.impact.steps, true, false, false};
   enter_phase(engine, phase, b);
 
-  // The projectile.
-  const ProjectileSettings& ps = *scene.projectile;
-  const double h_s = bed_summary.value("surface_height", 0.0);
-  Projectile p;
-  p.radius = 0.5 * ps.diameter;
-  p.mass = ps.density * std::numbers::pi / 6.0 * ps.diameter * ps.diameter * ps.diameter;
-  p.inertia = 0.4 * p.mass * p.radius * p.radius;
-  const double px = ps.lateral_x >= 0.0 ? ps.lateral_x : 0.5 * b.size.x();
-  const double py = ps.lateral_y >= 0.0 ? ps.lateral_y : 0.5 * b.size.y();
-  // Lowest point at h_s, or the lowest centre height above that at which the
-  // projectile overlaps no grain. Grain i forbids the centre heights
-  // (z_i − s_i, z_i + s_i), s_i = √((R_p + R_i)² − ρ_i²) (ρ_i: lateral
-  // distance); going up through those intervals in order of their lower ends
-  // finds the lowest free height. A grain flying well above the surface (an
-  // unsettled bed) does not lift the start: only grains the projectile would
-  // overlap do.
-  double bottom = h_s;
-  {
-    const BedState& s = engine.state();
-    const PeriodicBox& box = engine.field().box;
-    std::vector<std::pair<double, double>> forbidden;
-    for (Index i = 0; i < s.size(); ++i) {
-      const Vec3 d = box.separation(s.x[i], Vec3(px, py, 0.0));
-      const double lateral = std::hypot(d.x(), d.y());
-      const double reach = p.radius + s.radius[i];
-      if (lateral >= reach) continue;
-      const double half = std::sqrt(reach * reach - lateral * lateral);
-      forbidden.push_back({s.x[i].z() - half, s.x[i].z() + half});
-    }
-    std::sort(forbidden.begin(), forbidden.end());
-    double centre = h_s + p.radius;
-    for (const auto& [lo, hi] : forbidden) {
-      if (lo >= centre) break;
-      if (hi > centre) centre = hi + 1e-7;
-    }
-    bottom = centre - p.radius;
-  }
-  p.x = Vec3(px, py, bottom + p.radius);
-  p.v = Vec3(0.0, 0.0, -ps.speed);
+  const double h_s = settled.summary.value("surface_height", 0.0);
+  PlacedProjectile start = place_projectile(*scene.projectile, b, engine, h_s);
+  Projectile p = start.body;
   engine.set_projectile(&p);
   engine.start_phase();
 
   const double dt = config.dt;
-  const std::int64_t total = scene.impact.steps;
-  const std::int64_t sample_every =
-      scene.output.interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.interval / dt)) : 1;
-  const std::int64_t vtk_every = scene.output.vtk_every;
-  const std::int64_t splash_step = std::llround(scene.impact.splash_time / dt);
-  const double g = scene.gravity.norm();
-  const double rest_energy = kRestEnergyRatio * 0.5 * p.mass * (ps.speed * ps.speed + 2.0 * g * p.radius);
-  const std::int64_t window_steps = std::max<std::int64_t>(1, std::llround(kRestWindow / dt));
+  ImpactRecorder recorder(out, p, h_s, dt, b.size.y());
+  RestDetector rest(p.mass, p.radius, scene.projectile->speed, scene.gravity.norm(), dt);
+  const ImpactOutcome outcome =
+      run_impact_phase(engine, p, recorder, rest, impact_schedule(scene, dt), scene, threads, opt.progress);
 
-  std::string series = "t,projectile_x,projectile_y,projectile_z,depth,center_depth,projectile_vx,projectile_vy,"
-                       "projectile_vz,projectile_speed,projectile_ke,grain_ke,projectile_contacts,grain_contacts\n";
-  std::vector<VtkEntry> snapshots, p_snapshots;
-  double max_depth = -1e300;
-  std::int64_t quiet_since = -1, rest_step = -1;
-  std::string failure;
-  Progress progress(total, b.count + 1, opt.progress);
-  auto depth_of = [&] { return h_s - (p.x.z() - p.radius); };
-
-  auto sample = [&](std::int64_t k) {
-    const BedObservables o = observe(engine.state(), engine.list(), engine.field(), scene.gravity, threads);
-    const double ke_p = 0.5 * p.mass * p.v.squaredNorm() + 0.5 * p.inertia * p.w.squaredNorm();
-    series += row({static_cast<double>(k) * dt, p.x.x(), p.x.y(), p.x.z(), depth_of(), h_s - p.x.z(), p.v.x(), p.v.y(),
-                   p.v.z(), p.v.norm(), ke_p, o.kinetic(), static_cast<double>(p.contact_count()),
-                   static_cast<double>(o.contacts)});
-    if (o.max_overlap > 0.5 * b.radius) failure = "a grain–grain overlap exceeds half a radius";
-  };
-  auto snapshot = [&](std::int64_t k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "vtk/impact_%07lld.vtp", static_cast<long long>(k));
-    out.write(name, vtp_document(engine.state(), contact_counts(engine.state(), engine.list()), k * dt));
-    snapshots.push_back({k, k * dt, name});
-    out.write("impact.pvd", pvd_document(snapshots));
-    BedState one;
-    one.resize(1);
-    one.id[0] = 0;
-    one.x[0] = p.x;
-    one.v[0] = p.v;
-    one.w[0] = p.w;
-    one.radius[0] = p.radius;
-    std::snprintf(name, sizeof name, "vtk/projectile_%07lld.vtp", static_cast<long long>(k));
-    out.write(name, vtp_document(one, {p.contact_count()}, k * dt));
-    p_snapshots.push_back({k, k * dt, name});
-    out.write("projectile.pvd", pvd_document(p_snapshots));
-  };
-  auto splash = [&] {
-    // Side view: grains with y ≥ y_p (the y < y_p half cut away), coloured by speed.
-    std::string csv = "x,y,z,radius,speed,kind\n";
-    const BedState& s = engine.state();
-    for (Index i = 0; i < s.size(); ++i) {
-      const double dy = PeriodicBox::min_image(s.x[i].y() - p.x.y(), b.size.y());
-      if (dy < 0.0) continue;
-      csv += row({s.x[i].x(), s.x[i].y(), s.x[i].z(), s.radius[i], s.v[i].norm(), 0.0});
-    }
-    csv += row({p.x.x(), p.x.y(), p.x.z(), p.radius, p.v.norm(), 1.0});
-    out.write("splash.csv", csv);
-  };
-
-  std::int64_t k = 0;
-  sample(0);
-  if (vtk_every > 0) snapshot(0);
-  try {
-    while (k < total) {
-      std::int64_t next = std::min(total, (k / sample_every + 1) * sample_every);
-      if (splash_step > k) next = std::min(next, splash_step);
-      engine.advance(next - k);
-      k = next;
-      if (k == splash_step) splash();
-      if (k % sample_every == 0 || k == total) {
-        sample(k);
-        max_depth = std::max(max_depth, depth_of());
-        const double ke = 0.5 * p.mass * p.v.squaredNorm();
-        if (p.v.norm() < kRestSpeed && ke < rest_energy) {
-          if (quiet_since < 0) quiet_since = k;
-          if (k - quiet_since >= window_steps && rest_step < 0) rest_step = quiet_since;
-        } else {
-          quiet_since = -1;
-        }
-      }
-      if (vtk_every > 0 && k % vtk_every == 0) snapshot(k);
-      if (!failure.empty()) break;
-      if (k % (200 * sample_every) == 0) out.write("series.csv", series);  // a killed run keeps its series
-      char status[96];
-      std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * depth_of(), p.v.norm());
-      progress.update(k, k * dt, status);
-      if (rest_step >= 0 && scene.impact.stop_at_rest) break;
-    }
-  } catch (const EngineError& e) {
-    failure = e.what();
-  }
-  if (splash_step > k) splash();  // the run ended before the splash time: the last state
-  out.write("series.csv", series);
-
-  // Final depth: at the start of the rest window, read back from the series.
-  double final_depth = depth_of();
-  if (rest_step >= 0) {
-    // the depth changes by < kRestSpeed · window over the window; take the rest-start row
-    std::istringstream in(series);
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      const double t = std::strtod(line.c_str(), nullptr);
-      if (std::llround(t / dt) == rest_step) {
-        std::size_t pos = 0;
-        for (int c = 0; c < 4; ++c) pos = line.find(',', pos) + 1;
-        final_depth = std::strtod(line.c_str() + pos, nullptr);
-        break;
-      }
-    }
-  }
+  // Final depth: at the start of the rest window (the depth changes by less
+  // than kRestSpeed · kRestWindow over the window), else the last depth.
+  const double final_depth = rest.at_rest() ? recorder.depth_at(rest.rest_step()).value_or(recorder.depth())
+                                            : recorder.depth();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  nlohmann::json s;
-  s["kind"] = "impact";
-  s["status"] = failure.empty() ? "completed" : "stopped";
-  if (!failure.empty()) s["error"] = failure;
-  s["bed_dir"] = fs::absolute(bed_dir).string();
-  s["grain_density"] = b.density;
-  s["grains"] = b.count;
-  s["dt"] = dt;
-  s["projectile"] = {{"diameter", ps.diameter}, {"density", ps.density}, {"mass", p.mass}, {"speed", ps.speed},
-                     {"start_position", {px, py, bottom + p.radius}},
-                     {"start_gap_above_surface", bottom - h_s}};
-  s["surface_height"] = h_s;
-  s["bed_at_rest"] = bed_summary.value("at_rest", false);
-  s["surface_height_method"] = bed_summary.value("surface_height_method", "");
-  s["depth_definition"] = "z = h_s − (z_projectile − R): free surface to the projectile's lowest point";
-  s["final_depth"] = final_depth;
-  s["max_depth"] = max_depth;
-  s["at_rest"] = rest_step >= 0;
-  s["time_to_rest"] = rest_step >= 0 ? nlohmann::json(rest_step * dt) : nlohmann::json(nullptr);
-  s["final_depth_at"] = rest_step >= 0 ? "rest (start of the rest window)" : "end of the impact phase: NOT at rest";
-  s["rest_criterion"] = "|v_p| < 5 mm/s and ½ m v_p² < 1e-6 · ½ m (u0² + 2 g R), both for 20 ms";
-  s["steps"] = k;
-  s["simulated_time"] = k * dt;
-  s["wall_seconds"] = wall;
-  s["particle_steps_per_second"] = wall > 0 ? static_cast<double>(k) * (b.count + 1) / wall : 0.0;
-  out.write_json("summary.json", s);
+  out.write_json("summary.json",
+                 impact_summary({scene, bed_dir, settled.summary, start, h_s, dt, final_depth, wall, outcome, rest}));
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["bed_dir"] = fs::absolute(bed_dir).string();
   out.write_json("provenance.json", prov);
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
-                 rest_step >= 0 ? "at rest" : "NOT at rest", wall);
-  if (!failure.empty()) {
-    std::cerr << "impactdem: impact stopped: " << failure << "\n";
+                 rest.at_rest() ? "at rest" : "NOT at rest", wall);
+  if (outcome.failure) {
+    std::cerr << "impactdem: impact stopped: " << *outcome.failure << "\n";
     return 3;
   }
   return 0;

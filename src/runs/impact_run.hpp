@@ -9,12 +9,17 @@
 namespace impactdem {
 
 // Growth + settling only (the scene's [projectile]/[impact] are ignored);
-// leaves DIR/bed.checkpoint, the settled state. Returns the exit code.
+// leaves DIR/checkpoint.bin, the settled state, and DIR/summary.json.
+// Returns the exit code.
 int prepare_bed(const Scene& scene, const RunOptions& options);
+// True when bed_dir holds a finished bed run (checkpoint.bin, and a
+// summary.json of a bed whose growth and settling ran to the end).
 bool bed_ready(const std::filesystem::path& bed_dir);
 
-// The scene's impact phase on the settled bed of `bed_dir` (which must come
-// from the same bed keys, contact law and Δt: checked). Returns the exit code.
+// The scene's impact phase on the settled bed of `bed_dir`, which must come
+// from the same grains and contact law (checked, and refused otherwise); Δt
+// may differ from the bed's (the Δt study), and must be stable (checked).
+// Returns the exit code.
 int run_impact_from_bed(const Scene& scene, const std::filesystem::path& bed_dir, const RunOptions& options);
 
 // `impactdem run` on a scene with [projectile] and [impact]: the bed in
