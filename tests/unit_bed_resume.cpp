@@ -103,7 +103,7 @@ TEST(BedResume, KilledRunsResumeToIdenticalOutputs) {
   for (const std::int64_t kill : {250, 400, 300, 599}) {
     SCOPED_TRACE(kill);
     const fs::path d = fresh_dir("kill" + std::to_string(kill));
-    ASSERT_EQ(run(scene, d, 1, false, kill), bed::kKilledExitCode);
+    ASSERT_EQ(run(scene, d, 1, false, kill), kExitKilled);
     ASSERT_EQ(run(scene, d, 2, true), 0);  // and another thread count
     expect_same_outputs(full, d);
     fs::remove_all(d);
@@ -154,7 +154,7 @@ TEST(BedResume, SigkillAtAnyMomentResumesIdentically) {
 TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {
   const Scene scene = load_scene_from_string(kScene, "resume.toml");
   const fs::path d = fresh_dir("refuse");
-  ASSERT_EQ(run(scene, d, 2, false, 200), bed::kKilledExitCode);
+  ASSERT_EQ(run(scene, d, 2, false, 200), kExitKilled);
   // another scene (one value changed)
   const Scene other = load_scene_from_string(kScene, "other.toml", {"bed.seed=6"});
   try {
@@ -177,7 +177,7 @@ TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {
   }
   // damaged: one byte flipped, then truncated
   {
-    ASSERT_EQ(run(scene, d, 2, false, 200), bed::kKilledExitCode);
+    ASSERT_EQ(run(scene, d, 2, false, 200), kExitKilled);
     std::string bytes = slurp(d / "checkpoint.bin");
     bytes[bytes.size() / 2] ^= 0x5a;
     std::ofstream(d / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;

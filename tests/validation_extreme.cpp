@@ -75,7 +75,7 @@ TEST_P(ExtremeCase, RunsWithBoundedErrorOrStopsWithAMessage) {
   io.record_samples = false;
   const FewBodyResult r = integrate_verlet(sys, init, s, io);
   const double xi_max = closed_form::max_overlap(sys.contact, x.speed, m_eff);
-  if (xi_max > max_overlap_fraction * 1e-3) {
+  if (xi_max > kMaxOverlapFraction * 1e-3) {
     // Too deep for the linear law: the guard must stop it, naming the overlap.
     ASSERT_TRUE(r.failure) << x.name;
     EXPECT_NE(r.failure->message.find("overlap"), std::string::npos) << r.failure->message;

@@ -1,5 +1,6 @@
 #include "bed/bed_observables.hpp"
 #include "output/fnv1a.hpp"
+#include "physics/contact_energy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ void add_wall_energy(const ContactParams& p, const FlatWall& wall, const Vec3& x
                      const Vec3& spring, BedObservables& o) {
   const double xi = r - (x - wall.point).dot(wall.normal);
   if (xi <= 0.0) return;
-  o.elastic += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi + 0.5 * p.ks * spring.squaredNorm();
+  o.elastic += normal_elastic_energy(p, xi) + tangential_elastic_energy(p, spring);
   o.max_overlap = std::max(o.max_overlap, xi);
 }
 
@@ -50,7 +51,7 @@ BedObservables observe(const BedState& s, const NeighborList& list, const ForceF
         ++o.contacts;
         if (xi <= 0.0) continue;
         // ½(1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²
-        o.elastic += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi + 0.5 * p.ks * list.spring_at(q).squaredNorm();
+        o.elastic += normal_elastic_energy(p, xi) + tangential_elastic_energy(p, list.spring_at(q));
         o.max_overlap = std::max(o.max_overlap, xi);
       }
     }

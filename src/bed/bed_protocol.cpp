@@ -7,6 +7,7 @@
 
 #include "bed/bed_random.hpp"
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 #include "physics/stability.hpp"
 
 namespace impactdem::bed {
@@ -38,8 +39,8 @@ BedState random_bed(const BedSettings& bed) {
   BedRandom rng(bed.seed);
   // m = (4/3) π R³ ρ,  I = (2/5) m R²   (target radius, SPEC §2)
   const double r = bed.radius;
-  const double m = 4.0 / 3.0 * std::numbers::pi * r * r * r * bed.density;
-  const double inertia = 0.4 * m * r * r;
+  const double m = sphere_mass(r, bed.density);
+  const double inertia = sphere_inertia(m, r);
   for (Index k = 0; k < n; ++k) {
     s.id[k] = k;
     // x = Lx u_{3k}, y = Ly u_{3k+1}, z = H u_{3k+2}
@@ -100,14 +101,14 @@ void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& be
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,
                                 bool allow_unstable) {
   // The lightest contact is grain–grain: m* = m/2 (a wall gives m* = m).
-  const double m = 4.0 / 3.0 * std::numbers::pi * std::pow(bed.radius, 3) * bed.density;
+  const double m = sphere_mass(bed.radius, bed.density);
   const StabilityLimit lim = stability_limit(contact, closed_form::effective_mass(m, m));
   std::ostringstream s;
   if (dt > lim.dt_critical) {
     s << "[integrator] dt = " << dt << " s is above the stability limit of velocity Verlet for this bed: "
       << "dt_crit = 2/omega_max = " << lim.dt_critical << " s (" << lim.mode << ", grain-grain m* = "
       << m / 2 << " kg); a safe value is " << lim.dt_safe << " s";
-    if (!allow_unstable) throw std::runtime_error(s.str() + " (or set [integrator] allow_unstable_dt = true)");
+    if (!allow_unstable) throw StabilityError(s.str() + " (or set [integrator] allow_unstable_dt = true)");
     return "warning: " + s.str() + "; running anyway (allow_unstable_dt)";
   }
   if (dt > lim.dt_safe) {

@@ -39,7 +39,8 @@ EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact,
 // that goes away takes its springs with it.
 void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& bed);
 
-// Refuses an unstable Δt (SPEC §3) with the limit and a safe value, unless
+// Refuses an unstable Δt (StabilityError, physics/stability.hpp;
+// docs/verlet.md "Stability") with the limit and a safe value, unless
 // allowed; returns a note when Δt is stable but coarse (empty otherwise).
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,
                                 bool allow_unstable);

@@ -3,20 +3,20 @@
 #include <cstdio>
 #include <sstream>
 
+#include "output/number_format.hpp"
+
 namespace impactdem::bed {
 namespace {
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string g17(double v) { return format_number(v, "%.17g"); }
 
 const char* kSurfaceMethod =
     "height where the laterally averaged packing fraction phi(z) (exact sphere-slab volumes, slabs of R/2) "
     "falls to half its bulk value; bulk = mean phi over [5R, h - 5R]; highest crossing, linear interpolation";
 
 }  // namespace
+
+std::string rest_ratio_text() { return short_number(kRestRatio); }
 
 std::string series_header() {
   return "step,time,phase,kinetic_energy,kinetic_translational,kinetic_rotational,potential_energy,"
@@ -79,14 +79,15 @@ nlohmann::json summary_json(const BedAssessment& a, const BedRunFacts& f) {
   j["elastic_energy_final"] = a.observables.elastic;
   j["kinetic_to_potential"] = a.kinetic_to_potential;
   j["at_rest"] = a.at_rest;
-  j["rest_criterion"] = "kinetic energy (translation + rotation) <= 1e-6 x potential energy sum m g z (floor at z = 0)";
+  j["rest_criterion"] =
+      "kinetic energy (translation + rotation) <= " + rest_ratio_text() + " x potential energy sum m g z (floor at z = 0)";
   j["contacts_per_grain"] = a.contacts_per_grain;
   j["wall_contacts"] = a.observables.wall_contacts;
   j["max_overlap"] = a.observables.max_overlap;
   j["max_speed"] = a.observables.max_speed;
   j["neighbor_builds"] = f.builds;
   j["spatial_sorts"] = f.sorts;
-  j["failure"] = f.failure ? nlohmann::json(*f.failure) : nlohmann::json(nullptr);
+  j["failure"] = f.failure ? nlohmann::json(f.failure->message) : nlohmann::json(nullptr);
   // The two fields that measure the machine, not the bed:
   // (this session: a resumed run reports the steps it ran itself)
   j["wall_seconds"] = f.wall_seconds;
@@ -110,8 +111,8 @@ std::string report_markdown(const BedAssessment& a, const BedRunFacts& f) {
     << "- kinetic energy at the end: " << g17(a.observables.kinetic()) << " J; potential energy "
     << g17(a.observables.potential) << " J; ratio " << g17(a.kinetic_to_potential) << "\n"
     << "- **" << (a.at_rest ? "at rest" : "NOT at rest")
-    << "** (criterion: kinetic energy <= 1e-6 x potential energy)\n";
-  if (f.failure) s << "- **run stopped early:** " << *f.failure << "\n";
+    << "** (criterion: kinetic energy <= " << rest_ratio_text() << " x potential energy)\n";
+  if (f.failure) s << "- **run stopped early:** " << f.failure->message << "\n";
   s << "\nThe packing-fraction profile is in profile.csv, the kinetic-energy history in series.csv.\n";
   return s.str();
 }

@@ -13,12 +13,15 @@
 #include "engine/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/surface_profile.hpp"
+#include "physics/run_guards.hpp"
 
 namespace impactdem::bed {
 
-// At rest: kinetic energy (translation + rotation) ≤ this × the bed's
-// potential energy Σ m |g| z above the floor (issue 3 acceptance).
+// At rest (docs/bed.md "At rest"): kinetic energy (translation + rotation)
+// ≤ this × the bed's potential energy Σ m |g| z above the floor.
 inline constexpr double kRestRatio = 1e-6;
+// kRestRatio as the reports print it ("1e-6").
+std::string rest_ratio_text();
 
 std::string series_header();
 std::string series_row(std::int64_t step, double time, const std::string& phase, const BedObservables& o,
@@ -43,7 +46,7 @@ struct BedRunFacts {
   std::int64_t builds = 0, sorts = 0;
   double wall_seconds = 0.0;       // this session (a resumed run counts from its checkpoint)
   std::int64_t session_steps = 0;  // steps this session ran
-  std::optional<std::string> failure;
+  std::optional<RunFailure> failure;  // the run stopped early (empty: it ran to the end)
 };
 
 nlohmann::json summary_json(const BedAssessment& a, const BedRunFacts& f);

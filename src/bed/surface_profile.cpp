@@ -1,4 +1,5 @@
 #include "bed/surface_profile.hpp"
+#include "physics/sphere.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -71,7 +72,7 @@ SurfaceEstimate surface_height(const PackingProfile& p, const BedState& s, const
   for (Index id = 0; id < s.size(); ++id) {
     const Index i = s.index_of_id[id];
     zsum += s.x[i].z();
-    volume += 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius[i], 3);
+    volume += sphere_volume(s.radius[i]);
   }
   double h = 2.0 * zsum / static_cast<double>(s.size());
   for (int pass = 0; pass < 2; ++pass) {

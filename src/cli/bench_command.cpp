@@ -6,7 +6,7 @@
 
 namespace impactdem::cli {
 
-void add_bench_command(CLI::App& app) {
+void add_bench_command(CLI::App& app, const std::string& command_line) {
   auto o = std::make_shared<bed::BenchOptions>();
   auto out = std::make_shared<std::string>();
   auto bed_file = std::make_shared<std::string>();
@@ -31,11 +31,11 @@ void add_bench_command(CLI::App& app) {
   b->add_option("--bed", *bed_file, "Use this settled bed (a run's checkpoint.bin) instead of preparing one")
       ->check(CLI::ExistingFile);
   b->add_flag("-q,--quiet", *quiet, "No progress lines");
-  b->callback([o, out, bed_file, quiet] {
+  b->callback([o, out, bed_file, quiet, command_line] {
     o->out_dir = *out;
     o->bed_file = *bed_file;
     o->progress = !*quiet;
-    const int rc = bed::run_bench(*o, command_line());
+    const int rc = bed::run_bench(*o, command_line);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

@@ -9,6 +9,7 @@
 #include "output/lammps_export.hpp"
 #include "cli/commands.hpp"
 #include "output/output_dir.hpp"
+#include "physics/sphere.hpp"
 
 namespace impactdem::cli {
 
@@ -33,7 +34,7 @@ void add_export_lammps_command(CLI::App& app) {
     if (b.state.size() == 0) throw std::runtime_error(ck.string() + ": the bed has no grains");
     // ρ = m / ((4/3) π R³), from the first grain (monodisperse beds)
     const double r = b.state.radius[0];
-    const double density = b.state.mass[0] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    const double density = b.state.mass[0] / sphere_volume(r);
     const std::filesystem::path out(a->out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     write_file_atomic(out, bed::lammps_data(b.state, b.box, density,

@@ -3,36 +3,36 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "runs/exit_codes.hpp"
 
 namespace impactdem::cli {
-namespace {
-std::string g_command_line;
+std::string join_command_line(int argc, char** argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
+  return line;
 }
-const std::string& command_line() { return g_command_line; }
 }  // namespace impactdem::cli
 
 int main(int argc, char** argv) {
   namespace cli = impactdem::cli;
-  std::string line;
-  for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
-  const_cast<std::string&>(cli::command_line()) = line;
+  const std::string line = cli::join_command_line(argc, argv);
 
   CLI::App app{"impactdem — DEM of a sphere striking a granular bed (He, Zhang & Zhou 2013)"};
   app.require_subcommand(1);
-  cli::add_run_command(app);
+  cli::add_run_command(app, line);
   cli::add_contact_command(app);
-  cli::add_bench_command(app);
+  cli::add_bench_command(app, line);
   cli::add_export_lammps_command(app);
-  cli::add_sweep_command(app);
+  cli::add_sweep_command(app, line);
   cli::add_fit_command(app);
-  cli::add_reproduce_command(app);
+  cli::add_reproduce_command(app, line);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);  // CLI::RuntimeError(code) from a command: its exit code, no message
   } catch (const std::exception& e) {
     std::cerr << "impactdem: error: " << e.what() << "\n";
-    return 1;
+    return impactdem::kExitError;
   }
-  return 0;
+  return impactdem::kExitOk;
 }

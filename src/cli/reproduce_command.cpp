@@ -4,7 +4,7 @@
 
 namespace impactdem::cli {
 
-void add_reproduce_command(CLI::App& app) {
+void add_reproduce_command(CLI::App& app, const std::string& command_line) {
   auto o = std::make_shared<ReproduceOptions>();
   auto out = std::make_shared<std::string>("out/reproduce");
   auto inputs = std::make_shared<std::string>();
@@ -18,11 +18,11 @@ void add_reproduce_command(CLI::App& app) {
   c->add_option("--jobs", o->jobs, "Independent runs in parallel")->check(CLI::PositiveNumber);
   c->add_option("--threads", o->threads, "Threads per run (default: cores / jobs)")->check(CLI::NonNegativeNumber);
   c->add_flag("-q,--quiet", *quiet, "No progress lines");
-  c->callback([o, out, inputs, quiet] {
+  c->callback([o, out, inputs, quiet, command_line] {
     o->out_dir = *out;
     o->inputs = *inputs;
     o->progress = !*quiet;
-    o->command_line = command_line();
+    o->command_line = command_line;
     const int rc = reproduce(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

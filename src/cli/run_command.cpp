@@ -9,7 +9,7 @@
 
 namespace impactdem::cli {
 
-void add_run_command(CLI::App& app) {
+void add_run_command(CLI::App& app, const std::string& command_line) {
   struct Args {
     std::string scene;
     std::string out;
@@ -26,7 +26,7 @@ void add_run_command(CLI::App& app) {
   run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   run->add_flag("--resume", args->resume, "Resume from the output directory's last checkpoint");
   run->add_flag("-q,--quiet", args->quiet, "No progress lines");
-  run->callback([args] {
+  run->callback([args, command_line] {
     // The scene is validated before the output directory exists: bad input
     // leaves nothing behind.
     const Scene scene = load_scene(args->scene, args->sets);
@@ -35,7 +35,7 @@ void add_run_command(CLI::App& app) {
     opt.threads = args->threads;
     opt.resume = args->resume;
     opt.progress = !args->quiet;
-    opt.command_line = command_line();
+    opt.command_line = command_line;
     const int rc = scene.is_explicit() ? run_explicit_scene(scene, opt) : run_bed_scene(scene, opt);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

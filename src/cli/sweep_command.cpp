@@ -6,7 +6,7 @@
 
 namespace impactdem::cli {
 
-void add_sweep_command(CLI::App& app) {
+void add_sweep_command(CLI::App& app, const std::string& command_line) {
   struct Args {
     std::string file, out, case_id, bed_id;
     int jobs = 1, threads = 0;
@@ -22,7 +22,7 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--case", a->case_id, "Run one case (preparing or waiting for its bed): for job arrays");
   c->add_option("--bed", a->bed_id, "Prepare one bed only");
   c->add_flag("-q,--quiet", a->quiet, "No progress lines");
-  c->callback([a] {
+  c->callback([a, command_line] {
     const SweepSpec spec = load_sweep(a->file);
     if (a->list) {
       for (const auto& k : spec.cases) std::cout << k.id << "\n";
@@ -34,7 +34,7 @@ void add_sweep_command(CLI::App& app) {
     o.jobs = a->jobs;
     o.threads = a->threads;
     o.progress = !a->quiet;
-    o.command_line = command_line();
+    o.command_line = command_line;
     int rc = 0;
     if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
     else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);

@@ -39,7 +39,7 @@ std::string guard_message(const Contact& c, const ContactEval& ce, double t) {
   std::ostringstream msg;
   msg << "overlap guard: contact (i=" << c.id.i << ", "
       << (c.id.j >= 0 ? "j=" + std::to_string(c.id.j) : "wall=" + std::to_string(c.id.wall))
-      << ") reached xi_n = " << ce.kin.overlap << " m, the limit " << max_overlap_fraction
+      << ") reached xi_n = " << ce.kin.overlap << " m, the limit " << kMaxOverlapFraction
       << " x smaller radius = " << c.guard_overlap << " m, at t = " << t
       << " s; the linear law is meaningless that deep (lower the impact speed or raise k_n)";
   return msg.str();

@@ -29,7 +29,7 @@ enum class ArkodeEventKind {
   stick_to_slip,         // k_s|ξ_s| reached μ|F_n| (or slipping from the touch)
   slip_to_stick,         // λ = ξ̂_s·v_s − ċ reached 0, or the cap rose past the spring
   spring_cut,            // the cap dropped at a branch switch: ξ_s cut to it
-  overlap_guard,         // ξ_n reached max_overlap_fraction × smaller radius (run stops)
+  overlap_guard,         // ξ_n reached kMaxOverlapFraction × smaller radius (run stops)
 };
 const char* to_string(ArkodeEventKind kind);
 

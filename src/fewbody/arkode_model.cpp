@@ -17,14 +17,14 @@ Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(sys.contact.mu > 0
     for (int j = i + 1; j < n; ++j) {
       Contact c;
       c.id = ContactId{i, j, -1};
-      c.guard_overlap = max_overlap_fraction * std::min(sys.radius[i], sys.radius[j]);
+      c.guard_overlap = kMaxOverlapFraction * std::min(sys.radius[i], sys.radius[j]);
       contacts_.push_back(c);
     }
   for (int i = 0; i < n; ++i)
     for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) {
       Contact c;
       c.id = ContactId{i, -1, w};
-      c.guard_overlap = max_overlap_fraction * sys.radius[i];
+      c.guard_overlap = kMaxOverlapFraction * sys.radius[i];
       contacts_.push_back(c);
     }
   // τ = 1/ω_max of the stiffest mode (normal loading or tangential spring).

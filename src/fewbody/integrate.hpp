@@ -2,6 +2,7 @@
 // The two few-particle integrators behind one call. Both use the contact
 // evaluators of physics/ — one source of truth for the force law.
 #include "fewbody/system.hpp"
+#include "physics/stability.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem {
@@ -26,11 +27,6 @@ inline FewBodyResult integrate(const FewBodySystem& sys, const FewBodyState& ini
   return settings.method == IntegratorMethod::arkode ? integrate_arkode(sys, initial, settings, options)
                                                      : integrate_verlet(sys, initial, settings, options);
 }
-
-class StabilityError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Throws StabilityError naming Δt_crit and a safe Δt when settings.dt is
 // above the limit and the override is off.

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "physics/closed_forms.hpp"
+#include "physics/contact_energy.hpp"
 #include "physics/contact_kinematics.hpp"
+#include "physics/sphere.hpp"
 
 namespace impactdem {
 
@@ -17,10 +18,10 @@ FewBodySystem make_system(const Scene& scene) {
   sys.walls = scene.walls;
   for (const auto& p : scene.particles) {
     // m = (4/3) π R³ ρ,  I = (2/5) m R²
-    const double m = 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius * p.density;
+    const double m = sphere_mass(p.radius, p.density);
     sys.radius.push_back(p.radius);
     sys.mass.push_back(m);
-    sys.inertia.push_back(0.4 * m * p.radius * p.radius);
+    sys.inertia.push_back(sphere_inertia(m, p.radius));
   }
   return sys;
 }
@@ -56,14 +57,14 @@ double mechanical_energy(const FewBodySystem& sys, const FewBodyState& s,
          sys.mass[i] * sys.gravity.dot(s.x[i]);
     for (std::size_t j = i + 1; j < sys.size(); ++j) {
       const double xi = sys.radius[i] + sys.radius[j] - (s.x[i] - s.x[j]).norm();
-      if (xi > 0.0) e += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi;
+      if (xi > 0.0) e += normal_elastic_energy(p, xi);
     }
     for (const auto& w : sys.walls) {
       const double xi = sys.radius[i] - (s.x[i] - w.point).dot(w.normal);
-      if (xi > 0.0) e += 0.5 * (1.0 - p.gamma_n) * p.kn * xi * xi;
+      if (xi > 0.0) e += normal_elastic_energy(p, xi);
     }
   }
-  for (const auto& [id, spring] : springs) e += 0.5 * p.ks * spring.squaredNorm();
+  for (const auto& [id, spring] : springs) e += tangential_elastic_energy(p, spring);
   return e;
 }
 

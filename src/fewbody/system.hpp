@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "physics/contact_params.hpp"
+#include "physics/run_guards.hpp"
 #include "physics/vec3.hpp"
 #include "scene/scene.hpp"
 
@@ -56,12 +57,6 @@ struct FewBodySample {
   FewBodyState state;
 };
 
-// Why a run stopped early (NaN/Inf, overlap too deep, energy growth).
-struct RunFailure {
-  std::string message;
-  double t;
-};
-
 struct FewBodyResult {
   std::vector<FewBodySample> samples;   // at the output interval, first and last included
   std::vector<ContactEpisode> contacts;
@@ -81,9 +76,5 @@ struct FewBodyResult {
 // `springs` pairs a ContactId with its ξ_s; absent contacts have ξ_s = 0.
 double mechanical_energy(const FewBodySystem& sys, const FewBodyState& s,
                          const std::vector<std::pair<ContactId, Vec3>>& springs);
-
-// Overlap guard: a run stops when any ξ_n exceeds this fraction of the
-// smaller radius — the linear law is meaningless that deep.
-inline constexpr double max_overlap_fraction = 0.5;
 
 }  // namespace impactdem

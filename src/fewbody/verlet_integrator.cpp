@@ -180,9 +180,9 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
     std::string failure;
     if (!finite_state(s)) {
       failure = "state became NaN/Inf";
-    } else if (deepest > max_overlap_fraction * min_radius) {
+    } else if (deepest > kMaxOverlapFraction * min_radius) {
       std::ostringstream m;
-      m << "overlap " << deepest << " m exceeds " << max_overlap_fraction
+      m << "overlap " << deepest << " m exceeds " << kMaxOverlapFraction
         << " of the smallest radius (" << min_radius << " m): the contact is too soft for this "
         << "impact (raise kn or lower the speed)";
       failure = m.str();

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "output/output_dir.hpp"
 
@@ -14,21 +15,35 @@ constexpr char kMagic[] = "IMPACTDEM-BED-CHECKPOINT\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 
+// The payload's three kinds of field, written (Writer) or read (Reader) by
+// one visitor, visit_payload, so the field list exists once:
+//   field(pod)    the value's bytes
+//   field(vector) u64 length, then the elements' bytes
+//   field(string) u64 length, then the bytes
+//   list(v, each) u64 count, then each element through `each`
+//   flag(bool)    one byte, 0 or 1
 class Writer {
  public:
   template <class T>
-  void pod(const T& v) {
+  void field(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
     out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
-  void array(const std::vector<T>& v) {
-    pod<std::uint64_t>(v.size());
+  void field(const std::vector<T>& v) {
+    field<std::uint64_t>(v.size());
     out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
-  void str(const std::string& s) {
-    pod<std::uint64_t>(s.size());
+  void field(const std::string& s) {
+    field<std::uint64_t>(s.size());
     out_.append(s);
   }
+  template <class E, class F>
+  void list(const std::vector<E>& v, F each) {
+    field<std::uint64_t>(v.size());
+    for (const E& e : v) each(*this, e);
+  }
+  void flag(bool b) { field<std::uint8_t>(b); }
   std::string& bytes() { return out_; }
 
  private:
@@ -40,6 +55,7 @@ class Reader {
   Reader(const std::string& b, std::size_t pos, std::string where) : b_(b), pos_(pos), where_(std::move(where)) {}
   template <class T>
   T pod() {
+    static_assert(std::is_trivially_copyable_v<T>);
     need(sizeof(T));
     T v;
     std::memcpy(&v, b_.data() + pos_, sizeof(T));
@@ -47,7 +63,11 @@ class Reader {
     return v;
   }
   template <class T>
-  void array(std::vector<T>& v) {
+  void field(T& v) {
+    v = pod<T>();
+  }
+  template <class T>
+  void field(std::vector<T>& v) {
     const auto n = pod<std::uint64_t>();
     if (n > b_.size()) fail("an array length is corrupt");
     need(n * sizeof(T));
@@ -55,13 +75,22 @@ class Reader {
     std::memcpy(static_cast<void*>(v.data()), b_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
-  std::string str() {
+  void field(std::string& s) {
     const auto n = pod<std::uint64_t>();
     need(n);
-    std::string s = b_.substr(pos_, n);
+    s = b_.substr(pos_, n);
     pos_ += n;
-    return s;
   }
+  template <class E, class F>
+  void list(std::vector<E>& v, F each) {
+    const auto n = pod<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k) {
+      E e{};
+      each(*this, e);
+      v.push_back(std::move(e));
+    }
+  }
+  void flag(bool& b) { b = pod<std::uint8_t>() != 0; }
   std::size_t pos() const { return pos_; }
   [[noreturn]] void fail(const std::string& what) const {
     throw CheckpointError(where_ + ": not a usable impactdem bed checkpoint: " + what);
@@ -75,6 +104,46 @@ class Reader {
   std::size_t pos_;
   std::string where_;
 };
+
+// The payload's field list, in file order (format kCheckpointFormat): the
+// box, the counters, the per-particle arrays, the contact history, the run
+// record. Io is Writer (C = const Checkpoint) or Reader (C = Checkpoint).
+template <class Io, class C>
+void visit_payload(Io& io, C& c) {
+  io.field(c.box.lx);
+  io.field(c.box.ly);
+  io.field(c.box.height);
+  io.field(c.scheduled_steps);
+  io.field(c.counters.step);
+  io.field(c.counters.builds);
+  io.field(c.counters.sorts);
+  auto& s = c.state;
+  io.field(s.id);
+  io.field(s.x);
+  io.field(s.v);
+  io.field(s.w);
+  io.field(s.f);
+  io.field(s.t);
+  io.field(s.radius);
+  io.field(s.mass);
+  io.field(s.inertia);
+  io.field(s.x_ref);
+  io.field(s.floor_spring);
+  io.field(s.lid_spring);
+  io.field(s.floor_touch);
+  io.field(s.lid_touch);
+  io.field(c.history.offset);
+  io.field(c.history.partner_id);
+  io.field(c.history.spring);
+  io.list(c.record.series_rows, [](Io& io, auto& row) { io.field(row); });
+  io.list(c.record.snapshots, [](Io& io, auto& e) {
+    io.field(e.step);
+    io.field(e.time);
+    io.field(e.file);
+  });
+  io.field(c.record.energy_reference);
+  io.flag(c.record.has_energy_reference);
+}
 
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
@@ -95,51 +164,17 @@ std::uint64_t scene_hash(const std::string& resolved_toml) {
 
 std::string encode_checkpoint(const Checkpoint& c) {
   Writer p;  // payload
-  p.pod(c.box.lx);
-  p.pod(c.box.ly);
-  p.pod(c.box.height);
-  p.pod(c.scheduled_steps);
-  p.pod(c.counters.step);
-  p.pod(c.counters.builds);
-  p.pod(c.counters.sorts);
-  const BedState& s = c.state;
-  p.array(s.id);
-  p.array(s.x);
-  p.array(s.v);
-  p.array(s.w);
-  p.array(s.f);
-  p.array(s.t);
-  p.array(s.radius);
-  p.array(s.mass);
-  p.array(s.inertia);
-  p.array(s.x_ref);
-  p.array(s.floor_spring);
-  p.array(s.lid_spring);
-  p.array(s.floor_touch);
-  p.array(s.lid_touch);
-  p.array(c.history.offset);
-  p.array(c.history.partner_id);
-  p.array(c.history.spring);
-  p.pod<std::uint64_t>(c.record.series_rows.size());
-  for (const auto& r : c.record.series_rows) p.str(r);
-  p.pod<std::uint64_t>(c.record.snapshots.size());
-  for (const auto& e : c.record.snapshots) {
-    p.pod(e.step);
-    p.pod(e.time);
-    p.str(e.file);
-  }
-  p.pod(c.record.energy_reference);
-  p.pod<std::uint8_t>(c.record.has_energy_reference);
+  visit_payload(p, c);
 
   Writer h;  // header
   h.bytes().append(kMagic, kMagicSize);
-  h.pod(kCheckpointFormat);
-  h.pod(kByteOrder);
-  h.str(c.build);
-  h.pod(c.scene_hash);
-  h.str(c.scene_path);
-  h.pod<std::uint64_t>(p.bytes().size());
-  h.pod(fnv1a(p.bytes().data(), p.bytes().size()));
+  h.field(kCheckpointFormat);
+  h.field(kByteOrder);
+  h.field(c.build);
+  h.field(c.scene_hash);
+  h.field(c.scene_path);
+  h.field<std::uint64_t>(p.bytes().size());
+  h.field(fnv1a(p.bytes().data(), p.bytes().size()));
   h.bytes() += p.bytes();
   return std::move(h.bytes());
 }
@@ -154,50 +189,15 @@ Checkpoint decode_checkpoint(const std::string& b, const std::string& where) {
                           std::to_string(kCheckpointFormat) + " — written by another version; start afresh");
   if (r.pod<std::uint32_t>() != kByteOrder) r.fail("written on a machine of the other byte order");
   Checkpoint c;
-  c.build = r.str();
-  c.scene_hash = r.pod<std::uint64_t>();
-  c.scene_path = r.str();
+  r.field(c.build);
+  r.field(c.scene_hash);
+  r.field(c.scene_path);
   const auto size = r.pod<std::uint64_t>();
   const auto sum = r.pod<std::uint64_t>();
   if (r.pos() + size != b.size()) r.fail("the file is truncated or has trailing bytes");
   if (fnv1a(b.data() + r.pos(), size) != sum) r.fail("checksum mismatch (the file is corrupt)");
-  c.box.lx = r.pod<double>();
-  c.box.ly = r.pod<double>();
-  c.box.height = r.pod<double>();
-  c.scheduled_steps = r.pod<std::int64_t>();
-  c.counters.step = r.pod<std::int64_t>();
-  c.counters.builds = r.pod<std::int64_t>();
-  c.counters.sorts = r.pod<std::int64_t>();
+  visit_payload(r, c);
   BedState& s = c.state;
-  r.array(s.id);
-  r.array(s.x);
-  r.array(s.v);
-  r.array(s.w);
-  r.array(s.f);
-  r.array(s.t);
-  r.array(s.radius);
-  r.array(s.mass);
-  r.array(s.inertia);
-  r.array(s.x_ref);
-  r.array(s.floor_spring);
-  r.array(s.lid_spring);
-  r.array(s.floor_touch);
-  r.array(s.lid_touch);
-  r.array(c.history.offset);
-  r.array(c.history.partner_id);
-  r.array(c.history.spring);
-  const auto rows = r.pod<std::uint64_t>();
-  for (std::uint64_t k = 0; k < rows; ++k) c.record.series_rows.push_back(r.str());
-  const auto snaps = r.pod<std::uint64_t>();
-  for (std::uint64_t k = 0; k < snaps; ++k) {
-    VtkEntry e;
-    e.step = r.pod<std::int64_t>();
-    e.time = r.pod<double>();
-    e.file = r.str();
-    c.record.snapshots.push_back(e);
-  }
-  c.record.energy_reference = r.pod<double>();
-  c.record.has_energy_reference = r.pod<std::uint8_t>() != 0;
   const std::size_t n = s.id.size();
   for (const std::size_t m : {s.x.size(), s.v.size(), s.w.size(), s.f.size(), s.t.size(), s.radius.size(),
                               s.mass.size(), s.inertia.size(), s.x_ref.size(), s.floor_spring.size(),

@@ -3,14 +3,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "output/number_format.hpp"
+
 namespace impactdem::bed {
 namespace {
-
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // One appended block: UInt64 byte count, then the bytes.
 template <class T>
@@ -95,7 +91,7 @@ std::string pvd_document(const std::vector<VtkEntry>& entries) {
   x << "<?xml version=\"1.0\"?>\n"
     << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
   for (const auto& e : entries)
-    x << "    <DataSet timestep=\"" << number(e.time) << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
+    x << "    <DataSet timestep=\"" << format_number(e.time) << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
   x << "  </Collection>\n</VTKFile>\n";
   return x.str();
 }

@@ -7,6 +7,7 @@
 // spring moves the contact point through translation and rotation together.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "physics/contact_params.hpp"
@@ -18,6 +19,14 @@ struct StabilityLimit {
   double dt_critical; // 2/ω_max [s]
   double dt_safe;     // recommended: Δt_crit/10, ≥ 30 steps per period [s]
   std::string mode;   // "normal loading" or "tangential spring"
+};
+
+// The one refusal of an unstable Δt (few-body scenes and beds alike): the
+// message names Δt, Δt_crit and a safe Δt. Set [integrator]
+// allow_unstable_dt = true to run anyway.
+class StabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 inline StabilityLimit stability_limit(const ContactParams& p, double lightest_m_eff) {

@@ -1,7 +1,7 @@
 // `impactdem run BED_SCENE -o DIR`: the protocol loop of a bed scene —
 // phases, samples, snapshots, checkpoints, progress, the final report.
 // The engine (bed_engine.hpp) does the stepping; this file decides when
-// to stop and look.
+// to stop and look (docs/bed.md).
 #include "runs/bed_run.hpp"
 
 #include <omp.h>
@@ -13,17 +13,19 @@
 #include <memory>
 #include <optional>
 
-#include "engine/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/bed_protocol.hpp"
 #include "bed/bed_report.hpp"
+#include "engine/bed_engine.hpp"
 #include "output/checkpoint.hpp"
-#include "runs/impact_run.hpp"
+#include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
-#include "output/output_dir.hpp"
 #include "physics/closed_forms.hpp"
+#include "physics/run_guards.hpp"
 #include "physics/stability.hpp"
+#include "runs/exit_codes.hpp"
+#include "runs/impact_run.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {
@@ -40,11 +42,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Overlap guard (SPEC §3): ξ_n beyond this fraction of the grain radius stops
-// the run — the linear law means nothing that deep.
-constexpr double kMaxOverlapFraction = 0.5;
-// Energy guard in settling: E = KE + PE + elastic may not rise above its
-// value at the start of settling by more than 1% of that energy's scale.
+// Energy guard in settling (docs/bed.md "Run guards"): E = KE + PE + elastic
+// may not rise above its value at the start of settling by more than this
+// fraction of that energy's scale.
 constexpr double kEnergyGrowthTolerance = 1e-2;
 
 std::int64_t next_multiple(std::int64_t step, std::int64_t every) { return (step / every + 1) * every; }
@@ -73,189 +73,252 @@ void validate(const Scene& scene) {
   if (b.count > 2000000000) throw SceneError(f + ": [bed] count: at most 2e9 grains");
 }
 
+// The run guards of a bed sample (docs/bed.md "Run guards"): finite
+// energies, the overlap guard (physics/run_guards.hpp) and, under gravity,
+// the energy guard against the reference taken when the phase began.
+std::optional<RunFailure> check_bed_guards(const BedObservables& o, std::int64_t step, double t, const BedPhase& phase,
+                                           const RunRecord& record, double grain_radius) {
+  char buf[256];
+  if (!std::isfinite(o.kinetic()) || !std::isfinite(o.potential)) {
+    std::snprintf(buf, sizeof buf, "step %lld: the kinetic or potential energy is NaN/Inf", static_cast<long long>(step));
+    return RunFailure{buf, t};
+  }
+  if (o.max_overlap > kMaxOverlapFraction * grain_radius) {
+    std::snprintf(buf, sizeof buf, "step %lld: an overlap of %.3g m exceeds %.2g of the grain radius (%.3g m)",
+                  static_cast<long long>(step), o.max_overlap, kMaxOverlapFraction, grain_radius);
+    return RunFailure{buf, t};
+  }
+  if (phase.gravity && record.has_energy_reference) {
+    const double e = o.kinetic() + o.potential + o.elastic;
+    const double scale = std::abs(record.energy_reference);
+    if (e - record.energy_reference > kEnergyGrowthTolerance * scale) {
+      std::snprintf(buf, sizeof buf,
+                    "step %lld: energy grew from %.6g J to %.6g J during settling (tolerance %.0g of its scale): "
+                    "unstable time step?",
+                    static_cast<long long>(step), record.energy_reference, e, kEnergyGrowthTolerance);
+      return RunFailure{buf, t};
+    }
+  }
+  return std::nullopt;
+}
+
+// One bed run: its engine, its record (series rows, snapshots, energy
+// reference: what a checkpoint carries) and the files it writes.
+class BedRun {
+ public:
+  BedRun(const Scene& scene, const RunOptions& opt, const BedRunHooks& hooks)
+      : scene_(scene), opt_(opt), hooks_(hooks), bed_(*scene.bed),
+        threads_(resolve_threads(opt.threads)), config_(engine_config(scene, threads_)), dt_(config_.dt),
+        phases_(bed_phases(bed_, scene.growth.steps, scene.settle.steps)), total_(phases_.back().end),
+        hash_(scene_hash(scene.resolved_toml)), ck_path_(opt.out_dir / "checkpoint.bin"),
+        sample_every_(scene.output.interval > 0.0
+                          ? std::max<std::int64_t>(1, std::llround(scene.output.interval / dt_))
+                          : 1),
+        vtk_every_(scene.output.vtk_every), ck_every_(scene.output.checkpoint_every),
+        // Chunks of ≈ 2·10⁷ particle-steps keep the progress line on time.
+        chunk_(std::max<std::int64_t>(1, 20000000 / std::max<std::int64_t>(1, bed_.count))),
+        progress_(total_, bed_.count, opt.progress) {}
+
+  int run();
+
+ private:
+  void start_engine(std::optional<Checkpoint>& ck);
+  void write_series();
+  void checkpoint();
+  void snapshot(std::int64_t step);
+  bool sample(std::int64_t step, const BedPhase& phase);  // false: a guard stopped the run
+  void begin_phase(std::int64_t step, const BedPhase& phase);
+  // Steps through `phase` from `step`; false when the kill hook fired.
+  bool run_phase(std::int64_t& step, const BedPhase& phase);
+  int report(std::int64_t first_step, const std::optional<Checkpoint>& ck, double wall_seconds);
+
+  const Scene& scene_;
+  const RunOptions& opt_;
+  const BedRunHooks& hooks_;
+  const BedSettings& bed_;
+  const int threads_;
+  const EngineConfig config_;
+  const double dt_;
+  const std::vector<BedPhase> phases_;
+  const std::int64_t total_;
+  const std::uint64_t hash_;
+  const std::filesystem::path ck_path_;
+  const std::int64_t sample_every_, vtk_every_, ck_every_, chunk_;
+  std::optional<OutputDir> out_;
+  std::unique_ptr<BedEngine> engine_;
+  RunRecord record_;
+  std::optional<RunFailure> failure_;
+  Progress progress_;
+  RunClock clock_;
+};
+
+void BedRun::write_series() {
+  std::string csv = series_header();
+  for (const auto& r : record_.series_rows) csv += r;
+  out_->write("series.csv", csv);
+}
+
+void BedRun::checkpoint() {
+  Checkpoint c;
+  c.build = build_identity();
+  c.scene_hash = hash_;
+  c.scene_path = scene_.path;
+  c.box = engine_->field().box;
+  c.scheduled_steps = total_;
+  c.counters = engine_->counters();
+  c.state = engine_->state();
+  c.history = engine_->history();
+  c.record = record_;
+  write_checkpoint(ck_path_, c);
+  write_series();
+}
+
+void BedRun::snapshot(std::int64_t step) {
+  const std::string name = vtk_name(step);
+  out_->write(name, vtp_document(engine_->state(), contact_counts(engine_->state(), engine_->list()),
+                                 static_cast<double>(step) * dt_));
+  if (record_.snapshots.empty() || record_.snapshots.back().step < step)
+    record_.snapshots.push_back({step, static_cast<double>(step) * dt_, name});
+  out_->write("bed.pvd", pvd_document(record_.snapshots));
+}
+
+bool BedRun::sample(std::int64_t step, const BedPhase& phase) {
+  const BedObservables o = observe(engine_->state(), engine_->list(), engine_->field(), scene_.gravity, threads_);
+  const double t = static_cast<double>(step) * dt_;
+  record_.series_rows.push_back(
+      series_row(step, t, phase.name, o, engine_->state().radius.empty() ? 0.0 : engine_->state().radius[0]));
+  failure_ = check_bed_guards(o, step, t, phase, record_, bed_.radius);
+  return !failure_;
+}
+
+// At a phase's first step: the engine's phase start, the energy reference of
+// a gravity phase, and the first row and snapshot of a fresh run.
+void BedRun::begin_phase(std::int64_t step, const BedPhase& phase) {
+  engine_->start_phase();
+  if (phase.gravity) {
+    const BedObservables o = observe(engine_->state(), engine_->list(), engine_->field(), scene_.gravity, threads_);
+    record_.energy_reference = o.kinetic() + o.potential + o.elastic;
+    record_.has_energy_reference = true;
+  }
+  if (step == 0) {
+    if (!sample(0, phase)) return;
+    if (vtk_every_ > 0) snapshot(0);
+  }
+}
+
+bool BedRun::run_phase(std::int64_t& step, const BedPhase& phase) {
+  progress_.update(step, static_cast<double>(step) * dt_, phase.name);
+  while (step < phase.end) {
+    std::int64_t next = std::min(phase.end, next_multiple(step, sample_every_));
+    if (vtk_every_ > 0) next = std::min(next, next_multiple(step, vtk_every_));
+    if (ck_every_ > 0) next = std::min(next, next_multiple(step, ck_every_));
+    next = std::min(next, step + chunk_);
+    if (hooks_.kill_after_step > step) next = std::min(next, hooks_.kill_after_step);
+    engine_->advance(next - step);
+    step = next;
+    const bool at_end = step == phase.end;
+    if ((step % sample_every_ == 0 || at_end) && !sample(step, phase)) break;
+    if ((vtk_every_ > 0 && step % vtk_every_ == 0) || at_end) snapshot(step);
+    if (ck_every_ > 0 && step % ck_every_ == 0 && step != total_) checkpoint();
+    progress_.update(step, static_cast<double>(step) * dt_, phase.name);
+    if (hooks_.kill_after_step == step) return false;
+  }
+  return true;
+}
+
+// The engine from the checkpoint being resumed, or from a random start.
+void BedRun::start_engine(std::optional<Checkpoint>& ck) {
+  if (ck) {
+    engine_ = std::make_unique<BedEngine>(std::move(ck->state), config_);
+    engine_->resume(ck->history, ck->counters);
+    record_ = std::move(ck->record);
+    if (opt_.progress)
+      std::cerr << "impactdem: resuming " << out_->path().string() << " at step " << ck->counters.step << "/"
+                << total_ << "\n";
+  } else {
+    engine_ = std::make_unique<BedEngine>(random_bed(bed_), config_);
+  }
+}
+
+int BedRun::run() {
+  const std::string note =
+      check_bed_time_step(bed_, scene_.contact, scene_.integrator.dt, scene_.integrator.allow_unstable_dt);
+  // Everything that can refuse does so before the directory is touched.
+  std::optional<Checkpoint> ck;
+  if (opt_.resume) {
+    ck = read_checkpoint(ck_path_);
+    check_compatible(*ck, ck_path_, hash_, scene_.path);
+  }
+  clock_ = RunClock{};
+  const auto session_start = Clock::now();
+  out_.emplace(opt_.out_dir);
+  std::filesystem::create_directories(out_->file("vtk"));
+  if (!note.empty() && opt_.progress) std::cerr << "impactdem: " << note << "\n";
+  start_engine(ck);
+  const std::int64_t first_step = engine_->counters().step;
+
+  try {
+    std::int64_t step = engine_->counters().step;
+    for (const BedPhase& phase : phases_) {
+      if (phase.end == phase.begin || step >= phase.end) continue;
+      enter_phase(*engine_, phase, bed_);
+      if (step == phase.begin) begin_phase(step, phase);
+      if (failure_) break;
+      if (!run_phase(step, phase)) return kExitKilled;
+      if (failure_) break;
+    }
+  } catch (const EngineError& e) {
+    failure_ = RunFailure{e.what(), static_cast<double>(engine_->counters().step) * dt_};
+  }
+  return report(first_step, ck, std::chrono::duration<double>(Clock::now() - session_start).count());
+}
+
+// The final checkpoint (or, after a failure, the series) and the report
+// files: profile.csv, bed_report.md, summary.json, provenance.json.
+int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck, double wall_seconds) {
+  const BedAssessment a = assess_bed(*engine_, scene_.gravity, bed_.radius, threads_);
+  BedRunFacts facts;
+  facts.grains = bed_.count;
+  facts.steps = engine_->counters().step;
+  facts.growth_steps = scene_.growth.steps;
+  facts.settle_steps = scene_.settle.steps;
+  facts.dt = dt_;
+  {
+    const double m = engine_->state().mass.empty() ? 1.0 : engine_->state().mass[0];
+    facts.dt_critical = stability_limit(scene_.contact, closed_form::effective_mass(m, m)).dt_critical;
+  }
+  facts.builds = engine_->counters().builds;
+  facts.sorts = engine_->counters().sorts;
+  facts.failure = failure_;
+  if (!failure_) checkpoint();  // the final state: what export-lammps and later phases read
+  else write_series();
+  facts.wall_seconds = wall_seconds;
+  facts.session_steps = facts.steps - first_step;
+  out_->write("profile.csv", profile_csv(a.profile));
+  out_->write("bed_report.md", report_markdown(a, facts));
+  out_->write_json("summary.json", summary_json(a, facts));
+  nlohmann::json prov = make_provenance(scene_, threads_, clock_, opt_.command_line);
+  prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
+  out_->write_json("provenance.json", prov);
+  std::cout << one_line_report(a) << "\n";
+  if (failure_) {
+    std::cerr << "impactdem: run stopped: " << failure_->message
+              << "\nimpactdem: the last good state is the last checkpoint in " << ck_path_.string() << "\n";
+    return kExitRunStopped;
+  }
+  if (!a.at_rest)
+    std::cerr << "impactdem: the bed is NOT at rest after settling (KE/PE = " << a.kinetic_to_potential << " > "
+              << rest_ratio_text() << "); see bed_report.md\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int resolve_threads(int requested) { return requested > 0 ? requested : omp_get_num_procs(); }
 
 int run_bed(const Scene& scene, const RunOptions& opt, const BedRunHooks& hooks) {
-  validate(scene);
-  const BedSettings& bed = *scene.bed;
-  const std::string note =
-      check_bed_time_step(bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
-  const int threads = resolve_threads(opt.threads);
-  const EngineConfig config = engine_config(scene, threads);
-  const double dt = config.dt;
-  const std::vector<BedPhase> phases = bed_phases(bed, scene.growth.steps, scene.settle.steps);
-  const std::int64_t total = phases.back().end;
-  const std::uint64_t hash = scene_hash(scene.resolved_toml);
-  const std::filesystem::path ck_path = opt.out_dir / "checkpoint.bin";
-
-  // Everything that can refuse does so before the directory is touched.
-  std::optional<Checkpoint> ck;
-  if (opt.resume) {
-    ck = read_checkpoint(ck_path);
-    check_compatible(*ck, ck_path, hash, scene.path);
-  }
-  RunClock clock;
-  const auto session_start = Clock::now();
-  OutputDir out(opt.out_dir);
-  std::filesystem::create_directories(out.file("vtk"));
-  if (!note.empty() && opt.progress) std::cerr << "impactdem: " << note << "\n";
-
-  RunRecord record;
-  std::unique_ptr<BedEngine> engine;
-  if (ck) {
-    engine = std::make_unique<BedEngine>(std::move(ck->state), config);
-    engine->resume(ck->history, ck->counters);
-    record = std::move(ck->record);
-    if (opt.progress)
-      std::cerr << "impactdem: resuming " << out.path().string() << " at step " << ck->counters.step << "/" << total
-                << "\n";
-  } else {
-    engine = std::make_unique<BedEngine>(random_bed(bed), config);
-  }
-  const std::int64_t first_step = engine->counters().step;
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - session_start).count(); };
-
-  const std::int64_t sample_every =
-      scene.output.interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.interval / dt)) : 1;
-  const std::int64_t vtk_every = scene.output.vtk_every;
-  const std::int64_t ck_every = scene.output.checkpoint_every;
-  // Chunks of ≈ 2·10⁷ particle-steps keep the progress line on time.
-  const std::int64_t chunk = std::max<std::int64_t>(1, 20000000 / std::max<std::int64_t>(1, bed.count));
-  Progress progress(total, bed.count, opt.progress);
-  std::optional<std::string> failure;
-  std::string phase_name = phases.front().name;
-
-  auto write_series = [&] {
-    std::string csv = series_header();
-    for (const auto& r : record.series_rows) csv += r;
-    out.write("series.csv", csv);
-  };
-  auto checkpoint = [&] {
-    Checkpoint c;
-    c.build = build_identity();
-    c.scene_hash = hash;
-    c.scene_path = scene.path;
-    c.box = engine->field().box;
-    c.scheduled_steps = total;
-    c.counters = engine->counters();
-    c.state = engine->state();
-    c.history = engine->history();
-    c.record = record;
-    write_checkpoint(ck_path, c);
-    write_series();
-  };
-  auto snapshot = [&](std::int64_t step) {
-    const std::string name = vtk_name(step);
-    out.write(name, vtp_document(engine->state(), contact_counts(engine->state(), engine->list()),
-                                 static_cast<double>(step) * dt));
-    if (record.snapshots.empty() || record.snapshots.back().step < step)
-      record.snapshots.push_back({step, static_cast<double>(step) * dt, name});
-    out.write("bed.pvd", pvd_document(record.snapshots));
-  };
-  // A sample: one series row, and the run guards (SPEC §3).
-  auto sample = [&](std::int64_t step, const BedPhase& phase) -> bool {
-    const BedObservables o = observe(engine->state(), engine->list(), engine->field(), scene.gravity, threads);
-    record.series_rows.push_back(
-        series_row(step, static_cast<double>(step) * dt, phase.name, o, engine->state().radius.empty() ? 0.0 : engine->state().radius[0]));
-    char buf[256];
-    if (!std::isfinite(o.kinetic()) || !std::isfinite(o.potential)) {
-      std::snprintf(buf, sizeof buf, "step %lld: the kinetic or potential energy is NaN/Inf", static_cast<long long>(step));
-      failure = buf;
-    } else if (o.max_overlap > kMaxOverlapFraction * bed.radius) {
-      std::snprintf(buf, sizeof buf, "step %lld: an overlap of %.3g m exceeds %.2g of the grain radius (%.3g m)",
-                    static_cast<long long>(step), o.max_overlap, kMaxOverlapFraction, bed.radius);
-      failure = buf;
-    } else if (phase.gravity && record.has_energy_reference) {
-      const double e = o.kinetic() + o.potential + o.elastic;
-      const double scale = std::abs(record.energy_reference);
-      if (e - record.energy_reference > kEnergyGrowthTolerance * scale) {
-        std::snprintf(buf, sizeof buf,
-                      "step %lld: energy grew from %.6g J to %.6g J during settling (tolerance %.0g of its scale): "
-                      "unstable time step?",
-                      static_cast<long long>(step), record.energy_reference, e, kEnergyGrowthTolerance);
-        failure = buf;
-      }
-    }
-    return !failure;
-  };
-
-  try {
-    std::int64_t step = engine->counters().step;
-    for (const BedPhase& phase : phases) {
-      if (phase.end == phase.begin || step >= phase.end) continue;
-      phase_name = phase.name;
-      enter_phase(*engine, phase, bed);
-      if (step == phase.begin) {
-        engine->start_phase();
-        if (phase.gravity) {
-          const BedObservables o = observe(engine->state(), engine->list(), engine->field(), scene.gravity, threads);
-          record.energy_reference = o.kinetic() + o.potential + o.elastic;
-          record.has_energy_reference = true;
-        }
-        if (step == 0) {
-          if (!sample(0, phase)) break;
-          if (vtk_every > 0) snapshot(0);
-        }
-      }
-      progress.update(step, static_cast<double>(step) * dt, phase.name);
-      while (step < phase.end) {
-        std::int64_t next = std::min(phase.end, next_multiple(step, sample_every));
-        if (vtk_every > 0) next = std::min(next, next_multiple(step, vtk_every));
-        if (ck_every > 0) next = std::min(next, next_multiple(step, ck_every));
-        next = std::min(next, step + chunk);
-        if (hooks.kill_after_step > step) next = std::min(next, hooks.kill_after_step);
-        engine->advance(next - step);
-        step = next;
-        const bool at_end = step == phase.end;
-        if ((step % sample_every == 0 || at_end) && !sample(step, phase)) break;
-        if ((vtk_every > 0 && step % vtk_every == 0) || at_end) snapshot(step);
-        if (ck_every > 0 && step % ck_every == 0 && step != total) checkpoint();
-        progress.update(step, static_cast<double>(step) * dt, phase.name);
-        if (hooks.kill_after_step == step) return kKilledExitCode;
-      }
-      if (failure) break;
-    }
-  } catch (const EngineError& e) {
-    failure = e.what();
-  }
-
-  // The report.
-  const BedAssessment a = assess_bed(*engine, scene.gravity, bed.radius, threads);
-  BedRunFacts facts;
-  facts.grains = bed.count;
-  facts.steps = engine->counters().step;
-  facts.growth_steps = scene.growth.steps;
-  facts.settle_steps = scene.settle.steps;
-  facts.dt = dt;
-  {
-    const double m = engine->state().mass.empty() ? 1.0 : engine->state().mass[0];
-    facts.dt_critical = stability_limit(scene.contact, closed_form::effective_mass(m, m)).dt_critical;
-  }
-  facts.builds = engine->counters().builds;
-  facts.sorts = engine->counters().sorts;
-  facts.failure = failure;
-  if (!failure) checkpoint();  // the final state: what export-lammps and later phases read
-  else write_series();
-  facts.wall_seconds = elapsed();
-  facts.session_steps = facts.steps - first_step;
-  out.write("profile.csv", profile_csv(a.profile));
-  out.write("bed_report.md", report_markdown(a, facts));
-  out.write_json("summary.json", summary_json(a, facts));
-  nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
-  prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
-  out.write_json("provenance.json", prov);
-  std::cout << one_line_report(a) << "\n";
-  if (failure) {
-    std::cerr << "impactdem: run stopped: " << *failure
-              << "\nimpactdem: the last good state is the last checkpoint in " << ck_path.string() << "\n";
-    return 3;
-  }
-  if (!a.at_rest)
-    std::cerr << "impactdem: the bed is NOT at rest after settling (KE/PE = " << a.kinetic_to_potential
-              << " > 1e-6); see bed_report.md\n";
-  return 0;
+  validate(scene);  // before BedRun reads [bed] and the phases
+  return BedRun(scene, opt, hooks).run();
 }
 
 }  // namespace bed

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "runs/exit_codes.hpp"
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
@@ -12,11 +13,11 @@ int run_bed_scene(const Scene& scene, const RunOptions& options);
 namespace bed {
 
 // Test hooks: stop as if killed right after step `kill_after_step` has been
-// completed and its outputs (row, snapshot, checkpoint) written.
+// completed and its outputs (row, snapshot, checkpoint) written; run_bed
+// then returns kExitKilled (runs/exit_codes.hpp).
 struct BedRunHooks {
   std::int64_t kill_after_step = -1;
 };
-inline constexpr int kKilledExitCode = 137;
 
 int run_bed(const Scene& scene, const RunOptions& options, const BedRunHooks& hooks);
 

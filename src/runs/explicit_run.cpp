@@ -15,6 +15,7 @@
 
 #include "fewbody/integrate.hpp"
 #include "output/output_dir.hpp"
+#include "runs/exit_codes.hpp"
 
 namespace impactdem {
 namespace {
@@ -84,9 +85,9 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
   if (r.failure) {
     std::cerr << "impactdem: " << scene.path << ": " << r.failure->message
               << "\n  (outputs in " << options.out_dir.string() << " end at the last good state)\n";
-    return 3;
+    return kExitRunStopped;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace impactdem

@@ -24,7 +24,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -40,6 +39,9 @@
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
 #include "runs/bed_run.hpp"
+#include "runs/exit_codes.hpp"
+#include "physics/run_guards.hpp"
+#include "physics/sphere.hpp"
 #include "runs/impact_rest.hpp"
 #include "scene/scene_error.hpp"
 
@@ -145,8 +147,8 @@ PlacedProjectile place_projectile(const ProjectileSettings& ps, const BedSetting
   PlacedProjectile placed;
   Projectile& p = placed.body;
   p.radius = 0.5 * ps.diameter;
-  p.mass = ps.density * std::numbers::pi / 6.0 * ps.diameter * ps.diameter * ps.diameter;
-  p.inertia = 0.4 * p.mass * p.radius * p.radius;
+  p.mass = sphere_mass_from_diameter(ps.diameter, ps.density);
+  p.inertia = sphere_inertia(p.mass, p.radius);
   const double px = ps.lateral_x >= 0.0 ? ps.lateral_x : 0.5 * b.size.x();
   const double py = ps.lateral_y >= 0.0 ? ps.lateral_y : 0.5 * b.size.y();
   const double bottom = lowest_free_centre(engine.state(), engine.field().box, px, py, p.radius, h_s) - p.radius;
@@ -260,7 +262,7 @@ ImpactSchedule impact_schedule(const Scene& scene, double dt) {
 struct ImpactOutcome {
   std::int64_t steps = 0;      // impact steps taken
   double max_depth = -1e300;   // over the samples after the first [m]
-  std::optional<std::string> failure;
+  std::optional<RunFailure> failure;
 };
 
 // Steps the engine through the impact, sampling, snapshotting and feeding
@@ -274,7 +276,8 @@ ImpactOutcome run_impact_phase(BedEngine& engine, const Projectile& p, ImpactRec
   Progress progress(when.total, scene.bed->count + 1, show_progress);
   auto sample = [&](std::int64_t k) {
     const BedObservables o = rec.sample(k, engine, scene.gravity, threads);
-    if (o.max_overlap > 0.5 * grain_radius) out.failure = "a grain–grain overlap exceeds half a radius";
+    if (o.max_overlap > kMaxOverlapFraction * grain_radius)
+      out.failure = RunFailure{"a grain–grain overlap exceeds half a radius", k * dt};
   };
   std::int64_t& k = out.steps;
   sample(0);
@@ -300,7 +303,7 @@ ImpactOutcome run_impact_phase(BedEngine& engine, const Projectile& p, ImpactRec
       if (rest.at_rest() && when.stop_at_rest) break;
     }
   } catch (const EngineError& e) {
-    out.failure = e.what();
+    out.failure = RunFailure{e.what(), k * dt};
   }
   if (when.splash_step > k) rec.splash(engine.state());  // the run ended before the splash time: the last state
   rec.write_series();
@@ -329,7 +332,7 @@ nlohmann::json impact_summary(const ImpactFacts& f) {
   nlohmann::json s;
   s["kind"] = "impact";
   s["status"] = f.outcome.failure ? "stopped" : "completed";
-  if (f.outcome.failure) s["error"] = *f.outcome.failure;
+  if (f.outcome.failure) s["error"] = f.outcome.failure->message;
   s["bed_dir"] = fs::absolute(f.bed_dir).string();
   s["grain_density"] = b.density;
   s["grains"] = b.count;
@@ -434,10 +437,10 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
                  rest.at_rest() ? "at rest" : "NOT at rest", wall);
   if (outcome.failure) {
-    std::cerr << "impactdem: impact stopped: " << *outcome.failure << "\n";
-    return 3;
+    std::cerr << "impactdem: impact stopped: " << outcome.failure->message << "\n";
+    return kExitRunStopped;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace impactdem

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/json_file.hpp"
+
 namespace impactdem {
 namespace {
 
@@ -37,13 +39,9 @@ std::map<std::string, std::vector<double>> read_csv_columns(const std::filesyste
 std::optional<ImpactRecord> read_impact_record(const std::filesystem::path& dir) {
   const auto summary_path = dir / "summary.json";
   if (!std::filesystem::exists(summary_path)) return std::nullopt;
-  nlohmann::json s;
-  try {
-    std::ifstream in(summary_path);
-    s = nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  const std::optional<nlohmann::json> read = try_read_json_file(summary_path);
+  if (!read) return std::nullopt;
+  nlohmann::json s = *read;
   if (s.value("status", "") != "completed" || !s.contains("projectile") || !s.contains("final_depth"))
     return std::nullopt;
   ImpactRecord r;

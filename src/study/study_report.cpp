@@ -10,18 +10,16 @@
 #include <tuple>
 
 #include "output/gnuplot.hpp"
+#include "output/number_format.hpp"
 #include "output/output_dir.hpp"
 
 namespace impactdem {
 namespace fs = std::filesystem;
 namespace {
 
-std::string fmt(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return "—";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+// The report's numbers: four significant digits unless a column asks
+// otherwise; a missing value (NaN) is a dash.
+std::string fmt(double v, const char* f = "%.4g") { return std::isfinite(v) ? format_number(v, f) : "—"; }
 
 std::string series_dat(const ImpactRecord& r) {
   std::string s = "# t[s] depth[m] vz[m/s]\n";

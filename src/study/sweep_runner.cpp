@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runs/impact_run.hpp"
+#include "output/json_file.hpp"
 #include "output/output_dir.hpp"
 
 extern char** environ;
@@ -30,15 +31,7 @@ namespace impactdem {
 namespace fs = std::filesystem;
 namespace {
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-}
+nlohmann::json read_json(const fs::path& p) { return try_read_json_file(p).value_or(nullptr); }
 
 bool completed(const fs::path& dir) {
   const auto s = read_json(dir / "summary.json");

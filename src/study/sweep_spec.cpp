@@ -11,17 +11,15 @@
 #include <toml++/toml.h>
 
 #include "bed/bed_protocol.hpp"
+#include "output/number_format.hpp"
+#include "physics/sphere.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/toml_section.hpp"
 
 namespace impactdem {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+std::string fmt(const char* f, double v) { return format_number(v, f); }
 
 }  // namespace
 
@@ -96,7 +94,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
   const Scene base = load_scene(spec.scene.string(), spec.set);
   if (!base.bed) throw SceneError(name + ": [sweep] scene: " + spec.scene.string() + " is not a bed scene");
   const double diameter = base.projectile ? base.projectile->diameter : ProjectileSettings{}.diameter;
-  const double volume = std::numbers::pi / 6.0 * diameter * diameter * diameter;
+  const double volume = sphere_volume_from_diameter(diameter);
 
   std::set<std::string> seen;
   for (std::size_t g = 0; g < grids->size(); ++g) {

@@ -7,19 +7,18 @@
 #include <numbers>
 
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 
 namespace impactdem {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-double sphere_mass(double r, double rho) { return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho; }
-
 void add_particle(ContactCase& c, double r, double rho, Vec3 x, Vec3 v, Vec3 w = Vec3::Zero()) {
   const double m = sphere_mass(r, rho);
   c.system.radius.push_back(r);
   c.system.mass.push_back(m);
-  c.system.inertia.push_back(0.4 * m * r * r);
+  c.system.inertia.push_back(sphere_inertia(m, r));
   c.initial.x.push_back(x);
   c.initial.v.push_back(v);
   c.initial.w.push_back(w);
@@ -238,7 +237,7 @@ ContactCase spinning_pair(bool opposite) {
                              const auto* ep = first_contact(r);
                              return ep && ep->ended() ? ep->restitution() : nan;
                            }});
-  const double inertia = 0.4 * m * grain_radius * grain_radius;
+  const double inertia = sphere_inertia(m, grain_radius);
   const double jn = 0.5 * m * (1.0 + e) * v0;
   const double w_after = opposite ? w0 : w0 - grain_radius * p.mu * jn / inertia;
   c.observables.push_back({"spin of sphere 0 after", "1/s", w_after,

@@ -14,6 +14,7 @@
 
 #include "fewbody/integrate.hpp"
 #include "output/gnuplot.hpp"
+#include "output/number_format.hpp"
 #include "output/output_dir.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/stability.hpp"
@@ -83,11 +84,8 @@ double point_error(const ContactCase& c, RunPoint& p, const std::vector<double>&
   return std::max(err, error_floor);
 }
 
-std::string fmt(double v, const char* f = "%.3g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+// The report's numbers: three significant digits unless a column asks otherwise.
+std::string fmt(double v, const char* f = "%.3g") { return format_number(v, f); }
 
 // Least-squares slope of log(error) against log(Δt) (GSL), over the points
 // with Δt ≤ Δt_crit/4 whose error is above rounding.

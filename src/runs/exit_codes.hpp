@@ -1,0 +1,11 @@
+#pragma once
+// The process exit codes of impactdem (docs/scenes.md "Exit codes").
+
+namespace impactdem {
+
+inline constexpr int kExitOk = 0;           // the command did what it was asked
+inline constexpr int kExitError = 1;        // bad input or a refusal, said on stderr ("impactdem: error: ...")
+inline constexpr int kExitRunStopped = 3;   // a run guard stopped a run: its outputs end at the last good state
+inline constexpr int kExitKilled = 137;     // the test hook of bed runs: as if killed (128 + SIGKILL)
+
+}  // namespace impactdem
