@@ -54,6 +54,242 @@ bool speed_decays_monotonically(const ImpactRecord& r, double tolerance) {
   return true;
 }
 
+// report.md being written: its text, its directory, and whether plots can
+// be rendered (gnuplot on PATH).
+struct ReportWriter {
+  const OutputDir& dir;
+  std::ostringstream md;
+  bool plots = false;
+
+  // A PNG from a gnuplot script, linked into report.md when it renders.
+  void image(const std::string& name, const std::string& caption, const std::string& body, int w = 900,
+             int h = 560) {
+    if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
+  }
+};
+
+void write_intro(ReportWriter& out, const ReportInputs& in) {
+  std::ostringstream& md = out.md;
+  md << "# Impact study report\n\n";
+  if (!in.scale.empty()) md << "Scale: **" << in.scale << "**. ";
+  md << in.runs.size() << " impact runs. Units in the tables: depth in cm, mass in g, ρ in g/cm³ (the paper's); "
+     << "all files are SI. Depth z(t) is the free-surface height minus the lowest point of the projectile; "
+     << "the final depth D is z when the projectile has come to rest (or at the end of the impact phase, "
+     << "flagged). Fits are GSL least squares (fits.json).\n\n";
+}
+
+// Figs. 3/4: depth and velocity of the reference impact.
+void write_reference_figures(ReportWriter& out, const ImpactRecord* ref) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  dir.write("fig3_reference.dat", series_dat(*ref));
+  md << "## Figs. 3 and 4 — depth and velocity of the reference impact (" << label(*ref) << ")\n\n"
+     << "Final depth " << fmt(ref->final_depth * 100, "%.2f") << " cm, maximum " << fmt(ref->max_depth * 100, "%.2f")
+     << " cm, " << (ref->at_rest ? "at rest after " + fmt(ref->time_to_rest, "%.3f") + " s" : "not at rest by the end")
+     << ". The speed " << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
+     << " (within 5% of u₀ between samples), as in the paper.\n\n";
+  out.image("fig3_4_reference", "z(t) and v(t)",
+        "set multiplot layout 1,2 title '" + gnuplot_text(label(*ref)) + "'\nset grid\nset xlabel 't [s]'\n"
+        "set ylabel 'depth z [cm]'\nplot 'fig3_reference.dat' using 1:($2*100) with lines lw 2 notitle\n"
+        "set ylabel 'v_z [m/s] (negative: downward)'\nplot 'fig3_reference.dat' using 1:3 with lines lw 2 notitle\n"
+        "unset multiplot",
+        1100, 450);
+}
+
+// Figs. 5/7: the reference mass at every speed.
+void write_speed_figures(ReportWriter& out, const ReportInputs& in, const ImpactRecord* ref) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  std::string zplot, vplot;
+  int k = 0;
+  for (const auto& r : in.runs) {
+    if (std::abs(r.projectile_mass - ref->projectile_mass) > 1e-9 || std::abs(r.grain_density - ref->grain_density) > 1e-9)
+      continue;
+    const std::string f = "fig5_u" + fmt(r.speed, "%.2f") + ".dat";
+    dir.write(f, series_dat(r));
+    const std::string t = "u_0 = " + fmt(r.speed, "%.2f") + " m/s";
+    zplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:($2*100) with lines lw 2 title '" + t + "'");
+    vplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:3 with lines lw 2 title '" + t + "'");
+    ++k;
+  }
+  if (k > 1) {
+    md << "## Figs. 5 and 7 — " << fmt(ref->projectile_mass * 1e3, "%.1f") << " g at every impact speed\n\n";
+    out.image("fig5_7_speeds", "z(t), v(t) for every u0",
+          "set multiplot layout 1,2\nset grid\nset key bottom right\nset xlabel 't [s]'\nset ylabel 'depth z [cm]'\n" +
+              zplot + "\nset key top right\nset ylabel 'v_z [m/s]'\n" + vplot + "\nunset multiplot",
+          1100, 450);
+  }
+}
+
+// Fig. 9: D against mass, one line fit per speed and density.
+void write_mass_figure(ReportWriter& out, const StudyFits& fits) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  md << "## Fig. 9 — final depth against projectile mass\n\n"
+     << "| ρ [g/cm³] | u₀ [m/s] | slope [cm/g] | ± | intercept [cm] | ± | R² | n |\n|---|---|---|---|---|---|---|---|\n";
+  std::string plot, data;
+  int k = 0;
+  for (const auto& m : fits.depth_vs_mass) {
+    md << "| " << fmt(m.grain_density / 1000, "%.3g") << " | " << fmt(m.speed, "%.2f") << " | "
+       << fmt(m.fit.slope * 100 / 1000) << " | " << fmt(m.fit.slope_stderr * 100 / 1000) << " | "
+       << fmt(m.fit.intercept * 100) << " | " << fmt(m.fit.intercept_stderr * 100) << " | " << fmt(m.fit.r2, "%.4f")
+       << " | " << m.fit.n << " |\n";
+    const std::string f = "fig9_u" + fmt(m.speed, "%.2f") + "_rho" + fmt(m.grain_density, "%.0f") + ".dat";
+    std::string d = "# mass[g] depth[cm]\n";
+    for (std::size_t i = 0; i < m.mass.size(); ++i) d += fmt(m.mass[i] * 1e3, "%.6g") + " " + fmt(m.depth[i] * 100, "%.6g") + "\n";
+    dir.write(f, d);
+    const std::string lc = "lc " + std::to_string(k + 1);
+    plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2 with points pt 7 ps 1.3 " + lc + " title 'u_0 = " +
+                                    fmt(m.speed, "%.2f") + " m/s', " + fmt(m.fit.intercept * 100, "%.10g") + " + " +
+                                    fmt(m.fit.slope * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
+    ++k;
+  }
+  md << "\n";
+  out.image("fig9_depth_vs_mass", "D vs mass",
+        "set grid\nset xlabel 'projectile mass [g]'\nset ylabel 'final depth D [cm]'\nset key top left\n" + plot);
+}
+
+// Fig. 10: D against grain density, D = A + B/ρ.
+void write_density_figure(ReportWriter& out, const StudyFits& fits) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  md << "## Fig. 10 — final depth against grain density, D = A + B/ρ\n\n"
+     << "| mass [g] | u₀ [m/s] | A [cm] | ± | B [cm·g/cm³] | ± | R² | n |\n|---|---|---|---|---|---|---|---|\n";
+  std::string plot;
+  int k = 0;
+  for (const auto& d : fits.depth_vs_inverse_density) {
+    // B [m·kg/m³] → cm·g/cm³: ×100 (m→cm) ×1e-3 (kg/m³ → g/cm³)
+    md << "| " << fmt(d.mass * 1e3, "%.1f") << " | " << fmt(d.speed, "%.2f") << " | " << fmt(d.fit.A * 100) << " | "
+       << fmt(d.fit.A_stderr * 100) << " | " << fmt(d.fit.B * 0.1) << " | " << fmt(d.fit.B_stderr * 0.1) << " | "
+       << fmt(d.fit.r2, "%.4f") << " | " << d.fit.n << " |\n";
+    const std::string f = "fig10_m" + fmt(d.mass * 1e3, "%.1f") + "_u" + fmt(d.speed, "%.2f") + ".dat";
+    std::string data = "# rho[g/cm3] depth[cm]\n";
+    for (std::size_t i = 0; i < d.density.size(); ++i)
+      data += fmt(d.density[i] / 1000, "%.6g") + " " + fmt(d.depth[i] * 100, "%.6g") + "\n";
+    dir.write(f, data);
+    const std::string lc = "lc " + std::to_string(k + 1);
+    plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2 with points pt 7 ps 1.3 " + lc + " title '" +
+                                    fmt(d.mass * 1e3, "%.1f") + " g, " + fmt(d.speed, "%.2f") + " m/s', " +
+                                    fmt(d.fit.A * 100, "%.10g") + " + " + fmt(d.fit.B * 0.1, "%.10g") +
+                                    "/x with lines " + lc + " notitle");
+    ++k;
+  }
+  md << "\n";
+  out.image("fig10_depth_vs_density", "D vs rho",
+        "set grid\nset xlabel 'grain density ρ [g/cm³]'\nset ylabel 'final depth D [cm]'\nset key top right\n"
+        "set xrange [0.1:*]\nset samples 200\n" + plot);
+}
+
+// Fig. 2: the splash side view.
+void write_splash_figure(ReportWriter& out, const ReportInputs& in) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  std::filesystem::copy_file(in.splash_run / "splash.csv", dir.file("splash.csv"),
+                             std::filesystem::copy_options::overwrite_existing);
+  md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
+     << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
+  out.image("fig2_splash", "splash",
+        "set datafile separator ','\nset size ratio -1\nset xlabel 'x [cm]'\nset ylabel 'z [cm]'\n"
+        "set cblabel 'speed [m/s]'\nset palette rgbformulae 33,13,10\nset style fill solid noborder\n"
+        "plot 'splash.csv' every ::1 using ($1*100):($3*100):($4*100):5 with circles lc palette notitle",
+        800, 900);
+}
+
+// Beyond the paper: the Katsuragi–Durian fits and their scaling plots.
+void write_katsuragi_durian(ReportWriter& out, const StudyFits& fits) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  md << "## Beyond the paper — Katsuragi–Durian force law m z̈ = m g − k z − m ż²/d₁\n\n"
+     << "Fitted to each run's z(t) up to rest (GSL nonlinear least squares, trust region).\n\n"
+     << "| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | k [N/m] | ± | d₁ [cm] | ± | RMS [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::string data = "# mass[g] speed rho[g/cm3] k[N/m] d1[cm]\n";
+  for (const auto& k : fits.katsuragi_durian) {
+    md << "| " << k.run->id << " | " << fmt(k.run->projectile_mass * 1e3, "%.1f") << " | " << fmt(k.run->speed, "%.2f")
+       << " | " << fmt(k.run->grain_density / 1000, "%.3g") << " | " << fmt(k.fit.k) << " | " << fmt(k.fit.k_stderr)
+       << " | " << fmt(k.fit.d1 * 100) << " | " << fmt(k.fit.d1_stderr * 100) << " | " << fmt(k.fit.rms * 1000, "%.2f")
+       << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
+    if (k.fit.converged)
+      data += fmt(k.run->projectile_mass * 1e3, "%.6g") + " " + fmt(k.run->speed, "%.4g") + " " +
+              fmt(k.run->grain_density / 1000, "%.4g") + " " + fmt(k.fit.k, "%.6g") + " " + fmt(k.fit.d1 * 100, "%.6g") + "\n";
+  }
+  dir.write("kd_fits.dat", data);
+  md << "\n";
+  out.image("kd_scaling", "k and d1 against mass and density",
+        "set multiplot layout 2,2\nset grid\nset xlabel 'mass [g]'\nset ylabel 'k [N/m]'\n"
+        "plot 'kd_fits.dat' using 1:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
+        "plot 'kd_fits.dat' using 1:5 with points pt 7 notitle\nset xlabel 'ρ [g/cm³]'\nset ylabel 'k [N/m]'\n"
+        "plot 'kd_fits.dat' using 3:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
+        "plot 'kd_fits.dat' using 3:5 with points pt 7 notitle\nunset multiplot",
+        1000, 750);
+}
+
+// The Δt study: error against the smallest Δt, against wall time.
+void write_time_step_study(ReportWriter& out, const ReportInputs& in) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  std::vector<const ImpactRecord*> v;
+  for (const auto& r : in.dt_study) v.push_back(&r);
+  std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->dt < b->dt; });
+  const ImpactRecord& best = *v.front();
+  md << "## Does the paper's 5 µs change the answer? Bed-scale error against run time\n\n"
+     << "One impact (" << label(best) << ") at several Δt; errors against the smallest Δt ("
+     << fmt(best.dt * 1e6, "%.3g") << " µs). z(t) error: largest |z − z_ref| over the common samples, relative to D_ref.\n\n"
+     << "| Δt [µs] | D [cm] | D error | z(t) error | wall time [s] |\n|---|---|---|---|---|\n";
+  std::string data = "# dt[us] wall[s] D_error z_error\n";
+  for (const auto* r : v) {
+    const double d_err = std::abs(r->final_depth - best.final_depth) / best.final_depth;
+    double z_err = 0.0;
+    for (std::size_t i = 0; i < r->t.size(); ++i) {
+      // best's sample at the same time (same output interval: same t values)
+      auto it = std::lower_bound(best.t.begin(), best.t.end(), r->t[i] - 1e-12);
+      if (it == best.t.end() || std::abs(*it - r->t[i]) > 1e-9) continue;
+      z_err = std::max(z_err, std::abs(r->depth[i] - best.depth[it - best.t.begin()]) / best.final_depth);
+    }
+    md << "| " << fmt(r->dt * 1e6, "%.3g") << " | " << fmt(r->final_depth * 100, "%.3f") << " | "
+       << (r == &best ? "(reference)" : fmt(d_err, "%.2e")) << " | " << (r == &best ? "—" : fmt(z_err, "%.2e"))
+       << " | " << fmt(r->wall_seconds, "%.1f") << " |\n";
+    if (r != &best)
+      data += fmt(r->dt * 1e6, "%.4g") + " " + fmt(r->wall_seconds, "%.4g") + " " + fmt(std::max(d_err, 1e-16), "%.4e") +
+              " " + fmt(std::max(z_err, 1e-16), "%.4e") + "\n";
+  }
+  dir.write("dt_study.dat", data);
+  md << "\n";
+  out.image("dt_study", "error vs wall time",
+        "set logscale xy\nset grid\nset xlabel 'wall time [s]'\nset ylabel 'relative error vs smallest Δt'\n"
+        "set key top right\nplot 'dt_study.dat' using 2:3:(sprintf('%g µs',$1)) with labels offset 2,1 notitle, "
+        "'' using 2:3 with linespoints pt 7 title 'final depth D', '' using 2:4 with linespoints pt 5 title 'z(t), max over t'");
+}
+
+// The comparison with the paper's statements.
+void write_against_paper(ReportWriter& out, const ReportInputs& in, const StudyFits& fits, const ImpactRecord* ref) {
+  std::ostringstream& md = out.md;
+  md << "## Against the paper\n\n| paper reports | here |\n|---|---|\n";
+  if (ref)
+    md << "| D ≈ 20 cm at 11.3 g, 1.73 m/s, ρ = 0.2 g/cm³ (full bed) | " << fmt(ref->final_depth * 100, "%.2f") << " cm at "
+       << label(*ref) << (in.scale == "quick" ? " — quick scale: smaller bed and box, not comparable in absolute terms" : "")
+       << " |\n";
+  double min_r2 = 1.0;
+  for (const auto& m : fits.depth_vs_mass) min_r2 = std::min(min_r2, m.fit.r2);
+  if (!fits.depth_vs_mass.empty())
+    md << "| D linear in mass at every u₀ | lowest R² over speeds " << fmt(min_r2, "%.4f") << " |\n";
+  for (const auto& d : fits.depth_vs_inverse_density)
+    md << "| D = A + B/ρ with B > 0 (" << fmt(d.mass * 1e3, "%.1f") << " g, " << fmt(d.speed, "%.2f") << " m/s) | B = "
+       << fmt(d.fit.B * 0.1) << " ± " << fmt(d.fit.B_stderr * 0.1) << " cm·g/cm³, R² " << fmt(d.fit.r2, "%.4f") << " |\n";
+}
+
+// The table of every run.
+void write_runs_table(ReportWriter& out, const ReportInputs& in) {
+  std::ostringstream& md = out.md;
+  md << "\n## Runs\n\n| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | Δt [µs] | h_s [cm] | D [cm] | max [cm] | rest |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : in.runs)
+    md << "| " << r.id << " | " << fmt(r.projectile_mass * 1e3, "%.1f") << " | " << fmt(r.speed, "%.2f") << " | "
+       << fmt(r.grain_density / 1000, "%.3g") << " | " << fmt(r.dt * 1e6, "%.3g") << " | "
+       << fmt(r.surface_height * 100, "%.2f") << " | " << fmt(r.final_depth * 100, "%.2f") << " | "
+       << fmt(r.max_depth * 100, "%.2f") << " | " << (r.at_rest ? fmt(r.time_to_rest, "%.3f") + " s" : "no (end of phase)")
+       << " |\n";
+}
+
 }  // namespace
 
 ReportInputs report_inputs(const fs::path& dir) {
@@ -89,208 +325,21 @@ StudyFits write_study_report(const ReportInputs& in) {
   const OutputDir dir(in.out_dir);
   const StudyFits fits = fit_study(in.runs);
   dir.write_json("fits.json", fits_to_json(fits));
-  const bool plots = gnuplot_available();
-  std::ostringstream md;
-  md << "# Impact study report\n\n";
-  if (!in.scale.empty()) md << "Scale: **" << in.scale << "**. ";
-  md << in.runs.size() << " impact runs. Units in the tables: depth in cm, mass in g, ρ in g/cm³ (the paper's); "
-     << "all files are SI. Depth z(t) is the free-surface height minus the lowest point of the projectile; "
-     << "the final depth D is z when the projectile has come to rest (or at the end of the impact phase, "
-     << "flagged). Fits are GSL least squares (fits.json).\n\n";
-  auto image = [&](const std::string& name, const std::string& caption, const std::string& body, int w = 900,
-                   int h = 560) {
-    if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
-  };
-
-  // Figs. 3/4: reference impact.
+  ReportWriter out{dir, {}, gnuplot_available()};
+  write_intro(out, in);
   const ImpactRecord* ref = reference_run(in.runs);
   if (ref) {
-    dir.write("fig3_reference.dat", series_dat(*ref));
-    md << "## Figs. 3 and 4 — depth and velocity of the reference impact (" << label(*ref) << ")\n\n"
-       << "Final depth " << fmt(ref->final_depth * 100, "%.2f") << " cm, maximum " << fmt(ref->max_depth * 100, "%.2f")
-       << " cm, " << (ref->at_rest ? "at rest after " + fmt(ref->time_to_rest, "%.3f") + " s" : "not at rest by the end")
-       << ". The speed " << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
-       << " (within 5% of u₀ between samples), as in the paper.\n\n";
-    image("fig3_4_reference", "z(t) and v(t)",
-          "set multiplot layout 1,2 title '" + gnuplot_text(label(*ref)) + "'\nset grid\nset xlabel 't [s]'\n"
-          "set ylabel 'depth z [cm]'\nplot 'fig3_reference.dat' using 1:($2*100) with lines lw 2 notitle\n"
-          "set ylabel 'v_z [m/s] (negative: downward)'\nplot 'fig3_reference.dat' using 1:3 with lines lw 2 notitle\n"
-          "unset multiplot",
-          1100, 450);
-
-    // Figs. 5/7: the reference mass at every speed.
-    std::string zplot, vplot;
-    int k = 0;
-    for (const auto& r : in.runs) {
-      if (std::abs(r.projectile_mass - ref->projectile_mass) > 1e-9 || std::abs(r.grain_density - ref->grain_density) > 1e-9)
-        continue;
-      const std::string f = "fig5_u" + fmt(r.speed, "%.2f") + ".dat";
-      dir.write(f, series_dat(r));
-      const std::string t = "u_0 = " + fmt(r.speed, "%.2f") + " m/s";
-      zplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:($2*100) with lines lw 2 title '" + t + "'");
-      vplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:3 with lines lw 2 title '" + t + "'");
-      ++k;
-    }
-    if (k > 1) {
-      md << "## Figs. 5 and 7 — " << fmt(ref->projectile_mass * 1e3, "%.1f") << " g at every impact speed\n\n";
-      image("fig5_7_speeds", "z(t), v(t) for every u0",
-            "set multiplot layout 1,2\nset grid\nset key bottom right\nset xlabel 't [s]'\nset ylabel 'depth z [cm]'\n" +
-                zplot + "\nset key top right\nset ylabel 'v_z [m/s]'\n" + vplot + "\nunset multiplot",
-            1100, 450);
-    }
+    write_reference_figures(out, ref);
+    write_speed_figures(out, in, ref);
   }
-
-  // Fig. 9: D against mass.
-  if (!fits.depth_vs_mass.empty()) {
-    md << "## Fig. 9 — final depth against projectile mass\n\n"
-       << "| ρ [g/cm³] | u₀ [m/s] | slope [cm/g] | ± | intercept [cm] | ± | R² | n |\n|---|---|---|---|---|---|---|---|\n";
-    std::string plot, data;
-    int k = 0;
-    for (const auto& m : fits.depth_vs_mass) {
-      md << "| " << fmt(m.grain_density / 1000, "%.3g") << " | " << fmt(m.speed, "%.2f") << " | "
-         << fmt(m.fit.slope * 100 / 1000) << " | " << fmt(m.fit.slope_stderr * 100 / 1000) << " | "
-         << fmt(m.fit.intercept * 100) << " | " << fmt(m.fit.intercept_stderr * 100) << " | " << fmt(m.fit.r2, "%.4f")
-         << " | " << m.fit.n << " |\n";
-      const std::string f = "fig9_u" + fmt(m.speed, "%.2f") + "_rho" + fmt(m.grain_density, "%.0f") + ".dat";
-      std::string d = "# mass[g] depth[cm]\n";
-      for (std::size_t i = 0; i < m.mass.size(); ++i) d += fmt(m.mass[i] * 1e3, "%.6g") + " " + fmt(m.depth[i] * 100, "%.6g") + "\n";
-      dir.write(f, d);
-      const std::string lc = "lc " + std::to_string(k + 1);
-      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2 with points pt 7 ps 1.3 " + lc + " title 'u_0 = " +
-                                      fmt(m.speed, "%.2f") + " m/s', " + fmt(m.fit.intercept * 100, "%.10g") + " + " +
-                                      fmt(m.fit.slope * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
-      ++k;
-    }
-    md << "\n";
-    image("fig9_depth_vs_mass", "D vs mass",
-          "set grid\nset xlabel 'projectile mass [g]'\nset ylabel 'final depth D [cm]'\nset key top left\n" + plot);
-  }
-
-  // Fig. 10: D against grain density.
-  if (!fits.depth_vs_inverse_density.empty()) {
-    md << "## Fig. 10 — final depth against grain density, D = A + B/ρ\n\n"
-       << "| mass [g] | u₀ [m/s] | A [cm] | ± | B [cm·g/cm³] | ± | R² | n |\n|---|---|---|---|---|---|---|---|\n";
-    std::string plot;
-    int k = 0;
-    for (const auto& d : fits.depth_vs_inverse_density) {
-      // B [m·kg/m³] → cm·g/cm³: ×100 (m→cm) ×1e-3 (kg/m³ → g/cm³)
-      md << "| " << fmt(d.mass * 1e3, "%.1f") << " | " << fmt(d.speed, "%.2f") << " | " << fmt(d.fit.A * 100) << " | "
-         << fmt(d.fit.A_stderr * 100) << " | " << fmt(d.fit.B * 0.1) << " | " << fmt(d.fit.B_stderr * 0.1) << " | "
-         << fmt(d.fit.r2, "%.4f") << " | " << d.fit.n << " |\n";
-      const std::string f = "fig10_m" + fmt(d.mass * 1e3, "%.1f") + "_u" + fmt(d.speed, "%.2f") + ".dat";
-      std::string data = "# rho[g/cm3] depth[cm]\n";
-      for (std::size_t i = 0; i < d.density.size(); ++i)
-        data += fmt(d.density[i] / 1000, "%.6g") + " " + fmt(d.depth[i] * 100, "%.6g") + "\n";
-      dir.write(f, data);
-      const std::string lc = "lc " + std::to_string(k + 1);
-      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2 with points pt 7 ps 1.3 " + lc + " title '" +
-                                      fmt(d.mass * 1e3, "%.1f") + " g, " + fmt(d.speed, "%.2f") + " m/s', " +
-                                      fmt(d.fit.A * 100, "%.10g") + " + " + fmt(d.fit.B * 0.1, "%.10g") +
-                                      "/x with lines " + lc + " notitle");
-      ++k;
-    }
-    md << "\n";
-    image("fig10_depth_vs_density", "D vs rho",
-          "set grid\nset xlabel 'grain density ρ [g/cm³]'\nset ylabel 'final depth D [cm]'\nset key top right\n"
-          "set xrange [0.1:*]\nset samples 200\n" + plot);
-  }
-
-  // Fig. 2: splash.
-  if (!in.splash_run.empty() && std::filesystem::exists(in.splash_run / "splash.csv")) {
-    std::filesystem::copy_file(in.splash_run / "splash.csv", dir.file("splash.csv"),
-                               std::filesystem::copy_options::overwrite_existing);
-    md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
-       << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
-    image("fig2_splash", "splash",
-          "set datafile separator ','\nset size ratio -1\nset xlabel 'x [cm]'\nset ylabel 'z [cm]'\n"
-          "set cblabel 'speed [m/s]'\nset palette rgbformulae 33,13,10\nset style fill solid noborder\n"
-          "plot 'splash.csv' every ::1 using ($1*100):($3*100):($4*100):5 with circles lc palette notitle",
-          800, 900);
-  }
-
-  // Katsuragi–Durian fits.
-  if (!fits.katsuragi_durian.empty()) {
-    md << "## Beyond the paper — Katsuragi–Durian force law m z̈ = m g − k z − m ż²/d₁\n\n"
-       << "Fitted to each run's z(t) up to rest (GSL nonlinear least squares, trust region).\n\n"
-       << "| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | k [N/m] | ± | d₁ [cm] | ± | RMS [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
-    std::string data = "# mass[g] speed rho[g/cm3] k[N/m] d1[cm]\n";
-    for (const auto& k : fits.katsuragi_durian) {
-      md << "| " << k.run->id << " | " << fmt(k.run->projectile_mass * 1e3, "%.1f") << " | " << fmt(k.run->speed, "%.2f")
-         << " | " << fmt(k.run->grain_density / 1000, "%.3g") << " | " << fmt(k.fit.k) << " | " << fmt(k.fit.k_stderr)
-         << " | " << fmt(k.fit.d1 * 100) << " | " << fmt(k.fit.d1_stderr * 100) << " | " << fmt(k.fit.rms * 1000, "%.2f")
-         << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
-      if (k.fit.converged)
-        data += fmt(k.run->projectile_mass * 1e3, "%.6g") + " " + fmt(k.run->speed, "%.4g") + " " +
-                fmt(k.run->grain_density / 1000, "%.4g") + " " + fmt(k.fit.k, "%.6g") + " " + fmt(k.fit.d1 * 100, "%.6g") + "\n";
-    }
-    dir.write("kd_fits.dat", data);
-    md << "\n";
-    image("kd_scaling", "k and d1 against mass and density",
-          "set multiplot layout 2,2\nset grid\nset xlabel 'mass [g]'\nset ylabel 'k [N/m]'\n"
-          "plot 'kd_fits.dat' using 1:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
-          "plot 'kd_fits.dat' using 1:5 with points pt 7 notitle\nset xlabel 'ρ [g/cm³]'\nset ylabel 'k [N/m]'\n"
-          "plot 'kd_fits.dat' using 3:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
-          "plot 'kd_fits.dat' using 3:5 with points pt 7 notitle\nunset multiplot",
-          1000, 750);
-  }
-
-  // Δt study.
-  if (in.dt_study.size() >= 2) {
-    std::vector<const ImpactRecord*> v;
-    for (const auto& r : in.dt_study) v.push_back(&r);
-    std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->dt < b->dt; });
-    const ImpactRecord& best = *v.front();
-    md << "## Does the paper's 5 µs change the answer? Bed-scale error against run time\n\n"
-       << "One impact (" << label(best) << ") at several Δt; errors against the smallest Δt ("
-       << fmt(best.dt * 1e6, "%.3g") << " µs). z(t) error: largest |z − z_ref| over the common samples, relative to D_ref.\n\n"
-       << "| Δt [µs] | D [cm] | D error | z(t) error | wall time [s] |\n|---|---|---|---|---|\n";
-    std::string data = "# dt[us] wall[s] D_error z_error\n";
-    for (const auto* r : v) {
-      const double d_err = std::abs(r->final_depth - best.final_depth) / best.final_depth;
-      double z_err = 0.0;
-      for (std::size_t i = 0; i < r->t.size(); ++i) {
-        // best's sample at the same time (same output interval: same t values)
-        auto it = std::lower_bound(best.t.begin(), best.t.end(), r->t[i] - 1e-12);
-        if (it == best.t.end() || std::abs(*it - r->t[i]) > 1e-9) continue;
-        z_err = std::max(z_err, std::abs(r->depth[i] - best.depth[it - best.t.begin()]) / best.final_depth);
-      }
-      md << "| " << fmt(r->dt * 1e6, "%.3g") << " | " << fmt(r->final_depth * 100, "%.3f") << " | "
-         << (r == &best ? "(reference)" : fmt(d_err, "%.2e")) << " | " << (r == &best ? "—" : fmt(z_err, "%.2e"))
-         << " | " << fmt(r->wall_seconds, "%.1f") << " |\n";
-      if (r != &best)
-        data += fmt(r->dt * 1e6, "%.4g") + " " + fmt(r->wall_seconds, "%.4g") + " " + fmt(std::max(d_err, 1e-16), "%.4e") +
-                " " + fmt(std::max(z_err, 1e-16), "%.4e") + "\n";
-    }
-    dir.write("dt_study.dat", data);
-    md << "\n";
-    image("dt_study", "error vs wall time",
-          "set logscale xy\nset grid\nset xlabel 'wall time [s]'\nset ylabel 'relative error vs smallest Δt'\n"
-          "set key top right\nplot 'dt_study.dat' using 2:3:(sprintf('%g µs',$1)) with labels offset 2,1 notitle, "
-          "'' using 2:3 with linespoints pt 7 title 'final depth D', '' using 2:4 with linespoints pt 5 title 'z(t), max over t'");
-  }
-
-  // Comparison with the paper.
-  md << "## Against the paper\n\n| paper reports | here |\n|---|---|\n";
-  if (ref)
-    md << "| D ≈ 20 cm at 11.3 g, 1.73 m/s, ρ = 0.2 g/cm³ (full bed) | " << fmt(ref->final_depth * 100, "%.2f") << " cm at "
-       << label(*ref) << (in.scale == "quick" ? " — quick scale: smaller bed and box, not comparable in absolute terms" : "")
-       << " |\n";
-  double min_r2 = 1.0;
-  for (const auto& m : fits.depth_vs_mass) min_r2 = std::min(min_r2, m.fit.r2);
-  if (!fits.depth_vs_mass.empty())
-    md << "| D linear in mass at every u₀ | lowest R² over speeds " << fmt(min_r2, "%.4f") << " |\n";
-  for (const auto& d : fits.depth_vs_inverse_density)
-    md << "| D = A + B/ρ with B > 0 (" << fmt(d.mass * 1e3, "%.1f") << " g, " << fmt(d.speed, "%.2f") << " m/s) | B = "
-       << fmt(d.fit.B * 0.1) << " ± " << fmt(d.fit.B_stderr * 0.1) << " cm·g/cm³, R² " << fmt(d.fit.r2, "%.4f") << " |\n";
-  md << "\n## Runs\n\n| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | Δt [µs] | h_s [cm] | D [cm] | max [cm] | rest |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : in.runs)
-    md << "| " << r.id << " | " << fmt(r.projectile_mass * 1e3, "%.1f") << " | " << fmt(r.speed, "%.2f") << " | "
-       << fmt(r.grain_density / 1000, "%.3g") << " | " << fmt(r.dt * 1e6, "%.3g") << " | "
-       << fmt(r.surface_height * 100, "%.2f") << " | " << fmt(r.final_depth * 100, "%.2f") << " | "
-       << fmt(r.max_depth * 100, "%.2f") << " | " << (r.at_rest ? fmt(r.time_to_rest, "%.3f") + " s" : "no (end of phase)")
-       << " |\n";
-  dir.write("report.md", md.str());
+  if (!fits.depth_vs_mass.empty()) write_mass_figure(out, fits);
+  if (!fits.depth_vs_inverse_density.empty()) write_density_figure(out, fits);
+  if (!in.splash_run.empty() && std::filesystem::exists(in.splash_run / "splash.csv")) write_splash_figure(out, in);
+  if (!fits.katsuragi_durian.empty()) write_katsuragi_durian(out, fits);
+  if (in.dt_study.size() >= 2) write_time_step_study(out, in);
+  write_against_paper(out, in, fits, ref);
+  write_runs_table(out, in);
+  dir.write("report.md", out.md.str());
   return fits;
 }
 
