@@ -24,7 +24,7 @@
 #include "physics/closed_forms.hpp"
 #include "physics/run_guards.hpp"
 #include "physics/stability.hpp"
-#include "runs/exit_codes.hpp"
+#include "output/exit_codes.hpp"
 #include "runs/impact_run.hpp"
 #include "scene/scene_error.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <cstdint>
 
-#include "runs/exit_codes.hpp"
+#include "output/exit_codes.hpp"
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
@@ -14,7 +14,7 @@ namespace bed {
 
 // Test hooks: stop as if killed right after step `kill_after_step` has been
 // completed and its outputs (row, snapshot, checkpoint) written; run_bed
-// then returns kExitKilled (runs/exit_codes.hpp).
+// then returns kExitKilled (output/exit_codes.hpp).
 struct BedRunHooks {
   std::int64_t kill_after_step = -1;
 };

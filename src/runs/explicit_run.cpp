@@ -15,7 +15,7 @@
 
 #include "fewbody/integrate.hpp"
 #include "output/output_dir.hpp"
-#include "runs/exit_codes.hpp"
+#include "output/exit_codes.hpp"
 
 namespace impactdem {
 namespace {

@@ -39,7 +39,7 @@
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
 #include "runs/bed_run.hpp"
-#include "runs/exit_codes.hpp"
+#include "output/exit_codes.hpp"
 #include "physics/run_guards.hpp"
 #include "physics/sphere.hpp"
 #include "runs/impact_rest.hpp"

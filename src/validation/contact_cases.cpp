@@ -50,6 +50,7 @@ void add_binary_observables(ContactCase& c, double v0, double m_eff) {
 ContactCase binary_equal() {
   ContactCase c;
   c.name = "binary_equal";
+  c.arkode_tolerance = 1e-6;
   c.title = "Binary normal impact, equal grains";
   c.description =
       "Two paper grains (R = 1 mm, ρ = 200 kg/m³) approach head-on at 0.5 m/s relative speed, gravity off. "
@@ -68,6 +69,7 @@ ContactCase binary_equal() {
 ContactCase binary_unequal() {
   ContactCase c;
   c.name = "binary_unequal";
+  c.arkode_tolerance = 1e-6;
   c.title = "Binary normal impact, grain vs 11.3 g projectile";
   c.description =
       "A paper grain hit by the paper's projectile (D = 1.5 cm, ρ = 6394 kg/m³, 11.3 g) at 1 m/s, gravity off; "
@@ -86,6 +88,7 @@ ContactCase binary_unequal() {
 ContactCase wall_impact() {
   ContactCase c;
   c.name = "wall_impact";
+  c.arkode_tolerance = 1e-6;
   c.title = "Sphere–wall normal impact";
   c.description =
       "A paper grain strikes a flat wall (z = 0) at 0.5 m/s, gravity off; the wall has infinite mass, so m* = m.";

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "fewbody/integrate.hpp"
+#include "output/exit_codes.hpp"
 #include "output/gnuplot.hpp"
 #include "output/number_format.hpp"
 #include "output/output_dir.hpp"
@@ -35,7 +37,7 @@ struct RunPoint {
   double error = 0.0;
   std::vector<double> values;
   std::vector<double> errors;  // per observable
-  std::string failure;
+  std::optional<RunFailure> failure;  // the run stopped early
   double energy_initial = 0.0, energy_final = 0.0;
 };
 
@@ -66,7 +68,7 @@ RunPoint run_point(const ContactCase& c, const IntegratorSettings& settings, dou
   p.steps = r.steps;
   p.energy_initial = r.energy_initial;
   p.energy_final = r.energy_final;
-  if (r.failure) p.failure = r.failure->message;
+  p.failure = r.failure;
   for (const auto& o : c.observables) p.values.push_back(o.measure(r));
   return p;
 }
@@ -98,7 +100,7 @@ OrderFit fit_order(const std::vector<RunPoint>& pts, double dt_crit, int observa
   std::vector<double> lx, ly;
   for (const auto& p : pts) {
     const double err = observable < 0 ? p.error : p.errors[observable];
-    if (p.failure.empty() && p.parameter <= 0.25 * dt_crit && err > 1e3 * error_floor && std::isfinite(err)) {
+    if (!p.failure && p.parameter <= 0.25 * dt_crit && err > 1e3 * error_floor && std::isfinite(err)) {
       lx.push_back(std::log(p.parameter));
       ly.push_back(std::log(err));
     }
@@ -116,26 +118,188 @@ OrderFit fit_order(const std::vector<RunPoint>& pts, double dt_crit, int observa
 std::string dat_file(const std::vector<RunPoint>& pts) {
   std::string s = "# parameter wall_seconds error steps\n";
   for (const auto& p : pts)
-    if (p.failure.empty() && std::isfinite(p.error))
+    if (!p.failure && std::isfinite(p.error))
       s += fmt(p.parameter, "%.6e") + " " + fmt(p.wall_seconds, "%.6e") + " " + fmt(p.error, "%.6e") + " " +
            std::to_string(p.steps) + "\n";
   return s;
+}
+
+
+// Where the Verlet and ARKODE sweeps of every case run: rtols, Δt count and the paper's Δt.
+struct SuitePlan {
+  int n_points = 10;
+  std::vector<double> rtols;
+  double paper_dt = 5e-6;
+};
+
+// One case run through both sweeps, judged against its references.
+struct CaseRuns {
+  double m_eff = 0.0;                 // lightest effective mass [kg]
+  StabilityLimit lim;
+  std::vector<RunPoint> ark, ver;     // ARKODE over rtol, Verlet over Δt
+  std::vector<double> ref;            // per observable: closed form, else the tightest ARKODE run
+  OrderFit order;                     // Verlet order, largest error
+  std::vector<OrderFit> orders;       // Verlet order per observable
+  int ver5_index = -1;                // Verlet at the paper's Δt, in ver (−1: none)
+  const RunPoint* ver5() const { return ver5_index < 0 ? nullptr : &ver[ver5_index]; }
+};
+
+CaseRuns run_case(const ContactCase& c, const SuitePlan& plan) {
+  CaseRuns r;
+  r.m_eff = c.system.lightest_effective_mass();
+  r.lim = stability_limit(c.system.contact, r.m_eff);
+  std::vector<double> dts = log_space(5e-8, 0.9 * r.lim.dt_critical, plan.n_points);
+  dts.push_back(plan.paper_dt);
+  std::sort(dts.begin(), dts.end());
+  for (double rtol : plan.rtols) {
+    IntegratorSettings s;
+    s.method = IntegratorMethod::arkode;
+    s.rtol = rtol;
+    s.atol = rtol;  // scaled per component by the integrator (see fewbody/arkode_*)
+    r.ark.push_back(run_point(c, s, rtol));
+  }
+  for (double dt : dts) {
+    IntegratorSettings s;
+    s.method = IntegratorMethod::verlet;
+    s.dt = dt;
+    r.ver.push_back(run_point(c, s, dt));
+  }
+  for (std::size_t k = 0; k < c.observables.size(); ++k)
+    r.ref.push_back(c.observables[k].closed_form ? *c.observables[k].closed_form : r.ark.back().values[k]);
+  for (auto& p : r.ark) p.error = point_error(c, p, r.ref);
+  for (auto& p : r.ver) p.error = point_error(c, p, r.ref);
+  r.order = fit_order(r.ver, r.lim.dt_critical);
+  for (std::size_t k = 0; k < c.observables.size(); ++k)
+    r.orders.push_back(fit_order(r.ver, r.lim.dt_critical, static_cast<int>(k)));
+  for (std::size_t k = 0; k < r.ver.size(); ++k)
+    if (r.ver[k].parameter == plan.paper_dt) r.ver5_index = static_cast<int>(k);
+  return r;
+}
+
+// Acceptance checks (docs/validation.md): ARKODE at rtol 1e-10 within the
+// case's arkode_tolerance; Verlet at 5 µs within its derived restitution
+// band; energy never increases in a dissipative contact. Each check is
+// {check, ok, detail}; `all_ok` turns false on a failed one.
+nlohmann::json case_checks(const ContactCase& c, const CaseRuns& r, const SuitePlan& plan, bool& all_ok) {
+  nlohmann::json checks = nlohmann::json::array();
+  auto check = [&](const std::string& what, bool ok, const std::string& detail) {
+    checks.push_back({{"check", what}, {"ok", ok}, {"detail", detail}});
+    all_ok = all_ok && ok;
+  };
+  const RunPoint* ark10 = nullptr;
+  for (const auto& p : r.ark)
+    if (std::abs(std::log10(p.parameter) + 10.0) < 0.05) ark10 = &p;
+  if (ark10) {
+    const double tol = c.arkode_tolerance;
+    check("ARKODE rtol 1e-10 error ≤ " + fmt(tol), ark10->error <= tol, "error " + fmt(ark10->error));
+  }
+  const RunPoint* ver5 = r.ver5();
+  if (ver5 && plan.paper_dt < r.lim.dt_critical) {
+    for (std::size_t k = 0; k < c.observables.size(); ++k) {
+      if (c.observables[k].name != "restitution")  // the band is derived for an unloaded contact
+        continue;
+      const VerletBand band = verlet_restitution_band(c.system.contact, r.m_eff, plan.paper_dt);
+      const double e = ver5->values[k];
+      check("Verlet 5 µs restitution in [" + fmt(band.lo, "%.4f") + ", " + fmt(band.hi, "%.4f") + "]",
+            e >= band.lo && e <= band.hi, "e = " + fmt(e, "%.5f"));
+    }
+    if (c.system.contact.gamma_n > 0.0)
+      check("Verlet 5 µs: energy does not increase", ver5->energy_final <= ver5->energy_initial,
+            "E0 = " + fmt(ver5->energy_initial, "%.6e") + " J, E1 = " + fmt(ver5->energy_final, "%.6e") + " J");
+  }
+  return checks;
+}
+
+std::string error_cell(const RunPoint& p) { return !p.failure ? fmt(p.error) : "stopped: " + p.failure->message; }
+
+// The case's section of report.md: observables, orders, every run, the checks.
+void write_case_section(std::ostringstream& md, const ContactCase& c, const CaseRuns& r, const SuitePlan& plan,
+                        const nlohmann::json& checks) {
+  md << "## " << c.title << " (`" << c.name << "`)\n\n" << c.description << "\n\n";
+  md << "| observable | unit | reference | ARKODE rtol " << fmt(plan.rtols.back()) << " | Verlet 5 µs |\n|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < c.observables.size(); ++k) {
+    md << "| " << c.observables[k].name << " | " << c.observables[k].unit << " | "
+       << fmt(r.ref[k], "%.10g") << (c.observables[k].closed_form ? " (closed form)" : " (tightest ARKODE)")
+       << " | " << fmt(r.ark.back().values[k], "%.10g") << " | "
+       << (r.ver5() ? fmt(r.ver5()->values[k], "%.6g") : "—") << " |\n";
+  }
+  md << "\nStability limit Δt_crit = " << fmt(r.lim.dt_critical) << " s (" << r.lim.mode
+     << "). Fitted Verlet order (log error vs log Δt, Δt ≤ Δt_crit/4, " << r.order.n << " points): ";
+  if (std::isfinite(r.order.order)) md << fmt(r.order.order, "%.2f") << " ± " << fmt(r.order.stderr_, "%.2f") << "; per observable: ";
+  else md << "not fitted (errors at rounding level); per observable: ";
+  for (std::size_t k = 0; k < c.observables.size(); ++k)
+    md << (k ? ", " : "") << c.observables[k].name << " "
+       << (std::isfinite(r.orders[k].order) ? fmt(r.orders[k].order, "%.2f") + " ± " + fmt(r.orders[k].stderr_, "%.2f")
+                                            : std::string("(at rounding)"));
+  md << ".\n\n";
+  md << "| method | parameter | steps | wall time [s] | error |\n|---|---|---|---|---|\n";
+  for (const auto& p : r.ark)
+    md << "| ARKODE | rtol " << fmt(p.parameter) << " | " << p.steps << " | " << fmt(p.wall_seconds) << " | "
+       << error_cell(p) << " |\n";
+  for (const auto& p : r.ver)
+    md << "| Verlet | Δt " << fmt(p.parameter) << " s | " << p.steps << " | " << fmt(p.wall_seconds) << " | "
+       << error_cell(p) << " |\n";
+  md << "\n";
+  for (const auto& ch : checks)
+    md << "- " << (ch["ok"].get<bool>() ? "✅" : "❌") << " " << ch["check"].get<std::string>() << " — "
+       << ch["detail"].get<std::string>() << "\n";
+}
+
+// The case's error-against-wall-time plot (its .dat files are written anyway).
+void write_case_plot(const OutputDir& dir, std::ostringstream& md, const ContactCase& c, const CaseRuns& r,
+                     const SuitePlan& plan, bool plots) {
+  dir.write(c.name + "_arkode.dat", dat_file(r.ark));
+  dir.write(c.name + "_verlet.dat", dat_file(r.ver));
+  if (plots) {
+    const std::string body =
+        "set title '" + c.title + ": error against wall time'\nset logscale xy\nset format x '10^{%L}'\n"
+        "set format y '10^{%L}'\nset xlabel 'wall time per run [s]'\nset ylabel 'max relative error'\n"
+        "set grid\nset key below\n"
+        "plot '" + c.name + "_arkode.dat' using 2:3 with linespoints pt 7 title 'ARKODE (rtol " + fmt(plan.rtols.front()) + " … " + fmt(plan.rtols.back()) + ")', '" +
+        c.name + "_verlet.dat' using 2:3 with linespoints pt 5 title 'Verlet (Δt 0.05 µs … 0.9 Δt_{crit})'";
+    if (render_png(dir.path(), c.name, body)) md << "\n![" << c.title << "](" << c.name << ".png)\n";
+  }
+  md << "\n";
+}
+
+// The case's entry of contact_suite.json.
+nlohmann::json case_json(const ContactCase& c, const CaseRuns& r, const nlohmann::json& checks) {
+  nlohmann::json jc;
+  jc["name"] = c.name;
+  jc["dt_critical"] = r.lim.dt_critical;
+  jc["verlet_order"] = std::isfinite(r.order.order) ? nlohmann::json(r.order.order) : nlohmann::json(nullptr);
+  nlohmann::json per = nlohmann::json::object();
+  for (std::size_t k = 0; k < c.observables.size(); ++k)
+    per[c.observables[k].name] = std::isfinite(r.orders[k].order) ? nlohmann::json(r.orders[k].order) : nlohmann::json(nullptr);
+  jc["verlet_order_per_observable"] = per;
+  jc["checks"] = checks;
+  auto points = [&](const std::vector<RunPoint>& pts, const char* key) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& p : pts)
+      a.push_back({{key, p.parameter}, {"steps", p.steps}, {"wall_seconds", p.wall_seconds},
+                   {"error", std::isfinite(p.error) ? nlohmann::json(p.error) : nlohmann::json(nullptr)},
+                   {"values", p.values}, {"stopped", p.failure ? p.failure->message : std::string()}});
+    return a;
+  };
+  jc["arkode"] = points(r.ark, "rtol");
+  jc["verlet"] = points(r.ver, "dt");
+  jc["reference"] = r.ref;
+  return jc;
 }
 
 }  // namespace
 
 int run_contact_suite(const ContactSuiteOptions& options) {
   const OutputDir dir(options.out_dir);
-  const int n_points = options.fast ? 4 : 10;
-  const std::vector<double> rtols = options.fast ? std::vector<double>{1e-4, 1e-7, 1e-10, 1e-12}
-                                                 : log_space(1e-3, 1e-12, n_points);
-  const double paper_dt = 5e-6;
+  SuitePlan plan;
+  plan.n_points = options.fast ? 4 : 10;
+  plan.rtols = options.fast ? std::vector<double>{1e-4, 1e-7, 1e-10, 1e-12} : log_space(1e-3, 1e-12, plan.n_points);
   bool all_ok = true;
   nlohmann::json suite = nlohmann::json::array();
   std::ostringstream md;
   md << "# Contact validation report\n\n"
      << "Generated by `impactdem contact" << (options.fast ? " --fast" : "") << "`. Every case is run with the "
-     << "ARKODE reference path over rtol " << fmt(rtols.front()) << " … " << fmt(rtols.back())
+     << "ARKODE reference path over rtol " << fmt(plan.rtols.front()) << " … " << fmt(plan.rtols.back())
      << " and with velocity Verlet over Δt from 0.05 µs to 0.9 of the stability limit (plus the paper's 5 µs). "
      << "The error of a run is the largest relative error of the case's observables against their closed "
      << "form (or, where none exists, against the tightest ARKODE run); errors below " << error_floor
@@ -146,135 +310,13 @@ int run_contact_suite(const ContactSuiteOptions& options) {
 
   for (const ContactCase& c : contact_cases()) {
     std::cerr << "contact: " << c.name << "\n";
-    const double m_eff = c.system.lightest_effective_mass();
-    const StabilityLimit lim = stability_limit(c.system.contact, m_eff);
-    std::vector<double> dts = log_space(5e-8, 0.9 * lim.dt_critical, n_points);
-    dts.push_back(paper_dt);
-    std::sort(dts.begin(), dts.end());
-
-    std::vector<RunPoint> ark, ver;
-    for (double rtol : rtols) {
-      IntegratorSettings s;
-      s.method = IntegratorMethod::arkode;
-      s.rtol = rtol;
-      s.atol = rtol;  // scaled per component by the integrator (see fewbody/arkode_*)
-      ark.push_back(run_point(c, s, rtol));
-    }
-    for (double dt : dts) {
-      IntegratorSettings s;
-      s.method = IntegratorMethod::verlet;
-      s.dt = dt;
-      ver.push_back(run_point(c, s, dt));
-    }
-    // Reference per observable: closed form, else the tightest ARKODE run.
-    std::vector<double> ref;
-    for (std::size_t k = 0; k < c.observables.size(); ++k)
-      ref.push_back(c.observables[k].closed_form ? *c.observables[k].closed_form : ark.back().values[k]);
-    for (auto& p : ark) p.error = point_error(c, p, ref);
-    for (auto& p : ver) p.error = point_error(c, p, ref);
-    const OrderFit order = fit_order(ver, lim.dt_critical);
-    std::vector<OrderFit> orders;
-    for (std::size_t k = 0; k < c.observables.size(); ++k)
-      orders.push_back(fit_order(ver, lim.dt_critical, static_cast<int>(k)));
-
-    // Acceptance checks (issue 2): ARKODE at rtol 1e-10 within 1e-6 for the
-    // binary and wall cases, within 1% elsewhere; Verlet at 5 µs within its
-    // derived band; energy never increases in a dissipative contact.
-    nlohmann::json checks = nlohmann::json::array();
-    auto check = [&](const std::string& what, bool ok, const std::string& detail) {
-      checks.push_back({{"check", what}, {"ok", ok}, {"detail", detail}});
-      all_ok = all_ok && ok;
-    };
-    const RunPoint* ark10 = nullptr;
-    for (const auto& p : ark)
-      if (std::abs(std::log10(p.parameter) + 10.0) < 0.05) ark10 = &p;
-    const bool binary = c.name == "binary_equal" || c.name == "binary_unequal" || c.name == "wall_impact";
-    if (ark10) {
-      const double tol = binary ? 1e-6 : 1e-2;
-      check("ARKODE rtol 1e-10 error ≤ " + fmt(tol), ark10->error <= tol, "error " + fmt(ark10->error));
-    }
-    const RunPoint* ver5 = nullptr;
-    for (const auto& p : ver)
-      if (p.parameter == paper_dt) ver5 = &p;
-    if (ver5 && paper_dt < lim.dt_critical) {
-      for (std::size_t k = 0; k < c.observables.size(); ++k) {
-        if (c.observables[k].name != "restitution")  // the band is derived for an unloaded contact
-          continue;
-        const VerletBand band = verlet_restitution_band(c.system.contact, m_eff, paper_dt);
-        const double e = ver5->values[k];
-        check("Verlet 5 µs restitution in [" + fmt(band.lo, "%.4f") + ", " + fmt(band.hi, "%.4f") + "]",
-              e >= band.lo && e <= band.hi, "e = " + fmt(e, "%.5f"));
-      }
-      if (c.system.contact.gamma_n > 0.0)
-        check("Verlet 5 µs: energy does not increase", ver5->energy_final <= ver5->energy_initial,
-              "E0 = " + fmt(ver5->energy_initial, "%.6e") + " J, E1 = " + fmt(ver5->energy_final, "%.6e") + " J");
-    }
-
-    // Report section.
-    md << "## " << c.title << " (`" << c.name << "`)\n\n" << c.description << "\n\n";
-    md << "| observable | unit | reference | ARKODE rtol " << fmt(rtols.back()) << " | Verlet 5 µs |\n|---|---|---|---|---|\n";
-    for (std::size_t k = 0; k < c.observables.size(); ++k) {
-      md << "| " << c.observables[k].name << " | " << c.observables[k].unit << " | "
-         << fmt(ref[k], "%.10g") << (c.observables[k].closed_form ? " (closed form)" : " (tightest ARKODE)")
-         << " | " << fmt(ark.back().values[k], "%.10g") << " | "
-         << (ver5 ? fmt(ver5->values[k], "%.6g") : "—") << " |\n";
-    }
-    md << "\nStability limit Δt_crit = " << fmt(lim.dt_critical) << " s (" << lim.mode
-       << "). Fitted Verlet order (log error vs log Δt, Δt ≤ Δt_crit/4, " << order.n << " points): ";
-    if (std::isfinite(order.order)) md << fmt(order.order, "%.2f") << " ± " << fmt(order.stderr_, "%.2f") << "; per observable: ";
-    else md << "not fitted (errors at rounding level); per observable: ";
-    for (std::size_t k = 0; k < c.observables.size(); ++k)
-      md << (k ? ", " : "") << c.observables[k].name << " "
-         << (std::isfinite(orders[k].order) ? fmt(orders[k].order, "%.2f") + " ± " + fmt(orders[k].stderr_, "%.2f")
-                                            : std::string("(at rounding)"));
-    md << ".\n\n";
-    md << "| method | parameter | steps | wall time [s] | error |\n|---|---|---|---|---|\n";
-    for (const auto& p : ark)
-      md << "| ARKODE | rtol " << fmt(p.parameter) << " | " << p.steps << " | " << fmt(p.wall_seconds) << " | "
-         << (p.failure.empty() ? fmt(p.error) : "stopped: " + p.failure) << " |\n";
-    for (const auto& p : ver)
-      md << "| Verlet | Δt " << fmt(p.parameter) << " s | " << p.steps << " | " << fmt(p.wall_seconds) << " | "
-         << (p.failure.empty() ? fmt(p.error) : "stopped: " + p.failure) << " |\n";
-    md << "\n";
-    for (const auto& ch : checks)
-      md << "- " << (ch["ok"].get<bool>() ? "✅" : "❌") << " " << ch["check"].get<std::string>() << " — "
-         << ch["detail"].get<std::string>() << "\n";
-    dir.write(c.name + "_arkode.dat", dat_file(ark));
-    dir.write(c.name + "_verlet.dat", dat_file(ver));
-    if (plots) {
-      const std::string body =
-          "set title '" + c.title + ": error against wall time'\nset logscale xy\nset format x '10^{%L}'\n"
-          "set format y '10^{%L}'\nset xlabel 'wall time per run [s]'\nset ylabel 'max relative error'\n"
-          "set grid\nset key below\n"
-          "plot '" + c.name + "_arkode.dat' using 2:3 with linespoints pt 7 title 'ARKODE (rtol " + fmt(rtols.front()) + " … " + fmt(rtols.back()) + ")', '" +
-          c.name + "_verlet.dat' using 2:3 with linespoints pt 5 title 'Verlet (Δt 0.05 µs … 0.9 Δt_{crit})'";
-      if (render_png(dir.path(), c.name, body)) md << "\n![" << c.title << "](" << c.name << ".png)\n";
-    }
-    md << "\n";
+    const CaseRuns r = run_case(c, plan);
+    const nlohmann::json checks = case_checks(c, r, plan, all_ok);
+    write_case_section(md, c, r, plan, checks);
+    write_case_plot(dir, md, c, r, plan, plots);
     convergence_plot += (convergence_plot.empty() ? "plot " : ", ") +
                         ("'" + c.name + "_verlet.dat' using 1:3 with linespoints title '" + gnuplot_text(c.name) + "'");
-
-    nlohmann::json jc;
-    jc["name"] = c.name;
-    jc["dt_critical"] = lim.dt_critical;
-    jc["verlet_order"] = std::isfinite(order.order) ? nlohmann::json(order.order) : nlohmann::json(nullptr);
-    nlohmann::json per = nlohmann::json::object();
-    for (std::size_t k = 0; k < c.observables.size(); ++k)
-      per[c.observables[k].name] = std::isfinite(orders[k].order) ? nlohmann::json(orders[k].order) : nlohmann::json(nullptr);
-    jc["verlet_order_per_observable"] = per;
-    jc["checks"] = checks;
-    auto points = [&](const std::vector<RunPoint>& pts, const char* key) {
-      nlohmann::json a = nlohmann::json::array();
-      for (const auto& p : pts)
-        a.push_back({{key, p.parameter}, {"steps", p.steps}, {"wall_seconds", p.wall_seconds},
-                     {"error", std::isfinite(p.error) ? nlohmann::json(p.error) : nlohmann::json(nullptr)},
-                     {"values", p.values}, {"stopped", p.failure}});
-      return a;
-    };
-    jc["arkode"] = points(ark, "rtol");
-    jc["verlet"] = points(ver, "dt");
-    jc["reference"] = ref;
-    suite.push_back(jc);
+    suite.push_back(case_json(c, r, checks));
   }
   if (plots) {
     const std::string body =
@@ -289,7 +331,7 @@ int run_contact_suite(const ContactSuiteOptions& options) {
   dir.write_json("contact_suite.json", {{"all_ok", all_ok}, {"cases", suite}});
   std::cerr << "contact: report in " << (dir.path() / "report.md").string() << " — "
             << (all_ok ? "all checks pass" : "SOME CHECKS FAIL") << "\n";
-  return all_ok ? 0 : 1;
+  return all_ok ? kExitOk : kExitError;
 }
 
 }  // namespace impactdem
