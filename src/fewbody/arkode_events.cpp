@@ -35,14 +35,14 @@ void log_event(EventSink sink, double t, const Contact& c, const ContactEval& ce
   sink.log->push_back(ArkodeEvent{t, c.id, kind, ce.kin.overlap, ce.kin.overlap_rate});
 }
 
-std::string guard_message(const Contact& c, const ContactEval& ce, double t) {
+RunFailure guard_failure(const Contact& c, const ContactEval& ce, double t) {
   std::ostringstream msg;
   msg << "overlap guard: contact (i=" << c.id.i << ", "
       << (c.id.j >= 0 ? "j=" + std::to_string(c.id.j) : "wall=" + std::to_string(c.id.wall))
       << ") reached xi_n = " << ce.kin.overlap << " m, the limit " << kMaxOverlapFraction
       << " x smaller radius = " << c.guard_overlap << " m, at t = " << t
       << " s; the linear law is meaningless that deep (lower the impact speed or raise k_n)";
-  return msg.str();
+  return RunFailure{msg.str(), t};
 }
 
 void open_episode(EventSink sink, double t, Contact& c, const ContactEval& ce) {
@@ -148,14 +148,14 @@ void track_max_overlap(const Model& model, const Evaluation& e,
     }
 }
 
-std::optional<std::string> initialise_modes(Model& model, double t, Evaluation& e, EventSink sink) {
+std::optional<RunFailure> initialise_modes(Model& model, double t, Evaluation& e, EventSink sink) {
   auto& contacts = model.contacts();
   model.evaluate(e);  // every contact open: kinematics only
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     Contact& c = contacts[k];
     const ContactEval& ce = e.c[k];
     if (ce.kin.overlap <= 0.0) continue;
-    if (ce.kin.overlap >= c.guard_overlap) return guard_message(c, ce, t);
+    if (ce.kin.overlap >= c.guard_overlap) return guard_failure(c, ce, t);
     const double rate = ce.kin.overlap_rate;
     c.normal = rate > 0.0 ? NormalMode::loading : rate < 0.0 ? NormalMode::unloading : NormalMode::stuck;
     c.tangential = model.friction() ? TangentialMode::stick : TangentialMode::none;
@@ -171,9 +171,136 @@ std::optional<std::string> initialise_modes(Model& model, double t, Evaluation& 
   return std::nullopt;
 }
 
-std::optional<std::string> handle_events(Model& model, const std::vector<Root>& roots,
-                                         const std::vector<int>& fired, double t, Evaluation& e,
-                                         EventSink sink) {
+namespace {
+
+// What the roots at one time did to each contact (handle_events' bookkeeping).
+struct FiredRoots {
+  explicit FiredRoots(std::size_t nc) : touched(nc, 0), normal_changed(nc, 0), cap_root(nc, 0), slip_end_root(nc, 0) {}
+  std::vector<char> touched, normal_changed, cap_root, slip_end_root;
+  std::vector<std::pair<int, NormalMode>> branch;  // contact, mode if it cannot stick
+};
+
+// touch → loading; slipping from the start iff d(k_s|ξ_s|)/dt = k_s|v_s|
+// exceeds d(μ F_n)/dt = μ k_n (1+γ_n) ξ̇_n at ξ_n = ξ_s = 0.
+void apply_touch(const Model& model, EventSink sink, double t, Contact& c, ContactEval& ce) {
+  const ContactParams& p = model.system().contact;
+  c.normal = NormalMode::loading;
+  ce.spring.setZero();
+  open_episode(sink, t, c, ce);
+  if (model.friction()) {
+    const bool slip = p.ks * ce.kin.v_slip.norm() > p.mu * p.kn * (1.0 + p.gamma_n) * ce.kin.overlap_rate;
+    c.tangential = slip ? TangentialMode::slip : TangentialMode::stick;
+    if (slip) log_event(sink, t, c, ce, ArkodeEventKind::stick_to_slip);
+  }
+}
+
+// separation → open: the episode ends, the spring is deleted.
+void apply_separation(EventSink sink, double t, Contact& c, ContactEval& ce) {
+  ContactEpisode& ep = (*sink.episodes)[c.episode];
+  ep.t_end = t;
+  ep.separation_speed = ce.kin.overlap_rate;
+  log_event(sink, t, c, ce, ArkodeEventKind::separation);
+  c.normal = NormalMode::open;
+  c.tangential = TangentialMode::none;
+  c.episode = -1;
+  ce.spring.setZero();
+}
+
+// One fired root's immediate mode change (the stuck solve and the
+// tangential modes follow for all roots together).
+void apply_root(const Model& model, EventSink sink, double t, const Root& root, Contact& c, ContactEval& ce,
+                FiredRoots& f) {
+  const int k = root.contact;
+  switch (root.kind) {
+    case RootKind::touch:
+      apply_touch(model, sink, t, c, ce);
+      f.touched[k] = 1;
+      break;
+    case RootKind::separation: apply_separation(sink, t, c, ce); break;
+    case RootKind::overlap_guard: break;  // handled before any change
+    case RootKind::branch:
+      f.branch.emplace_back(k, c.normal == NormalMode::loading ? NormalMode::unloading : NormalMode::loading);
+      c.normal = NormalMode::stuck;  // tentative: kept if the stuck solve allows it
+      break;
+    case RootKind::stuck_high:
+      c.normal = NormalMode::loading;
+      log_event(sink, t, c, ce, ArkodeEventKind::stuck_to_loading);
+      f.normal_changed[k] = 1;
+      break;
+    case RootKind::stuck_low:
+      c.normal = NormalMode::unloading;
+      log_event(sink, t, c, ce, ArkodeEventKind::stuck_to_unloading);
+      f.normal_changed[k] = 1;
+      break;
+    case RootKind::cap_reached: f.cap_root[k] = 1; break;
+    case RootKind::slip_ends: f.slip_end_root[k] = 1; break;
+  }
+}
+
+// The stuck set made consistent; logs where each branch root ended up and
+// each stuck contact the solve released.
+void settle_normal_modes(Model& model, EventSink sink, double t, Evaluation& e, FiredRoots& f) {
+  auto& contacts = model.contacts();
+  const std::vector<int> released = resolve_stuck(model, e, f.branch);
+  for (const auto& [k, other] : f.branch) {
+    const Contact& c = contacts[k];
+    const ArkodeEventKind kind =
+        c.normal == NormalMode::stuck ? ArkodeEventKind::enter_stuck
+        : c.normal == NormalMode::unloading ? ArkodeEventKind::loading_to_unloading
+                                            : ArkodeEventKind::unloading_to_loading;
+    log_event(sink, t, c, e.c[k], kind);
+    f.normal_changed[k] = 1;
+  }
+  for (const int k : released) {
+    if (std::any_of(f.branch.begin(), f.branch.end(), [k](const auto& b) { return b.first == k; })) continue;
+    log_event(sink, t, contacts[k], e.c[k],
+              contacts[k].normal == NormalMode::loading ? ArkodeEventKind::stuck_to_loading
+                                                        : ArkodeEventKind::stuck_to_unloading);
+    f.normal_changed[k] = 1;
+  }
+}
+
+// The tangential mode of one active contact after the events (μ > 0; see
+// the header: cut to a dropped cap, stick inside a raised one, back on the
+// cap while slipping). `cap_before`: the spring cap μ|F_n|/k_s before the events.
+void update_tangential_mode(const ContactParams& p, EventSink sink, double t, Contact& c, ContactEval& ce,
+                            const FiredRoots& f, int k, double cap_before) {
+  // cap on the spring length: c = μ|F_n|/k_s (with the new modes)
+  const double cap = coulomb_cap(p, std::max(ce.fn, 0.0)) / p.ks;
+  const double len = ce.spring.norm();
+  const double lambda = Model::slip_indicator(ce);
+  const TangentialMode before = c.tangential;
+  if (c.tangential == TangentialMode::stick) {
+    if (f.cap_root[k] || len > cap) {
+      // on the cap (its root fired) or past a cap that dropped: cut to
+      // the cap; it slips while the trial spring would grow, λ > 0
+      if (len > cap) {
+        ce.spring *= cap / len;
+        if (f.normal_changed[k]) log_event(sink, t, c, ce, ArkodeEventKind::spring_cut);
+      }
+      if (lambda > 0.0) c.tangential = TangentialMode::slip;
+    }
+  } else if (f.slip_end_root[k] || (f.normal_changed[k] && cap > cap_before)) {
+    // λ reached 0, or the cap rose past the spring: stick
+    c.tangential = TangentialMode::stick;
+    if (f.slip_end_root[k] && len > 0.0) ce.spring *= cap / len;
+  } else if (len > 0.0) {
+    // still slipping: back on the (possibly dropped) cap
+    if (f.normal_changed[k] && len > cap) log_event(sink, t, c, ce, ArkodeEventKind::spring_cut);
+    ce.spring *= cap / len;
+  }
+  if (before != c.tangential)
+    log_event(sink, t, c, ce,
+              c.tangential == TangentialMode::slip ? ArkodeEventKind::stick_to_slip
+                                                   : ArkodeEventKind::slip_to_stick);
+  // keep ξ_s in the tangent plane (removes the integration drift)
+  rotate_spring_into_plane(ce.spring, ce.kin.normal);
+}
+
+}  // namespace
+
+std::optional<RunFailure> handle_events(Model& model, const std::vector<Root>& roots, const std::vector<int>& fired,
+                                        double t, Evaluation& e, EventSink sink) {
   const ContactParams& p = model.system().contact;
   auto& contacts = model.contacts();
   const std::size_t nc = contacts.size();
@@ -184,124 +311,20 @@ std::optional<std::string> handle_events(Model& model, const std::vector<Root>& 
     if (fired[r] != 0 && roots[r].kind == RootKind::overlap_guard) {
       const Contact& c = contacts[roots[r].contact];
       log_event(sink, t, c, e.c[roots[r].contact], ArkodeEventKind::overlap_guard);
-      return guard_message(c, e.c[roots[r].contact], t);
+      return guard_failure(c, e.c[roots[r].contact], t);
     }
   // caps before any change, to tell a dropped cap from a raised one
   std::vector<double> cap_before(nc, 0.0);
-  for (std::size_t k = 0; k < nc; ++k)
-    cap_before[k] = coulomb_cap(p, std::max(e.c[k].fn, 0.0)) / p.ks;
+  for (std::size_t k = 0; k < nc; ++k) cap_before[k] = coulomb_cap(p, std::max(e.c[k].fn, 0.0)) / p.ks;
 
-  std::vector<char> touched(nc, 0), normal_changed(nc, 0), cap_root(nc, 0), slip_end_root(nc, 0);
-  std::vector<std::pair<int, NormalMode>> branch;  // contact, mode if it cannot stick
-  for (std::size_t r = 0; r < roots.size(); ++r) {
-    if (fired[r] == 0) continue;
-    const int k = roots[r].contact;
-    Contact& c = contacts[k];
-    ContactEval& ce = e.c[k];
-    switch (roots[r].kind) {
-      case RootKind::touch: {
-        c.normal = NormalMode::loading;
-        ce.spring.setZero();
-        open_episode(sink, t, c, ce);
-        if (model.friction()) {
-          // slip from the start iff d(k_s|ξ_s|)/dt = k_s|v_s| exceeds
-          // d(μ F_n)/dt = μ k_n (1+γ_n) ξ̇_n at ξ_n = ξ_s = 0
-          const bool slip = p.ks * ce.kin.v_slip.norm() >
-                            p.mu * p.kn * (1.0 + p.gamma_n) * ce.kin.overlap_rate;
-          c.tangential = slip ? TangentialMode::slip : TangentialMode::stick;
-          if (slip) log_event(sink, t, c, ce, ArkodeEventKind::stick_to_slip);
-        }
-        touched[k] = 1;
-        break;
-      }
-      case RootKind::separation: {
-        ContactEpisode& ep = (*sink.episodes)[c.episode];
-        ep.t_end = t;
-        ep.separation_speed = ce.kin.overlap_rate;
-        log_event(sink, t, c, ce, ArkodeEventKind::separation);
-        c.normal = NormalMode::open;
-        c.tangential = TangentialMode::none;
-        c.episode = -1;
-        ce.spring.setZero();
-        break;
-      }
-      case RootKind::overlap_guard: break;  // handled above
-      case RootKind::branch:
-        branch.emplace_back(k, c.normal == NormalMode::loading ? NormalMode::unloading
-                                                               : NormalMode::loading);
-        c.normal = NormalMode::stuck;  // tentative: kept if the stuck solve allows it
-        break;
-      case RootKind::stuck_high:
-        c.normal = NormalMode::loading;
-        log_event(sink, t, c, ce, ArkodeEventKind::stuck_to_loading);
-        normal_changed[k] = 1;
-        break;
-      case RootKind::stuck_low:
-        c.normal = NormalMode::unloading;
-        log_event(sink, t, c, ce, ArkodeEventKind::stuck_to_unloading);
-        normal_changed[k] = 1;
-        break;
-      case RootKind::cap_reached: cap_root[k] = 1; break;
-      case RootKind::slip_ends: slip_end_root[k] = 1; break;
-    }
-  }
-
-  const std::vector<int> released = resolve_stuck(model, e, branch);
-  for (const auto& [k, other] : branch) {
-    const Contact& c = contacts[k];
-    const ArkodeEventKind kind =
-        c.normal == NormalMode::stuck ? ArkodeEventKind::enter_stuck
-        : c.normal == NormalMode::unloading ? ArkodeEventKind::loading_to_unloading
-                                            : ArkodeEventKind::unloading_to_loading;
-    log_event(sink, t, c, e.c[k], kind);
-    normal_changed[k] = 1;
-  }
-  for (const int k : released) {
-    if (std::any_of(branch.begin(), branch.end(), [k](const auto& b) { return b.first == k; }))
-      continue;
-    log_event(sink, t, contacts[k], e.c[k],
-              contacts[k].normal == NormalMode::loading ? ArkodeEventKind::stuck_to_loading
-                                                        : ArkodeEventKind::stuck_to_unloading);
-    normal_changed[k] = 1;
-  }
-
-  if (model.friction()) {
-    for (std::size_t k = 0; k < nc; ++k) {
-      Contact& c = contacts[k];
-      if (!c.active() || touched[k]) continue;
-      ContactEval& ce = e.c[k];
-      // cap on the spring length: c = μ|F_n|/k_s (with the new modes)
-      const double cap = coulomb_cap(p, std::max(ce.fn, 0.0)) / p.ks;
-      const double len = ce.spring.norm();
-      const double lambda = Model::slip_indicator(ce);
-      const TangentialMode before = c.tangential;
-      if (c.tangential == TangentialMode::stick) {
-        if (cap_root[k] || len > cap) {
-          // on the cap (its root fired) or past a cap that dropped: cut to
-          // the cap; it slips while the trial spring would grow, λ > 0
-          if (len > cap) {
-            ce.spring *= cap / len;
-            if (normal_changed[k]) log_event(sink, t, c, ce, ArkodeEventKind::spring_cut);
-          }
-          if (lambda > 0.0) c.tangential = TangentialMode::slip;
-        }
-      } else if (slip_end_root[k] || (normal_changed[k] && cap > cap_before[k])) {
-        // λ reached 0, or the cap rose past the spring: stick
-        c.tangential = TangentialMode::stick;
-        if (slip_end_root[k] && len > 0.0) ce.spring *= cap / len;
-      } else if (len > 0.0) {
-        // still slipping: back on the (possibly dropped) cap
-        if (normal_changed[k] && len > cap) log_event(sink, t, c, ce, ArkodeEventKind::spring_cut);
-        ce.spring *= cap / len;
-      }
-      if (before != c.tangential)
-        log_event(sink, t, c, ce,
-                  c.tangential == TangentialMode::slip ? ArkodeEventKind::stick_to_slip
-                                                       : ArkodeEventKind::slip_to_stick);
-      // keep ξ_s in the tangent plane (removes the integration drift)
-      rotate_spring_into_plane(ce.spring, ce.kin.normal);
-    }
-  }
+  FiredRoots f(nc);
+  for (std::size_t r = 0; r < roots.size(); ++r)
+    if (fired[r] != 0) apply_root(model, sink, t, roots[r], contacts[roots[r].contact], e.c[roots[r].contact], f);
+  settle_normal_modes(model, sink, t, e, f);
+  if (model.friction())
+    for (std::size_t k = 0; k < nc; ++k)
+      if (contacts[k].active() && !f.touched[k])
+        update_tangential_mode(p, sink, t, contacts[k], e.c[k], f, static_cast<int>(k), cap_before[k]);
   model.assign_springs();
   model.evaluate(e);
   return std::nullopt;

@@ -44,6 +44,7 @@
 
 #include "fewbody/arkode_integrator.hpp"
 #include "fewbody/arkode_model.hpp"
+#include "physics/run_guards.hpp"
 
 namespace impactdem::arkode {
 
@@ -70,16 +71,15 @@ struct EventSink {
 // opened at t), loading/unloading by the sign of ξ̇_n, stuck where ξ̇_n = 0
 // and the stuck solve allows it; springs start at zero (no history).
 // `e` holds the decoded initial state; evaluated on return. Returns a
-// failure message when an initial overlap is already past the guard (its
-// root would never see a crossing).
-std::optional<std::string> initialise_modes(Model& model, double t, Evaluation& e, EventSink sink);
+// failure when an initial overlap is already past the guard (its root would
+// never see a crossing).
+std::optional<RunFailure> initialise_modes(Model& model, double t, Evaluation& e, EventSink sink);
 
 // Applies the roots that fired (ARKODE's rootsfound) at (t, e): mode changes,
-// episodes, springs. Returns a failure message when the overlap guard fired.
+// episodes, springs. Returns the failure (at t) when the overlap guard fired.
 // `e` is evaluated on return, with the new modes; the caller re-encodes y.
-std::optional<std::string> handle_events(Model& model, const std::vector<Root>& roots,
-                                         const std::vector<int>& fired, double t, Evaluation& e,
-                                         EventSink sink);
+std::optional<RunFailure> handle_events(Model& model, const std::vector<Root>& roots, const std::vector<int>& fired,
+                                        double t, Evaluation& e, EventSink sink);
 
 // max_overlap of every open episode, from the evaluated state.
 void track_max_overlap(const Model& model, const Evaluation& e,

@@ -1,5 +1,5 @@
 // integrate_arkode: the ARKODE reference path for few-particle scenes
-// (SPEC §3). The loop below fixes the order of one run:
+// (docs/arkode.md). The loop below fixes the order of one run:
 //   initial modes → (evolve to the next output time | to the next root)
 //   → on a root: handle the events, rebuild y, restart the stepper
 //   → on an output time: sample.
@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,6 +74,176 @@ void check_inputs(const FewBodySystem& sys, const FewBodyState& s,
     fail("scheme must be \"explicit\" or \"implicit\" (got \"" + settings.scheme + "\")");
 }
 
+// One ARKODE run, in the order of the file comment: start() sets the
+// initial modes, step() evolves to the next output time or root (and
+// handles the events there), finish() records the last good state.
+class ArkodeDriver {
+ public:
+  ArkodeDriver(const FewBodySystem& sys, const IntegratorSettings& settings, const IntegrateOptions& options,
+               ArkodeRun& run)
+      : sys_(sys), settings_(settings), options_(options), res_(run.result), model_(sys),
+        sink_{&run.result.contacts, &run.events}, t_end_(options.duration),
+        every_step_(options.record_samples && options.output_interval <= 0.0) {}
+
+  void run(const FewBodyState& initial) {
+    if (!start(initial)) return;
+    while (t_ < t_end_ && step()) {
+    }
+    finish();
+  }
+
+ private:
+  // Initial modes; false when an initial overlap is already past the guard
+  // (the run ends at its initial state).
+  bool start(const FewBodyState& initial);
+  // One evolve call and what it returned; false: the run stops.
+  bool step();
+  // The roots that fired at t: mode changes, then a restart; false: the run stops.
+  bool on_roots();
+  void restart();
+  double next_output() const;
+  // `e_` always holds the decoded, evaluated state at t_.
+  void record() {
+    if (res_.samples.empty() || res_.samples.back().t < t_) res_.samples.push_back({t_, model_.particles(e_)});
+  }
+  void finish();
+
+  const FewBodySystem& sys_;
+  const IntegratorSettings& settings_;
+  const IntegrateOptions& options_;
+  FewBodyResult& res_;
+  Model model_;
+  const arkode::EventSink sink_;
+  double t_ = 0.0;
+  const double t_end_;
+  Evaluation e_;
+  std::vector<double> y_;
+  double length_ = 0.0;  // ℓ of the initial state (model.length_scale)
+  std::vector<arkode::Root> roots_;
+  Evaluation root_eval_;
+  std::optional<arkode::Stepper> stepper_;
+  const bool every_step_;
+  std::int64_t k_out_ = 1;
+  double t_good_ = 0.0;  // last good state: (t_good, y_good) in the current layout
+  std::vector<double> y_good_;
+  double t_last_event_ = -1.0;
+  int events_at_same_time_ = 0;
+};
+
+bool ArkodeDriver::start(const FewBodyState& initial) {
+  model_.load(initial, e_);
+  const auto initial_failure = arkode::initialise_modes(model_, t_, e_, sink_);
+  model_.encode(e_, y_);
+  res_.energy_initial = mechanical_energy(sys_, initial, model_.springs(e_));
+  res_.samples.push_back({t_, initial});
+  if (initial_failure) {
+    res_.failure = *initial_failure;
+    res_.final_state = initial;
+    res_.energy_final = res_.energy_initial;
+    return false;
+  }
+  // ℓ of the initial state, kept for the run (a restart at an event, where
+  // the relative speeds pass through zero, must not tighten it to nothing).
+  length_ = model_.length_scale(e_);
+  roots_ = arkode::build_roots(model_);
+  stepper_.emplace(
+      settings_.scheme == "implicit" ? arkode::Scheme::implicit_dirk : arkode::Scheme::explicit_rk, settings_.rtol,
+      [this](double, const double* yy, double* yd) { return model_.rhs(yy, yd); },
+      [this](double, const double* yy, double* g) {
+        model_.decode(yy, root_eval_);
+        model_.evaluate(root_eval_);
+        arkode::evaluate_roots(model_, roots_, root_eval_, g);
+      });
+  restart();
+  t_good_ = t_;
+  y_good_ = y_;
+  return true;
+}
+
+void ArkodeDriver::restart() {
+  std::vector<int> directions;
+  for (const auto& r : roots_) directions.push_back(r.direction);
+  const Model::Tolerances tol = model_.tolerances(settings_.atol, length_);
+  stepper_->restart(t_, y_, tol.atol, tol.relative, directions, t_end_, max_step(sys_, model_, e_));
+}
+
+double ArkodeDriver::next_output() const {
+  if (!options_.record_samples || every_step_) return t_end_;
+  const double tk = static_cast<double>(k_out_) * options_.output_interval;
+  return tk < t_end_ ? tk : t_end_;
+}
+
+bool ArkodeDriver::step() {
+  const double tout = next_output();
+  if (tout - t_ <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(tout)) {
+    record();  // an event landed on the output time
+    ++k_out_;
+    return tout < t_end_;
+  }
+  int flag = 0;
+  double t_ret = t_;
+  try {
+    flag = stepper_->evolve(tout, every_step_, y_, t_ret);
+  } catch (const SundialsError& err) {
+    res_.failure = RunFailure{std::string("ARKODE failure: ") + err.what(), t_good_};
+    return false;
+  }
+  if (!all_finite(y_)) {
+    std::ostringstream msg;
+    msg << "non-finite state (NaN/Inf) at t = " << t_ret << " s";
+    res_.failure = RunFailure{msg.str(), t_good_};
+    return false;
+  }
+  t_ = t_ret;
+  model_.decode(y_.data(), e_);
+  model_.evaluate(e_);
+  arkode::track_max_overlap(model_, e_, res_.contacts);
+  if (flag == ARK_ROOT_RETURN) return on_roots();
+  t_good_ = t_;
+  y_good_ = y_;
+  record();
+  if (!every_step_) ++k_out_;
+  stepper_->set_max_step(max_step(sys_, model_, e_));
+  return true;
+}
+
+bool ArkodeDriver::on_roots() {
+  events_at_same_time_ = t_ == t_last_event_ ? events_at_same_time_ + 1 : 0;
+  t_last_event_ = t_;
+  const auto failure = arkode::handle_events(model_, roots_, stepper_->roots_found(), t_, e_, sink_);
+  model_.encode(e_, y_);
+  t_good_ = t_;
+  y_good_ = y_;
+  if (failure) {
+    record();  // the state at the guard is the last good one
+    res_.failure = *failure;
+    return false;
+  }
+  if (events_at_same_time_ > 100) {
+    std::ostringstream msg;
+    msg << "event loop: more than 100 events at t = " << t_ << " s without progress";
+    res_.failure = RunFailure{msg.str(), t_};
+    record();
+    return false;
+  }
+  roots_ = arkode::build_roots(model_);
+  restart();
+  if (every_step_) record();
+  return true;
+}
+
+// Final state: the last good one (the end of the run unless it failed).
+void ArkodeDriver::finish() {
+  t_ = t_good_;
+  model_.decode(y_good_.data(), e_);
+  model_.evaluate(e_);
+  record();
+  res_.final_time = t_good_;
+  res_.final_state = model_.particles(e_);
+  res_.energy_final = mechanical_energy(sys_, res_.final_state, model_.springs(e_));
+  res_.steps = stepper_->steps();
+}
+
 }  // namespace
 
 ArkodeRun integrate_arkode_with_events(const FewBodySystem& sys, const FewBodyState& initial,
@@ -80,136 +251,9 @@ ArkodeRun integrate_arkode_with_events(const FewBodySystem& sys, const FewBodySt
                                        const IntegrateOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   check_inputs(sys, initial, settings, options);
-
   ArkodeRun run;
-  FewBodyResult& res = run.result;
-  Model model(sys);
-  const arkode::EventSink sink{&res.contacts, &run.events};
-
-  double t = 0.0;
-  const double t_end = options.duration;
-  Evaluation e;
-  model.load(initial, e);
-  const auto initial_failure = arkode::initialise_modes(model, t, e, sink);
-  std::vector<double> y;
-  model.encode(e, y);
-  res.energy_initial = mechanical_energy(sys, initial, model.springs(e));
-  res.samples.push_back({t, initial});
-  if (initial_failure) {
-    res.failure = RunFailure{*initial_failure, t};
-    res.final_state = initial;
-    res.energy_final = res.energy_initial;
-    res.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return run;
-  }
-
-  // ℓ of the initial state, kept for the run (a restart at an event, where
-  // the relative speeds pass through zero, must not tighten it to nothing).
-  const double length = model.length_scale(e);
-  std::vector<arkode::Root> roots = arkode::build_roots(model);
-  Evaluation root_eval;
-  arkode::Stepper stepper(
-      settings.scheme == "implicit" ? arkode::Scheme::implicit_dirk : arkode::Scheme::explicit_rk,
-      settings.rtol, [&model](double, const double* yy, double* yd) { return model.rhs(yy, yd); },
-      [&](double, const double* yy, double* g) {
-        model.decode(yy, root_eval);
-        model.evaluate(root_eval);
-        arkode::evaluate_roots(model, roots, root_eval, g);
-      });
-  auto restart = [&]() {
-    std::vector<int> directions;
-    for (const auto& r : roots) directions.push_back(r.direction);
-    const Model::Tolerances tol = model.tolerances(settings.atol, length);
-    stepper.restart(t, y, tol.atol, tol.relative, directions, t_end, max_step(sys, model, e));
-  };
-  restart();
-
-  const bool every_step = options.record_samples && options.output_interval <= 0.0;
-  std::int64_t k_out = 1;
-  auto next_output = [&]() {
-    if (!options.record_samples || every_step) return t_end;
-    const double tk = static_cast<double>(k_out) * options.output_interval;
-    return tk < t_end ? tk : t_end;
-  };
-  // `e` always holds the decoded, evaluated state at t.
-  auto record = [&]() {
-    if (res.samples.empty() || res.samples.back().t < t) res.samples.push_back({t, model.particles(e)});
-  };
-
-  double t_good = t;              // last good state: (t_good, y_good) in the current layout
-  std::vector<double> y_good = y;
-  double t_last_event = -1.0;
-  int events_at_same_time = 0;
-  while (t < t_end) {
-    const double tout = next_output();
-    if (tout - t <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(tout)) {
-      record();  // an event landed on the output time
-      ++k_out;
-      if (tout >= t_end) break;
-      continue;
-    }
-    int flag = 0;
-    double t_ret = t;
-    try {
-      flag = stepper.evolve(tout, every_step, y, t_ret);
-    } catch (const SundialsError& err) {
-      res.failure = RunFailure{std::string("ARKODE failure: ") + err.what(), t_good};
-      break;
-    }
-    if (!all_finite(y)) {
-      std::ostringstream msg;
-      msg << "non-finite state (NaN/Inf) at t = " << t_ret << " s";
-      res.failure = RunFailure{msg.str(), t_good};
-      break;
-    }
-    t = t_ret;
-    model.decode(y.data(), e);
-    model.evaluate(e);
-    arkode::track_max_overlap(model, e, res.contacts);
-
-    if (flag == ARK_ROOT_RETURN) {
-      events_at_same_time = t == t_last_event ? events_at_same_time + 1 : 0;
-      t_last_event = t;
-      const auto failure = arkode::handle_events(model, roots, stepper.roots_found(), t, e, sink);
-      model.encode(e, y);
-      t_good = t;
-      y_good = y;
-      if (failure) {
-        record();  // the state at the guard is the last good one
-        res.failure = RunFailure{*failure, t};
-        break;
-      }
-      if (events_at_same_time > 100) {
-        std::ostringstream msg;
-        msg << "event loop: more than 100 events at t = " << t << " s without progress";
-        res.failure = RunFailure{msg.str(), t};
-        record();
-        break;
-      }
-      roots = arkode::build_roots(model);
-      restart();
-      if (every_step) record();
-      continue;
-    }
-    t_good = t;
-    y_good = y;
-    record();
-    if (!every_step) ++k_out;
-    stepper.set_max_step(max_step(sys, model, e));
-  }
-
-  // Final state: the last good one (the end of the run unless it failed).
-  t = t_good;
-  model.decode(y_good.data(), e);
-  model.evaluate(e);
-  record();
-  res.final_time = t_good;
-  res.final_state = model.particles(e);
-  res.energy_final = mechanical_energy(sys, res.final_state, model.springs(e));
-  res.steps = stepper.steps();
-  res.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  ArkodeDriver(sys, settings, options, run).run(initial);
+  run.result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;
 }
 
