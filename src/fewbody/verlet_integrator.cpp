@@ -13,6 +13,7 @@
 // few-particle scene needs no neighbour grid.
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "fewbody/contact_tracker.hpp"
@@ -103,14 +104,70 @@ bool finite_state(const FewBodyState& s) {
   return true;
 }
 
+// One velocity-Verlet step (the file comment's scheme); F holds F(t) on
+// entry and F(t+Δt) on return.
+void verlet_step(const FewBodySystem& sys, FewBodyState& s, std::vector<Candidate>& cand, Forces& F, double dt) {
+  const std::size_t n = sys.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // v(t+Δt/2) = v(t) + Δt/2 F/m;  ω(t+Δt/2) = ω(t) + Δt/2 τ/I;  x += Δt v(t+Δt/2)
+    s.v[i] += (0.5 * dt / sys.mass[i]) * F.f[i];
+    s.w[i] += (0.5 * dt / sys.inertia[i]) * F.t[i];
+    s.x[i] += dt * s.v[i];
+  }
+  compute_forces(sys, s, cand, dt, F);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.v[i] += (0.5 * dt / sys.mass[i]) * F.f[i];
+    s.w[i] += (0.5 * dt / sys.inertia[i]) * F.t[i];
+  }
+}
+
+// Energy guard (dissipative scenes). Between contacts the energy may not
+// rise above its value at the previous contact-free step by more than
+// rounding (1e-9 of the energy scale: free flight under constant gravity
+// is exact in Verlet); inside contacts it may not rise above the energy
+// the contacts started with by more than 10% of the scale (Verlet's
+// bounded O((ωΔt)²) oscillation of the discrete energy; an instability
+// grows past that within a few steps). Scale: the largest kinetic energy
+// seen and |E| itself.
+class EnergyGuard {
+ public:
+  EnergyGuard(const FewBodySystem& sys, const FewBodyState& s, double e_initial)
+      : e_free_(e_initial), e_scale_(std::abs(e_initial)) {
+    for (std::size_t i = 0; i < sys.size(); ++i)
+      e_scale_ = std::max(e_scale_, 0.5 * sys.mass[i] * s.v[i].squaredNorm() +
+                                        0.5 * sys.inertia[i] * s.w[i].squaredNorm());
+  }
+  // The failure, if E = `e` (after a step) broke the guard.
+  std::optional<std::string> check(const FewBodySystem& sys, const FewBodyState& s, double e, bool any_contact,
+                                   double dt) {
+    for (std::size_t i = 0; i < sys.size(); ++i) e_scale_ = std::max(e_scale_, 0.5 * sys.mass[i] * s.v[i].squaredNorm());
+    const double tol = (any_contact ? 0.1 : 1e-9) * e_scale_;
+    std::optional<std::string> failure;
+    if (e > e_free_ + tol) {
+      std::ostringstream m;
+      m << "energy grew in a dissipative scene: E = " << e << " J > " << e_free_ << " J (+" << tol << " J tolerance) "
+        << (any_contact ? "during a contact" : "between contacts") << "; Δt = " << dt
+        << " s is too large for this scene";
+      failure = m.str();
+    }
+    if (!any_contact) e_free_ = e;
+    return failure;
+  }
+
+ private:
+  double e_free_, e_scale_;
+};
+
 }  // namespace
 
+// ~85 lines: one loop of step, observe, guards (finite, overlap, energy) and
+// sample, kept together because a failed guard rolls the state, time and
+// step count back to the last good step in one place.
 FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& initial,
                                const IntegratorSettings& settings, const IntegrateOptions& options) {
   check_time_step(sys, settings);
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = settings.dt;
-  const std::size_t n = sys.size();
   const bool dissipative = sys.contact.gamma_n > 0.0 || sys.contact.mu > 0.0;
   double min_radius = sys.radius.empty() ? 0.0 : sys.radius[0];
   for (double r : sys.radius) min_radius = std::min(min_radius, r);
@@ -124,15 +181,6 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
 
   const std::int64_t steps = static_cast<std::int64_t>(std::ceil(options.duration / dt - 1e-9));
   double next_output = 0.0;
-  // Energy guard (dissipative scenes). Between contacts the energy may not
-  // rise above its value at the previous contact-free step by more than
-  // rounding (1e-9 of the energy scale: free flight under constant gravity
-  // is exact in Verlet); inside contacts it may not rise above the energy
-  // the contacts started with by more than 10% of the scale (Verlet's
-  // bounded O((ωΔt)²) oscillation of the discrete energy; an instability
-  // grows past that within a few steps). Scale: the largest kinetic energy
-  // seen and |E| itself.
-  double e_free = 0.0, e_scale = 0.0;
 
   auto observe = [&](double t, bool& any_contact, double& deepest) {
     any_contact = false;
@@ -150,11 +198,7 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
   double deepest = 0.0;
   observe(0.0, any_contact, deepest);
   result.energy_initial = mechanical_energy(sys, s, springs_of(cand));
-  e_free = result.energy_initial;
-  e_scale = std::abs(result.energy_initial);
-  for (std::size_t i = 0; i < n; ++i)
-    e_scale = std::max(e_scale, 0.5 * sys.mass[i] * s.v[i].squaredNorm() +
-                                    0.5 * sys.inertia[i] * s.w[i].squaredNorm());
+  EnergyGuard energy_guard(sys, s, result.energy_initial);
   sample(0.0);
   next_output = options.output_interval;
 
@@ -162,22 +206,12 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
   double t = 0.0;
   std::int64_t step = 0;
   for (step = 1; step <= steps; ++step) {
-    for (std::size_t i = 0; i < n; ++i) {
-      // v(t+Δt/2) = v(t) + Δt/2 F/m;  ω(t+Δt/2) = ω(t) + Δt/2 τ/I;  x += Δt v(t+Δt/2)
-      s.v[i] += (0.5 * dt / sys.mass[i]) * F.f[i];
-      s.w[i] += (0.5 * dt / sys.inertia[i]) * F.t[i];
-      s.x[i] += dt * s.v[i];
-    }
-    compute_forces(sys, s, cand, dt, F);
-    for (std::size_t i = 0; i < n; ++i) {
-      s.v[i] += (0.5 * dt / sys.mass[i]) * F.f[i];
-      s.w[i] += (0.5 * dt / sys.inertia[i]) * F.t[i];
-    }
+    verlet_step(sys, s, cand, F, dt);
     t = static_cast<double>(step) * dt;
     observe(t, any_contact, deepest);
 
     // Run guards: stop with a message and keep the last good state.
-    std::string failure;
+    std::optional<std::string> failure;
     if (!finite_state(s)) {
       failure = "state became NaN/Inf";
     } else if (deepest > kMaxOverlapFraction * min_radius) {
@@ -187,22 +221,11 @@ FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& ini
         << "impact (raise kn or lower the speed)";
       failure = m.str();
     } else if (dissipative) {
-      const double e = mechanical_energy(sys, s, springs_of(cand));
-      for (std::size_t i = 0; i < n; ++i)
-        e_scale = std::max(e_scale, 0.5 * sys.mass[i] * s.v[i].squaredNorm());
-      const double tol = (any_contact ? 0.1 : 1e-9) * e_scale;
-      if (e > e_free + tol) {
-        std::ostringstream m;
-        m << "energy grew in a dissipative scene: E = " << e << " J > " << e_free
-          << " J (+" << tol << " J tolerance) " << (any_contact ? "during a contact" : "between contacts")
-          << "; Δt = " << dt << " s is too large for this scene";
-        failure = m.str();
-      }
-      if (!any_contact) e_free = e;
+      failure = energy_guard.check(sys, s, mechanical_energy(sys, s, springs_of(cand)), any_contact, dt);
     }
-    if (!failure.empty()) {
+    if (failure) {
       std::ostringstream m;
-      m << "Verlet stopped at t = " << t << " s (step " << step << "): " << failure;
+      m << "Verlet stopped at t = " << t << " s (step " << step << "): " << *failure;
       result.failure = RunFailure{m.str(), t};
       s = last_good;
       t -= dt;
