@@ -55,7 +55,7 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
-// A grain dropped onto the floor at 0.5 m/s (SPEC §4 example).
+// A grain dropped onto the floor at 0.5 m/s (the explicit-scene example of docs/scenes.md).
 const std::string kDrop = R"([contact]
 kn = 1000.0
 ks = 1000.0

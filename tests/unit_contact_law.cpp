@@ -1,4 +1,4 @@
-// The contact evaluators against the equations of SPEC §1, evaluated by hand.
+// The contact evaluators against the equations of docs/model.md, evaluated by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,9 +31,9 @@ TEST(NormalLaw, DampingOpposesTheNormalMotion) {
 
 TEST(ClosedForms, PaperValues) {
   const ContactParams p;
-  // e = sqrt(0.4/1.6) = 0.5 exactly (SPEC §1)
+  // e = sqrt(0.4/1.6) = 0.5 exactly (docs/model.md "Normal force")
   EXPECT_NEAR(closed_form::restitution(p), 0.5, 1e-15);
-  // SPEC §2 derived numbers: grain mass 8.38e-7 kg, m* = 4.19e-7 kg, loading
+  // Derived numbers (docs/model.md "Stability"): grain mass 8.38e-7 kg, m* = 4.19e-7 kg, loading
   // half-period (π/2) sqrt(m*/(1.6 k)) ≈ 25 µs (given to 2 digits).
   const double m = 4.0 / 3.0 * M_PI * 1e-9 * 200.0;
   EXPECT_NEAR(m, 8.38e-7, 0.005e-7);
@@ -48,7 +48,7 @@ TEST(Stability, CriticalStepFromTheStiffestMode) {
   const ContactParams p;
   const double m_eff = 4.19e-7;
   const StabilityLimit s = stability_limit(p, m_eff);
-  // ω² = max(1.6 k_n, 3.5 k_s)/m* = 3.5e3/m* (SPEC §3: tangential is stiffer)
+  // ω² = max(1.6 k_n, 3.5 k_s)/m* = 3.5e3/m* (docs/model.md "Stability": tangential is stiffer)
   EXPECT_DOUBLE_EQ(s.omega_max, std::sqrt(3.5e3 / m_eff));
   EXPECT_DOUBLE_EQ(s.dt_critical, 2.0 / std::sqrt(3.5e3 / m_eff));
   EXPECT_EQ(s.mode, "tangential spring");

@@ -1,4 +1,4 @@
-// Scene files: the SPEC §4 keys, defaults, overrides, and bad input naming
+// Scene files: the keys of docs/scenes.md, defaults, overrides, and bad input naming
 // file, key and line.
 #include <gtest/gtest.h>
 

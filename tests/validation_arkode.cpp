@@ -1,4 +1,4 @@
-// Validation of the ARKODE reference path (SPEC §1, §3) against the closed
+// Validation of the ARKODE reference path (docs/model.md, docs/arkode.md) against the closed
 // forms of physics/closed_forms.hpp and against rigid-body identities that
 // hold for any force law. Each tolerance says where it comes from.
 //
@@ -38,7 +38,7 @@ std::string sci(double x) {
   return o.str();
 }
 
-// A scene built directly from SPEC §4's structs (gravity off unless given).
+// A scene built directly from docs/scenes.md's structs (gravity off unless given).
 struct Case {
   Scene scene;
   IntegratorSettings settings;
@@ -175,7 +175,7 @@ TEST(arkodeBinary, EveryStepSampling) {
 }
 
 TEST(arkodeBinary, SceneFileKeys) {
-  // The same sphere–wall case written with SPEC §4's keys.
+  // The same sphere–wall case written with the keys of docs/scenes.md.
   const Scene scene = load_scene_from_string(R"(
 [contact]
 kn = 1000.0
@@ -501,7 +501,7 @@ TEST(arkodeFriction, SameSenseSpinsGrossSliding) {
   // F_n/m* ≈ 3e4 m/s², ≈ 1e-4 (measured: the drop is 5.5e-5 below) — 2e-4.
   EXPECT_LT(rel(spin - s.w[0].z(), drop), 2e-4) << spin - s.w[0].z() << " vs " << drop;
   EXPECT_LT(rel(spin - s.w[1].z(), drop), 2e-4) << spin - s.w[1].z() << " vs " << drop;
-  // Angular momentum L = Σ (m x × v + I ω) about the origin: with SPEC's
+  // Angular momentum L = Σ (m x × v + I ω) about the origin: with docs/model.md's
   // lever arms |r_c| = R (not the contact point at R − ξ_n/2), the two
   // torques and the couple of ±F_s sum to −ξ_n n̂ × F_s, so L is not exactly
   // conserved: |ΔL| ≤ ξ_max ∫|F_s| dt = ξ_max μ J_n in gross sliding. The

@@ -37,7 +37,7 @@ BedState random_bed(const BedSettings& bed) {
   BedState s;
   s.resize(n);
   BedRandom rng(bed.seed);
-  // m = (4/3) π R³ ρ,  I = (2/5) m R²   (target radius, SPEC §2)
+  // m = (4/3) π R³ ρ,  I = (2/5) m R²   (target radius, docs/bed.md "Protocol")
   const double r = bed.radius;
   const double m = sphere_mass(r, bed.density);
   const double inertia = sphere_inertia(m, r);

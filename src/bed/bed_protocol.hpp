@@ -1,5 +1,5 @@
 #pragma once
-// The bed preparation protocol (SPEC §2):
+// The bed preparation protocol (docs/bed.md "Protocol"):
 //   growth   grains at seeded random positions in the whole box, radius
 //            0 → R linearly over the growth steps, masses and inertias from
 //            R, gravity off, lid at z = H, floor at z = 0;
@@ -40,7 +40,7 @@ EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact,
 void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& bed);
 
 // Refuses an unstable Δt (StabilityError, physics/stability.hpp;
-// docs/verlet.md "Stability") with the limit and a safe value, unless
+// docs/model.md "Stability") with the limit and a safe value, unless
 // allowed; returns a note when Δt is stable but coarse (empty otherwise).
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,
                                 bool allow_unstable);

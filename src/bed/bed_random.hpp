@@ -1,5 +1,5 @@
 #pragma once
-// The project-defined random stream for bed scenes (SPEC §2: a seed means the
+// The project-defined random stream for bed scenes (docs/bed.md "Protocol": a seed means the
 // same bed on every platform, so nothing here comes from <random>'s
 // distributions, whose algorithms the standard leaves to the library).
 //

@@ -5,7 +5,7 @@
 // thickness Δz: every sphere contributes its exact volume inside each slab
 // (spherical-segment volumes), divided by the slab volume Lx Ly Δz.
 //
-// Surface height h_s (SPEC §2 asks to state the method): the height where
+// Surface height h_s (docs/bed.md "Free-surface height": the method is stated there): the height where
 // φ(z) falls to half its bulk value φ_b, the highest crossing, linearly
 // interpolated between slab centres. The bulk value is the mean of φ over
 // [5R, h − 5R] (clear of the floor layering and of the surface); h starts

@@ -23,7 +23,7 @@ struct BedState {
   std::vector<Vec3> x, v, w;        // position, velocity, angular velocity
   std::vector<Vec3> f, t;           // total force and torque of the last evaluation
   std::vector<double> radius;       // current radius (grows during the growth phase)
-  std::vector<double> mass;         // from the target radius (SPEC §2)
+  std::vector<double> mass;         // from the target radius (docs/bed.md "Protocol")
   std::vector<double> inertia;      // I = (2/5) m R²
   std::vector<Vec3> x_ref;          // position at the last neighbour-list build
   // Wall contacts: one tangential spring per particle and wall, with a flag

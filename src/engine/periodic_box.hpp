@@ -1,7 +1,7 @@
 #pragma once
 // The bed's box: periodic in x and y with periods Lx, Ly; bounded below by
 // the floor at z = 0 and, during growth, above by a lid at z = H. Open above
-// once the lid is off: a grain that flies out is never lost (SPEC §2).
+// once the lid is off: a grain that flies out is never lost (docs/bed.md "Protocol").
 #include <cmath>
 
 #include "physics/lanes.hpp"

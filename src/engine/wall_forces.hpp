@@ -20,7 +20,7 @@ inline FlatWall lid_wall(double height) { return {Vec3(0.0, 0.0, height), -Vec3:
 
 // Adds the wall's force and torque on particle i to (f, t). The spring is
 // the contact's history; `touch` records whether the contact exists, and a
-// contact that ends deletes its spring (SPEC §1).
+// contact that ends deletes its spring (docs/model.md "Tangential force").
 inline void add_wall_contact(const ContactParams& p, const FlatWall& wall, const Vec3& x, double r,
                              const Vec3& v, const Vec3& w, double dt, Vec3& spring,
                              std::uint8_t& touch, Vec3& f, Vec3& t) {

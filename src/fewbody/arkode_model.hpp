@@ -1,13 +1,13 @@
 #pragma once
 // The ODE that the ARKODE reference path integrates for a few-particle scene
-// (SPEC §1, §3). Piecewise smooth: the contact modes below are fixed between
+// (docs/model.md, docs/arkode.md). Piecewise smooth: the contact modes below are fixed between
 // events, and at every event the integrator stops, the modes change, the
 // state vector is rebuilt and the stepper restarts (arkode_events.hpp).
 //
 // State vector y (SI units):
 //   per particle p, 9 doubles at 9p:  x_p [m], v_p [m/s], ω_p [1/s]
 //   then per *active* contact with μ > 0, in contact order: ξ_s [m] (3)
-//   (μ = 0: no tangential state at all — SPEC "a scene pays only for the
+//   (μ = 0: no tangential state at all — docs/model.md "a scene pays only for the
 //   physics it uses").
 //
 // Right-hand side:

@@ -16,7 +16,7 @@ namespace impactdem::arkode {
 namespace {
 
 // ARKODE's default of 500 internal steps per output is hit quickly at tight
-// tolerances (SPEC §5); this bound only stops a runaway.
+// tolerances (docs/arkode.md "3. Schemes"); this bound only stops a runaway.
 constexpr long max_steps_per_output = 5'000'000;
 
 }  // namespace

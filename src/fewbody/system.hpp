@@ -1,7 +1,7 @@
 #pragma once
 // A few-particle system (explicit scene): constant properties, the state, and
 // what both integrators (Verlet and ARKODE) report. All pairs are checked by
-// brute force — no neighbour grid for a handful of spheres (SPEC §3).
+// brute force — no neighbour grid for a handful of spheres (docs/model.md "What a scene pays for").
 #include <optional>
 #include <string>
 #include <vector>

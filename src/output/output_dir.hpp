@@ -29,7 +29,7 @@ class OutputDir {
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 // provenance.json: version/commit, compiler and flags, resolved scene, seed,
-// threads, command line, start/end times (SPEC §3).
+// threads, command line, start/end times (docs/scenes.md "Provenance").
 struct RunClock {
   std::chrono::system_clock::time_point start = std::chrono::system_clock::now();
 };

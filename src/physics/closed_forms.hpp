@@ -1,6 +1,6 @@
 #pragma once
 // Closed-form results of the hysteretic linear law for an isolated binary
-// contact (SPEC §1), beside the law so tests and the validation suite use
+// contact (docs/model.md "Normal force"), beside the law so tests and the validation suite use
 // them. m* = m_i m_j/(m_i + m_j); against a wall m* = m_i.
 #include <cmath>
 #include <numbers>

@@ -26,7 +26,7 @@ struct ContactForceT {
 
 // Requires k.overlap > 0 (in the lanes whose result is used). `spring` is
 // the contact's history, updated in place. With μ = 0 the tangential work is
-// skipped entirely (SPEC: a scene pays only for the physics it uses; the
+// skipped entirely (docs/model.md "What a scene pays for": the
 // test is on a parameter, the same for every lane).
 template <class T>
 IMPACTDEM_LANES_INLINE ContactForceT<T> evaluate_contact(const ContactParams& p, const Kinematics<T>& k,

@@ -1,11 +1,11 @@
 #pragma once
-// Geometry and relative motion of one contact (SPEC §1), the input of every
+// Geometry and relative motion of one contact (docs/model.md "Contact geometry"), the input of every
 // contact evaluator. Conventions:
 //   n̂      = (x_i − x_j)/|x_i − x_j|, from j to i (wall: its unit normal,
 //            pointing into the side where the particle lives)
 //   ξ_n    = R_i + R_j − |x_i − x_j|          (wall: R_i − (x_i − p)·n̂)
 //   ξ̇_n    = −(v_i − v_j)·n̂
-//   r_c,i  = −R_i n̂, r_c,j = +R_j n̂          lever arms, |r_c| = R (SPEC)
+//   r_c,i  = −R_i n̂, r_c,j = +R_j n̂          lever arms, |r_c| = R (docs/model.md)
 //   v_c    = (v_i + ω_i × r_c,i) − (v_j + ω_j × r_c,j)
 //          = v_ij − (R_i ω_i + R_j ω_j) × n̂        (evaluated in this form)
 //   v_s    = v_c − (v_c·n̂) n̂                  tangential slip velocity

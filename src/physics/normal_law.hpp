@@ -1,5 +1,5 @@
 #pragma once
-// Hysteretic linear normal law (He, Zhang & Zhou 2013, eqs. 5–6, SPEC §1).
+// Hysteretic linear normal law (He, Zhang & Zhou 2013, eqs. 5–6, docs/model.md "Normal force").
 //
 //   F_n = k_n ξ_n (1 + γ_n sgn ξ̇_n) n̂      on particle i, sgn(0) = 0
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Solid-sphere volume, mass and moment of inertia (docs/model.md "Grains and projectile").
+// Solid-sphere volume, mass and moment of inertia (docs/model.md "Bodies").
 //   V = (4/3) π R³ = π D³/6,   m = ρ V,   I = (2/5) m R²   (SI: m, kg/m³, kg, kg m²)
 // Each form keeps the operation order its callers have always used, so the
 // results stay bitwise those of the runs before these helpers existed: the

@@ -1,6 +1,6 @@
 #pragma once
 // Critical time step of velocity Verlet for the stiffest contact mode
-// (SPEC §3). Verlet on a harmonic oscillator is stable for ω Δt < 2, so
+// (docs/model.md "Stability"). Verlet on a harmonic oscillator is stable for ω Δt < 2, so
 //   Δt_crit = 2/ω_max,  ω_max² = max((1+γ_n)k_n/m*, 3.5 k_s/m*)
 // with m* the lightest effective mass of any contact the scene can form. The
 // factor 3.5 = 1 + m*R²/I for solid spheres (I = 2/5 m R²): the tangential

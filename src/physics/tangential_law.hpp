@@ -1,6 +1,6 @@
 #pragma once
 // Cundall–Strack tangential spring (Cundall & Strack 1979; paper eqs. 7–8;
-// SPEC §1). The spring ξ_s [m] starts at zero when a contact starts, follows
+// docs/model.md "Tangential force"). The spring ξ_s [m] starts at zero when a contact starts, follows
 //   dξ_s/dt = v_s          (v_s: tangential slip velocity of i relative to j)
 // is kept in the current tangent plane as n̂ turns (rotated, length kept),
 // and is deleted when the contact ends. Force on i:

@@ -1,6 +1,6 @@
 #pragma once
 // A scene: everything a run needs, as plain structs with their defaults in
-// place (SPEC §4). Filled by load_scene() from TOML; unknown keys, wrong
+// place (docs/scenes.md). Filled by load_scene() from TOML; unknown keys, wrong
 // types and unphysical values are errors naming file, key and line.
 #include <cstdint>
 #include <optional>
@@ -47,7 +47,7 @@ struct ParticleSpec {
   double density = 0.0;              // [kg/m³]
 };
 
-// Bed scenes (SPEC §2): a periodic box filled by growth then settling.
+// Bed scenes (docs/bed.md "Protocol"): a periodic box filled by growth then settling.
 struct BedSettings {
   std::int64_t count = 0;
   double radius = 1e-3;              // [m]

@@ -1,5 +1,5 @@
-// TOML → Scene (SPEC §4). Sections are read in the order of the SPEC; each
-// value is range-checked where it is read so the error cites its line.
+// TOML → Scene (docs/scenes.md). Sections are read in a fixed order (that of the
+// Scene struct); each value is range-checked where it is read so the error cites its line.
 #include <fstream>
 #include <sstream>
 
