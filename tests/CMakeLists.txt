@@ -24,6 +24,11 @@ foreach(t unit_cli unit_sweep)
   endif()
 endforeach()
 
+# validation/<case>/scene.toml files are read from the source tree.
+if(TARGET unit_validation_scenes)
+  target_compile_definitions(unit_validation_scenes PRIVATE IMPACTDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # The layering (cmake/layers.cmake): the tree as it is passes, and an include
 # of scene/ planted in engine/ is caught (so the check can fail).
 add_test(NAME layering
