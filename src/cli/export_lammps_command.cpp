@@ -1,6 +1,6 @@
 // impactdem export-lammps RUN_DIR -o FILE
 // A settled bed (RUN_DIR/checkpoint.bin of a bed run) as a LAMMPS data file
-// (atom_style sphere, SI units; format in src/bed/lammps_export.hpp).
+// (atom_style sphere, SI units; format in src/output/lammps_export.hpp).
 #include <cmath>
 #include <iostream>
 #include <numbers>

@@ -1,4 +1,5 @@
 #pragma once
+// The bed run driver: growth and settling of a bed scene, with samples, snapshots, checkpoints and the report.
 #include <cstdint>
 
 #include "output/exit_codes.hpp"

@@ -1,4 +1,5 @@
 #pragma once
+// The explicit-scene driver: a few-particle scene run on the Verlet or ARKODE path into its output directory.
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 

@@ -1,10 +1,11 @@
 #pragma once
+// What `impactdem run` passes to the scene drivers (output directory, threads, resume, progress, command line).
 #include <filesystem>
 #include <string>
 
 namespace impactdem {
 
-// What `impactdem run` passes to the scene runners.
+// The options, field by field:
 struct RunOptions {
   std::filesystem::path out_dir;
   int threads = 0;           // 0 = all cores

@@ -1,4 +1,5 @@
 #pragma once
+// The error type of bad scene input: the message names the file, the key and the line.
 #include <stdexcept>
 #include <string>
 

@@ -1,4 +1,5 @@
 #pragma once
+// The `impactdem contact` suite: every contact case by closed form, ARKODE and Verlet, with its report.
 #include <filesystem>
 
 namespace impactdem {
