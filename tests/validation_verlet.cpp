@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "bed/bed_protocol.hpp"
 #include "fewbody/integrate.hpp"
 #include "physics/closed_forms.hpp"
 #include "validation/contact_cases.hpp"
@@ -170,4 +171,13 @@ TEST(Verlet, RefusesAnUnstableStepUnlessOverridden) {
   }
   s.allow_unstable_dt = true;
   EXPECT_NO_THROW(check_time_step(c.system, s));
+}
+
+// The bed's refusal is the same type (one Δt refusal, physics/stability.hpp).
+TEST(Verlet, BedRefusesAnUnstableStepWithTheSameErrorType) {
+  BedSettings bed;  // paper grains: R = 1 mm, ρ = 200 kg/m³; Δt_crit ≈ 2.2e-5 s
+  const ContactParams contact;
+  EXPECT_THROW(bed::check_bed_time_step(bed, contact, 1e-4, false), StabilityError);
+  EXPECT_NO_THROW(bed::check_bed_time_step(bed, contact, 1e-4, true));
+  EXPECT_EQ(bed::check_bed_time_step(bed, contact, 1e-7, false), "");  // fine and stable: no note
 }
