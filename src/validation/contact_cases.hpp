@@ -1,5 +1,5 @@
 #pragma once
-// The single-contact validation cases of `impactdem contact` (docs/validation.md).
+// The single-contact validation cases of `impactdem contact` (validation/README.md).
 // Each case is a few-particle scene plus the observables it is judged on,
 // each with its closed form where one exists (physics/closed_forms.hpp);
 // observables without one are judged against the tightest ARKODE run.
@@ -32,7 +32,7 @@ struct ContactCase {
   double duration = 0.0;
   double output_interval = 0.0;  // > 0 when an observable reads a sample at a set time
   std::vector<Observable> observables;
-  // Acceptance (docs/validation.md): ARKODE at rtol 1e-10 must be within
+  // Acceptance (validation/README.md): ARKODE at rtol 1e-10 must be within
   // this largest relative error of the reference. 1e-6 where the reference
   // is a closed form of the same model (one normal contact: the binary and
   // wall cases), 1e-2 elsewhere (closed forms that neglect part of the model,

@@ -176,7 +176,7 @@ CaseRuns run_case(const ContactCase& c, const SuitePlan& plan) {
   return r;
 }
 
-// Acceptance checks (docs/validation.md): ARKODE at rtol 1e-10 within the
+// Acceptance checks (validation/README.md): ARKODE at rtol 1e-10 within the
 // case's arkode_tolerance; Verlet at 5 µs within its derived restitution
 // band; energy never increases in a dissipative contact. Each check is
 // {check, ok, detail}; `all_ok` turns false on a failed one.
