@@ -50,9 +50,9 @@ const SweepCase& SweepSpec::find(const std::string& id) const {
   throw std::runtime_error(file.string() + ": no case '" + id + "' (known: " + known + ")");
 }
 
-// ~120 lines, left whole while issue 10's seed axis lands here: the reading
+// ~120 lines, left whole while a seed axis is being added here: the reading
 // of [sweep] and of each [[grid]] with its checks, in file order. Split it
-// along those two when that axis is in (issue 9).
+// along those two once that axis is in.
 SweepSpec load_sweep(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::ifstream in(file);
