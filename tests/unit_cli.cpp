@@ -2,6 +2,7 @@
 // bad input (non-zero exit, one message naming file, key and line, nothing
 // written), and byte-identical reruns.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -39,7 +40,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("impactdem_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("impactdem_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));  // per process: checkouts side by side may run the same test at once
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -74,7 +74,8 @@ class Sweep : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("impactdem_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("impactdem_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));  // per process: checkouts side by side may run the same test at once
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "bed.toml") << kScene;
