@@ -57,7 +57,7 @@ template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
 // Slots [begin, end): x_ij = x_i − x_j of the nearest images, the
 // kinematics, the evaluator; a slot touches when ξ_n > 0 and |x_ij| > 0 (a
 // padding self-pair has |x_ij| = 0). Outside contact every output is 0 and
-// the spring is deleted (docs/model.md "Tangential force").
+// the spring is deleted (SPEC §1).
 template <class T, class G = SlotGather<T>>
 IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t begin, std::int64_t end,
                                                 const ContactParams& p, double dt) {
