@@ -2,7 +2,7 @@
 // few-particle scene (docs/integrators.md). The run loop is that of
 // verlet_integrator.cpp — contact episodes from the sign of ξ_n after every
 // step (fewbody/contact_tracker.hpp), samples at the output interval, and
-// the same run guards (non-finite state, overlap past max_overlap_fraction,
+// the same run guards (non-finite state, overlap past kMaxOverlapFraction,
 // energy growth in a dissipative scene) — with the step delegated to the
 // scheme through FewBodyDynamics.
 #include <chrono>
@@ -12,6 +12,7 @@
 #include "fewbody/contact_tracker.hpp"
 #include "fewbody/few_body_dynamics.hpp"
 #include "fewbody/integrate.hpp"
+#include "physics/run_guards.hpp"
 #include "physics/stability.hpp"
 #include "scene/integrator_names.hpp"
 #include "schemes/scheme.hpp"
@@ -130,9 +131,9 @@ FewBodyResult integrate_with_scheme(const FewBodySystem& sys, const FewBodyState
     std::string failure;
     if (!finite_phase(p)) {
       failure = "state became NaN/Inf";
-    } else if (deepest > max_overlap_fraction * min_radius) {
+    } else if (deepest > kMaxOverlapFraction * min_radius) {
       std::ostringstream m;
-      m << "overlap " << deepest << " m exceeds " << max_overlap_fraction << " of the smallest radius ("
+      m << "overlap " << deepest << " m exceeds " << kMaxOverlapFraction << " of the smallest radius ("
         << min_radius << " m)";
       failure = m.str();
     } else if (dissipative && options.energy_guard) {

@@ -2,6 +2,7 @@
 // The few-particle integrators behind one call. Both use the contact
 // evaluators of physics/ — one source of truth for the force law.
 #include "fewbody/system.hpp"
+#include "physics/stability.hpp"
 #include "scene/scene.hpp"
 #include "schemes/scheme.hpp"
 
@@ -40,11 +41,6 @@ inline FewBodyResult integrate(const FewBodySystem& sys, const FewBodyState& ini
   if (settings.method == IntegratorMethod::verlet) return integrate_verlet(sys, initial, settings, options);
   return integrate_fixed_step(sys, initial, settings, options);
 }
-
-class StabilityError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Throws StabilityError naming Δt_crit and a safe Δt when settings.dt is
 // above the limit and the override is off: velocity Verlet's 2/ω_max for

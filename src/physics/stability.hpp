@@ -1,12 +1,13 @@
 #pragma once
 // Critical time step of velocity Verlet (and, below, of any scheme) for the stiffest contact mode
-// (SPEC §3). Verlet on a harmonic oscillator is stable for ω Δt < 2, so
+// (docs/model.md "Stability"). Verlet on a harmonic oscillator is stable for ω Δt < 2, so
 //   Δt_crit = 2/ω_max,  ω_max² = max((1+γ_n)k_n/m*, 3.5 k_s/m*)
 // with m* the lightest effective mass of any contact the scene can form. The
 // factor 3.5 = 1 + m*R²/I for solid spheres (I = 2/5 m R²): the tangential
 // spring moves the contact point through translation and rotation together.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "physics/contact_params.hpp"
@@ -18,6 +19,14 @@ struct StabilityLimit {
   double dt_critical; // 2/ω_max [s]
   double dt_safe;     // recommended: Δt_crit/10, ≥ 30 steps per period [s]
   std::string mode;   // "normal loading" or "tangential spring"
+};
+
+// The one refusal of an unstable Δt (few-body scenes and beds alike): the
+// message names Δt, Δt_crit and a safe Δt. Set [integrator]
+// allow_unstable_dt = true to run anyway.
+class StabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 inline StabilityLimit stability_limit(const ContactParams& p, double lightest_m_eff) {

@@ -1,6 +1,8 @@
 #pragma once
+// The bed run driver: growth and settling of a bed scene, with samples, snapshots, checkpoints and the report.
 #include <cstdint>
 
+#include "output/exit_codes.hpp"
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
@@ -12,11 +14,11 @@ int run_bed_scene(const Scene& scene, const RunOptions& options);
 namespace bed {
 
 // Test hooks: stop as if killed right after step `kill_after_step` has been
-// completed and its outputs (row, snapshot, checkpoint) written.
+// completed and its outputs (row, snapshot, checkpoint) written; run_bed
+// then returns kExitKilled (output/exit_codes.hpp).
 struct BedRunHooks {
   std::int64_t kill_after_step = -1;
 };
-inline constexpr int kKilledExitCode = 137;
 
 int run_bed(const Scene& scene, const RunOptions& options, const BedRunHooks& hooks);
 

@@ -16,6 +16,7 @@
 #include "fewbody/integrate.hpp"
 #include "scene/integrator_names.hpp"
 #include "output/output_dir.hpp"
+#include "output/exit_codes.hpp"
 
 namespace impactdem {
 namespace {
@@ -86,9 +87,9 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
   if (r.failure) {
     std::cerr << "impactdem: " << scene.path << ": " << r.failure->message
               << "\n  (outputs in " << options.out_dir.string() << " end at the last good state)\n";
-    return 3;
+    return kExitRunStopped;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace impactdem

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "output/gnuplot.hpp"
+#include "output/number_format.hpp"
 #include "output/output_dir.hpp"
 #include "study/report_sections.hpp"
 
@@ -18,12 +19,9 @@ namespace impactdem {
 namespace fs = std::filesystem;
 namespace {
 
-std::string fmt(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return "—";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+// The report's numbers: four significant digits unless a column asks
+// otherwise; a missing value (NaN) is a dash.
+std::string fmt(double v, const char* f = "%.4g") { return std::isfinite(v) ? format_number(v, f) : "—"; }
 
 std::string series_dat(const ImpactRecord& r) {
   std::string s = "# t[s] depth[m] vz[m/s]\n";
@@ -68,6 +66,228 @@ bool speed_decays_monotonically(const ImpactRecord& r, double tolerance) {
   return true;
 }
 
+// report.md being written: its text, its directory, and whether plots can
+// be rendered (gnuplot on PATH).
+struct ReportWriter {
+  const OutputDir& dir;
+  std::ostringstream md;
+  bool plots = false;
+
+  // A PNG from a gnuplot script, linked into report.md when it renders.
+  void image(const std::string& name, const std::string& caption, const std::string& body, int w = 900,
+             int h = 560) {
+    if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
+  }
+  // The same page for the ensemble sections of report_sections.hpp.
+  ReportPage page() { return ReportPage{dir, md, plots}; }
+};
+
+void write_intro(ReportWriter& out, const ReportInputs& in) {
+  std::ostringstream& md = out.md;
+  md << "# Impact study report\n\n";
+  if (!in.scale.empty()) md << "Scale: **" << in.scale << "**. ";
+  md << in.runs.size() << " impact runs. Units in the tables: depth in cm, mass in g, ρ in g/cm³ (the paper's); "
+     << "all files are SI. Depth z(t) is the free-surface height minus the lowest point of the projectile; "
+     << "the final depth D is z when the projectile has come to rest (or at the end of the impact phase, "
+     << "flagged). Fits are GSL least squares (fits.json).\n\n";
+}
+
+// Figs. 3/4: depth and velocity of the reference impact.
+void write_reference_figures(ReportWriter& out, const ImpactRecord* ref) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  dir.write("fig3_reference.dat", series_dat(*ref));
+  md << "## Figs. 3 and 4 — depth and velocity of the reference impact (" << label(*ref) << ")\n\n"
+     << "Final depth " << fmt(ref->final_depth * 100, "%.2f") << " cm, maximum " << fmt(ref->max_depth * 100, "%.2f")
+     << " cm (bed seed " << ref->bed_seed << "), "
+     << (ref->at_rest ? "at rest after " + fmt(ref->time_to_rest, "%.3f") + " s (rule: " + ref->rest_rule + ")"
+                      : "not at rest by the end")
+     << ". The speed " << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
+     << " (within 5% of u₀ between samples), as in the paper.\n\n";
+  out.image("fig3_4_reference", "z(t) and v(t)",
+        "set multiplot layout 1,2 title '" + gnuplot_text(label(*ref)) + "'\nset grid\nset xlabel 't [s]'\n"
+        "set ylabel 'depth z [cm]'\nplot 'fig3_reference.dat' using 1:($2*100) with lines lw 2 notitle\n"
+        "set ylabel 'v_z [m/s] (negative: downward)'\nplot 'fig3_reference.dat' using 1:3 with lines lw 2 notitle\n"
+        "unset multiplot",
+        1100, 450);
+}
+
+// Figs. 5/7: the reference mass at every speed, D with error bars (report_sections.hpp).
+void write_speed_figures(ReportWriter& out, const StudyFits& fits, const ImpactRecord* ref) {
+  ReportPage page = out.page();
+  write_fig5_speeds(page, fits, *ref);
+}
+
+// Fig. 9: D against mass, one weighted and one unweighted line fit per speed and density.
+void write_mass_figure(ReportWriter& out, const StudyFits& fits) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  md << "## Fig. 9 — final depth against projectile mass\n\n"
+     << "Points: the ensemble mean of D at each mass (error bars: its standard error). Weighted: least squares "
+     << "with weights 1/se² (GSL gsl_fit_wlinear), errors from the se; unweighted: the same means, errors from "
+     << "the scatter. N: realisations per point.\n\n"
+     << "| ρ [g/cm³] | u₀ [m/s] | weighted slope [cm/g] | intercept [cm] | χ²_red | unweighted slope [cm/g] | "
+        "intercept [cm] | R² | N per point |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::string plot;
+  int k = 0;
+  for (const auto& m : fits.depth_vs_mass) {
+    // slope [m/kg] → cm/g: ×100/1000
+    md << "| " << fmt(m.grain_density / 1000, "%.3g") << " | " << fmt(m.speed, "%.2f") << " | "
+       << (m.weighted ? plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") + " | " +
+                            plus_minus(m.weighted->intercept * 100, m.weighted->intercept_stderr * 100, "%.3g") +
+                            " | " + fmt(m.weighted->chi2_reduced, "%.2f")
+                      : std::string("— | — | —"))
+       << " | " << plus_minus(m.fit.slope * 0.1, m.fit.slope_stderr * 0.1, "%.3g") << " | "
+       << plus_minus(m.fit.intercept * 100, m.fit.intercept_stderr * 100, "%.3g") << " | " << fmt(m.fit.r2, "%.4f")
+       << " | " << n_list(m.points.n) << " |\n";
+    const std::string f = "fig9_u" + fmt(m.speed, "%.2f") + "_rho" + fmt(m.grain_density, "%.0f") + ".dat";
+    std::string d = "# mass[g] depth[cm] se[cm]\n";
+    for (std::size_t i = 0; i < m.mass.size(); ++i)
+      d += fmt(m.mass[i] * 1e3, "%.6g") + " " + fmt(m.depth[i] * 100, "%.6g") + " " + se_cm(m.points.se[i]) + "\n";
+    dir.write(f, d);
+    const std::string lc = "lc " + std::to_string(k + 1);
+    const double a = m.weighted ? m.weighted->intercept : m.fit.intercept;
+    const double b = m.weighted ? m.weighted->slope : m.fit.slope;
+    plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title 'u_0 = " +
+                                    fmt(m.speed, "%.2f") + " m/s', " + fmt(a * 100, "%.10g") + " + " +
+                                    fmt(b * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
+    ++k;
+  }
+  md << "\n";
+  out.image("fig9_depth_vs_mass", "D vs mass",
+            "set grid\nset xlabel 'projectile mass [g]'\nset ylabel 'final depth D [cm]'\nset key top left\n" + plot);
+}
+
+// Fig. 10: D against grain density, D = A + B/ρ, weighted and unweighted.
+void write_density_figure(ReportWriter& out, const StudyFits& fits) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  md << "## Fig. 10 — final depth against grain density, D = A + B/ρ\n\n"
+     << "Points: ensemble means ± se; weighted and unweighted fits as for Fig. 9.\n\n"
+     << "| mass [g] | u₀ [m/s] | weighted A [cm] | B [cm·g/cm³] | χ²_red | unweighted A [cm] | B [cm·g/cm³] | R² | "
+        "N per point |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::string plot;
+  int k = 0;
+  for (const auto& d : fits.depth_vs_inverse_density) {
+    // B [m·kg/m³] → cm·g/cm³: ×100 (m→cm) ×1e-3 (kg/m³ → g/cm³)
+    md << "| " << fmt(d.mass * 1e3, "%.2f") << " | " << fmt(d.speed, "%.2f") << " | "
+       << (d.weighted ? plus_minus(d.weighted->intercept * 100, d.weighted->intercept_stderr * 100, "%.3g") + " | " +
+                            plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " | " +
+                            fmt(d.weighted->chi2_reduced, "%.2f")
+                      : std::string("— | — | —"))
+       << " | " << plus_minus(d.fit.A * 100, d.fit.A_stderr * 100, "%.3g") << " | "
+       << plus_minus(d.fit.B * 0.1, d.fit.B_stderr * 0.1, "%.3g") << " | " << fmt(d.fit.r2, "%.4f") << " | "
+       << n_list(d.points.n) << " |\n";
+    const std::string f = "fig10_m" + fmt(d.mass * 1e3, "%.2f") + "_u" + fmt(d.speed, "%.2f") + ".dat";
+    std::string data = "# rho[g/cm3] depth[cm] se[cm]\n";
+    for (std::size_t i = 0; i < d.density.size(); ++i)
+      data += fmt(d.density[i] / 1000, "%.6g") + " " + fmt(d.depth[i] * 100, "%.6g") + " " + se_cm(d.points.se[i]) + "\n";
+    dir.write(f, data);
+    const std::string lc = "lc " + std::to_string(k + 1);
+    const double a = d.weighted ? d.weighted->intercept : d.fit.A;
+    const double b = d.weighted ? d.weighted->slope : d.fit.B;
+    plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title '" +
+                                    fmt(d.mass * 1e3, "%.2f") + " g, " + fmt(d.speed, "%.2f") + " m/s', " +
+                                    fmt(a * 100, "%.10g") + " + " + fmt(b * 0.1, "%.10g") + "/x with lines " + lc +
+                                    " notitle");
+    ++k;
+  }
+  md << "\n";
+  out.image("fig10_depth_vs_density", "D vs rho",
+            "set grid\nset xlabel 'grain density ρ [g/cm³]'\nset ylabel 'final depth D [cm]'\nset key top right\n"
+            "set xrange [0.1:*]\nset samples 200\n" + plot);
+}
+
+// Fig. 2: the splash side view.
+void write_splash_figure(ReportWriter& out, const ReportInputs& in) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  std::filesystem::copy_file(in.splash_run / "splash.csv", dir.file("splash.csv"),
+                             std::filesystem::copy_options::overwrite_existing);
+  md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
+     << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
+  out.image("fig2_splash", "splash",
+        "set datafile separator ','\nset size ratio -1\nset xlabel 'x [cm]'\nset ylabel 'z [cm]'\n"
+        "set cblabel 'speed [m/s]'\nset palette rgbformulae 33,13,10\nset style fill solid noborder\n"
+        "plot 'splash.csv' every ::1 using ($1*100):($3*100):($4*100):5 with circles lc palette notitle",
+        800, 900);
+}
+
+// Beyond the paper: the Katsuragi–Durian fits and their scaling plots.
+void write_katsuragi_durian(ReportWriter& out, const StudyFits& fits) {
+  const OutputDir& dir = out.dir;
+  std::ostringstream& md = out.md;
+  md << "## Beyond the paper — Katsuragi–Durian force law m z̈ = m g − k z − m ż²/d₁\n\n"
+     << "Fitted to each run's z(t) up to rest (GSL nonlinear least squares, trust region).\n\n"
+     << "| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | k [N/m] | ± | d₁ [cm] | ± | RMS [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::string data = "# mass[g] speed rho[g/cm3] k[N/m] d1[cm]\n";
+  for (const auto& k : fits.katsuragi_durian) {
+    md << "| " << k.run->id << " | " << fmt(k.run->projectile_mass * 1e3, "%.2f") << " | " << fmt(k.run->speed, "%.2f")
+       << " | " << fmt(k.run->grain_density / 1000, "%.3g") << " | " << fmt(k.fit.k) << " | " << fmt(k.fit.k_stderr)
+       << " | " << fmt(k.fit.d1 * 100) << " | " << fmt(k.fit.d1_stderr * 100) << " | " << fmt(k.fit.rms * 1000, "%.2f")
+       << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
+    if (k.fit.converged)
+      data += fmt(k.run->projectile_mass * 1e3, "%.6g") + " " + fmt(k.run->speed, "%.4g") + " " +
+              fmt(k.run->grain_density / 1000, "%.4g") + " " + fmt(k.fit.k, "%.6g") + " " + fmt(k.fit.d1 * 100, "%.6g") + "\n";
+  }
+  dir.write("kd_fits.dat", data);
+  md << "\n";
+  out.image("kd_scaling", "k and d1 against mass and density",
+        "set multiplot layout 2,2\nset grid\nset xlabel 'mass [g]'\nset ylabel 'k [N/m]'\n"
+        "plot 'kd_fits.dat' using 1:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
+        "plot 'kd_fits.dat' using 1:5 with points pt 7 notitle\nset xlabel 'ρ [g/cm³]'\nset ylabel 'k [N/m]'\n"
+        "plot 'kd_fits.dat' using 3:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
+        "plot 'kd_fits.dat' using 3:5 with points pt 7 notitle\nunset multiplot",
+        1000, 750);
+  ReportPage page = out.page();
+  write_kd_ensemble(page, fits);
+}
+
+// The Δt study with uncertainties, then the spread of every case (report_sections.hpp).
+void write_time_step_and_spread(ReportWriter& out, const ReportInputs& in, const StudyFits& fits) {
+  ReportPage page = out.page();
+  write_dt_study(page, in.dt_study);
+  write_ensemble_table(page, fits);
+}
+
+// The comparison with the paper's statements.
+void write_against_paper(ReportWriter& out, const ReportInputs& in, const StudyFits& fits, const ImpactRecord* ref) {
+  std::ostringstream& md = out.md;
+  md << "## Against the paper\n\n| paper reports | here |\n|---|---|\n";
+  if (ref)
+    md << "| D ≈ 20 cm at 11.3 g, 1.73 m/s, ρ = 0.2 g/cm³ (full bed) | " << fmt(ref->final_depth * 100, "%.2f") << " cm at "
+       << label(*ref) << (in.scale == "quick" ? " — quick scale: smaller bed and box, not comparable in absolute terms" : "")
+       << " |\n";
+  double min_r2 = 1.0;
+  for (const auto& m : fits.depth_vs_mass) min_r2 = std::min(min_r2, m.fit.r2);
+  if (!fits.depth_vs_mass.empty())
+    md << "| D linear in mass at every u₀ | lowest R² over speeds " << fmt(min_r2, "%.4f") << " (unweighted, on the means) |\n";
+  for (const auto& m : fits.depth_vs_mass)
+    if (m.weighted)
+      md << "| D grows with mass (u₀ = " << fmt(m.speed, "%.2f") << " m/s) | weighted slope "
+         << plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") << " cm/g, χ²_red "
+         << fmt(m.weighted->chi2_reduced, "%.2f") << " |\n";
+  for (const auto& d : fits.depth_vs_inverse_density)
+    md << "| D = A + B/ρ with B > 0 (" << fmt(d.mass * 1e3, "%.2f") << " g, " << fmt(d.speed, "%.2f") << " m/s) | B = "
+       << (d.weighted ? plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " cm·g/cm³ weighted, "
+                      : std::string())
+       << fmt(d.fit.B * 0.1) << " ± " << fmt(d.fit.B_stderr * 0.1) << " cm·g/cm³ unweighted, R² " << fmt(d.fit.r2, "%.4f")
+       << " |\n";
+}
+
+// The table of every run, with its bed seed and the rest rule that ended it.
+void write_runs_table(ReportWriter& out, const ReportInputs& in) {
+  std::ostringstream& md = out.md;
+  md << "\n## Runs\n\n| run | seed | mass [g] | u₀ [m/s] | ρ [g/cm³] | Δt [µs] | h_s [cm] | D [cm] | max [cm] | rest | "
+        "rule |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : in.runs)
+    md << "| " << r.id << " | " << r.bed_seed << " | " << fmt(r.projectile_mass * 1e3, "%.2f") << " | "
+       << fmt(r.speed, "%.2f") << " | " << fmt(r.grain_density / 1000, "%.3g") << " | " << fmt(r.dt * 1e6, "%.3g")
+       << " | " << fmt(r.surface_height * 100, "%.2f") << " | " << fmt(r.final_depth * 100, "%.2f") << " | "
+       << fmt(r.max_depth * 100, "%.2f") << " | " << (r.at_rest ? fmt(r.time_to_rest, "%.3f") + " s" : "no (end of phase)")
+       << " | " << (r.rest_rule.empty() ? "—" : r.rest_rule) << " |\n";
+}
+
 }  // namespace
 
 ReportInputs report_inputs(const fs::path& dir) {
@@ -108,190 +328,21 @@ StudyFits write_study_report(const ReportInputs& in) {
   const OutputDir dir(in.out_dir);
   const StudyFits fits = fit_study(in.runs);
   dir.write_json("fits.json", fits_to_json(fits));
-  const bool plots = gnuplot_available();
-  std::ostringstream md;
-  ReportPage page{dir, md, plots};
-  md << "# Impact study report\n\n";
-  if (!in.scale.empty()) md << "Scale: **" << in.scale << "**. ";
-  md << in.runs.size() << " impact runs. Units in the tables: depth in cm, mass in g, ρ in g/cm³ (the paper's); "
-     << "all files are SI. Depth z(t) is the free-surface height minus the lowest point of the projectile; "
-     << "the final depth D is z when the projectile has come to rest (or at the end of the impact phase, "
-     << "flagged). Fits are GSL least squares (fits.json).\n\n";
-  auto image = [&](const std::string& name, const std::string& caption, const std::string& body, int w = 900,
-                   int h = 560) {
-    if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
-  };
-
-  // Figs. 3/4: reference impact.
+  ReportWriter out{dir, {}, gnuplot_available()};
+  write_intro(out, in);
   const ImpactRecord* ref = reference_run(in.runs);
   if (ref) {
-    dir.write("fig3_reference.dat", series_dat(*ref));
-    md << "## Figs. 3 and 4 — depth and velocity of the reference impact (" << label(*ref) << ")\n\n"
-       << "Final depth " << fmt(ref->final_depth * 100, "%.2f") << " cm, maximum " << fmt(ref->max_depth * 100, "%.2f")
-       << " cm (bed seed " << ref->bed_seed << "), " << (ref->at_rest ? "at rest after " + fmt(ref->time_to_rest, "%.3f") + " s (rule: " + ref->rest_rule + ")"
-                      : "not at rest by the end")
-       << ". The speed " << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
-       << " (within 5% of u₀ between samples), as in the paper.\n\n";
-    image("fig3_4_reference", "z(t) and v(t)",
-          "set multiplot layout 1,2 title '" + gnuplot_text(label(*ref)) + "'\nset grid\nset xlabel 't [s]'\n"
-          "set ylabel 'depth z [cm]'\nplot 'fig3_reference.dat' using 1:($2*100) with lines lw 2 notitle\n"
-          "set ylabel 'v_z [m/s] (negative: downward)'\nplot 'fig3_reference.dat' using 1:3 with lines lw 2 notitle\n"
-          "unset multiplot",
-          1100, 450);
-
-    // Figs. 5/7: the reference mass at every speed, D with error bars.
-    write_fig5_speeds(page, fits, *ref);
+    write_reference_figures(out, ref);
+    write_speed_figures(out, fits, ref);
   }
-
-  // Fig. 9: D against mass.
-  if (!fits.depth_vs_mass.empty()) {
-    md << "## Fig. 9 — final depth against projectile mass\n\n"
-       << "Points: the ensemble mean of D at each mass (error bars: its standard error). Weighted: least squares "
-       << "with weights 1/se² (GSL gsl_fit_wlinear), errors from the se; unweighted: the same means, errors from "
-       << "the scatter. N: realisations per point.\n\n"
-       << "| ρ [g/cm³] | u₀ [m/s] | weighted slope [cm/g] | intercept [cm] | χ²_red | unweighted slope [cm/g] | "
-          "intercept [cm] | R² | N per point |\n|---|---|---|---|---|---|---|---|---|\n";
-    std::string plot, data;
-    int k = 0;
-    for (const auto& m : fits.depth_vs_mass) {
-      // slope [m/kg] → cm/g: ×100/1000
-      md << "| " << fmt(m.grain_density / 1000, "%.3g") << " | " << fmt(m.speed, "%.2f") << " | "
-         << (m.weighted ? plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") + " | " +
-                              plus_minus(m.weighted->intercept * 100, m.weighted->intercept_stderr * 100, "%.3g") +
-                              " | " + fmt(m.weighted->chi2_reduced, "%.2f")
-                        : std::string("— | — | —"))
-         << " | " << plus_minus(m.fit.slope * 0.1, m.fit.slope_stderr * 0.1, "%.3g") << " | "
-         << plus_minus(m.fit.intercept * 100, m.fit.intercept_stderr * 100, "%.3g") << " | " << fmt(m.fit.r2, "%.4f")
-         << " | " << n_list(m.points.n) << " |\n";
-      const std::string f = "fig9_u" + fmt(m.speed, "%.2f") + "_rho" + fmt(m.grain_density, "%.0f") + ".dat";
-      std::string d = "# mass[g] depth[cm] se[cm]\n";
-      for (std::size_t i = 0; i < m.mass.size(); ++i)
-        d += fmt(m.mass[i] * 1e3, "%.6g") + " " + fmt(m.depth[i] * 100, "%.6g") + " " + se_cm(m.points.se[i]) + "\n";
-      dir.write(f, d);
-      const std::string lc = "lc " + std::to_string(k + 1);
-      const double a = m.weighted ? m.weighted->intercept : m.fit.intercept;
-      const double b = m.weighted ? m.weighted->slope : m.fit.slope;
-      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title 'u_0 = " +
-                                      fmt(m.speed, "%.2f") + " m/s', " + fmt(a * 100, "%.10g") + " + " +
-                                      fmt(b * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
-      ++k;
-    }
-    md << "\n";
-    image("fig9_depth_vs_mass", "D vs mass",
-          "set grid\nset xlabel 'projectile mass [g]'\nset ylabel 'final depth D [cm]'\nset key top left\n" + plot);
-  }
-
-  // Fig. 10: D against grain density.
-  if (!fits.depth_vs_inverse_density.empty()) {
-    md << "## Fig. 10 — final depth against grain density, D = A + B/ρ\n\n"
-       << "Points: ensemble means ± se; weighted and unweighted fits as for Fig. 9.\n\n"
-       << "| mass [g] | u₀ [m/s] | weighted A [cm] | B [cm·g/cm³] | χ²_red | unweighted A [cm] | B [cm·g/cm³] | R² | "
-          "N per point |\n|---|---|---|---|---|---|---|---|---|\n";
-    std::string plot;
-    int k = 0;
-    for (const auto& d : fits.depth_vs_inverse_density) {
-      // B [m·kg/m³] → cm·g/cm³: ×100 (m→cm) ×1e-3 (kg/m³ → g/cm³)
-      md << "| " << fmt(d.mass * 1e3, "%.2f") << " | " << fmt(d.speed, "%.2f") << " | "
-         << (d.weighted ? plus_minus(d.weighted->intercept * 100, d.weighted->intercept_stderr * 100, "%.3g") + " | " +
-                              plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " | " +
-                              fmt(d.weighted->chi2_reduced, "%.2f")
-                        : std::string("— | — | —"))
-         << " | " << plus_minus(d.fit.A * 100, d.fit.A_stderr * 100, "%.3g") << " | "
-         << plus_minus(d.fit.B * 0.1, d.fit.B_stderr * 0.1, "%.3g") << " | " << fmt(d.fit.r2, "%.4f") << " | "
-         << n_list(d.points.n) << " |\n";
-      const std::string f = "fig10_m" + fmt(d.mass * 1e3, "%.2f") + "_u" + fmt(d.speed, "%.2f") + ".dat";
-      std::string data = "# rho[g/cm3] depth[cm] se[cm]\n";
-      for (std::size_t i = 0; i < d.density.size(); ++i)
-        data += fmt(d.density[i] / 1000, "%.6g") + " " + fmt(d.depth[i] * 100, "%.6g") + " " + se_cm(d.points.se[i]) + "\n";
-      dir.write(f, data);
-      const std::string lc = "lc " + std::to_string(k + 1);
-      const double a = d.weighted ? d.weighted->intercept : d.fit.A;
-      const double b = d.weighted ? d.weighted->slope : d.fit.B;
-      plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title '" +
-                                      fmt(d.mass * 1e3, "%.2f") + " g, " + fmt(d.speed, "%.2f") + " m/s', " +
-                                      fmt(a * 100, "%.10g") + " + " + fmt(b * 0.1, "%.10g") +
-                                      "/x with lines " + lc + " notitle");
-      ++k;
-    }
-    md << "\n";
-    image("fig10_depth_vs_density", "D vs rho",
-          "set grid\nset xlabel 'grain density ρ [g/cm³]'\nset ylabel 'final depth D [cm]'\nset key top right\n"
-          "set xrange [0.1:*]\nset samples 200\n" + plot);
-  }
-
-  // Fig. 2: splash.
-  if (!in.splash_run.empty() && std::filesystem::exists(in.splash_run / "splash.csv")) {
-    std::filesystem::copy_file(in.splash_run / "splash.csv", dir.file("splash.csv"),
-                               std::filesystem::copy_options::overwrite_existing);
-    md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
-       << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
-    image("fig2_splash", "splash",
-          "set datafile separator ','\nset size ratio -1\nset xlabel 'x [cm]'\nset ylabel 'z [cm]'\n"
-          "set cblabel 'speed [m/s]'\nset palette rgbformulae 33,13,10\nset style fill solid noborder\n"
-          "plot 'splash.csv' every ::1 using ($1*100):($3*100):($4*100):5 with circles lc palette notitle",
-          800, 900);
-  }
-
-  // Katsuragi–Durian fits.
-  if (!fits.katsuragi_durian.empty()) {
-    md << "## Beyond the paper — Katsuragi–Durian force law m z̈ = m g − k z − m ż²/d₁\n\n"
-       << "Fitted to each run's z(t) up to rest (GSL nonlinear least squares, trust region).\n\n"
-       << "| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | k [N/m] | ± | d₁ [cm] | ± | RMS [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
-    std::string data = "# mass[g] speed rho[g/cm3] k[N/m] d1[cm]\n";
-    for (const auto& k : fits.katsuragi_durian) {
-      md << "| " << k.run->id << " | " << fmt(k.run->projectile_mass * 1e3, "%.2f") << " | " << fmt(k.run->speed, "%.2f")
-         << " | " << fmt(k.run->grain_density / 1000, "%.3g") << " | " << fmt(k.fit.k) << " | " << fmt(k.fit.k_stderr)
-         << " | " << fmt(k.fit.d1 * 100) << " | " << fmt(k.fit.d1_stderr * 100) << " | " << fmt(k.fit.rms * 1000, "%.2f")
-         << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
-      if (k.fit.converged)
-        data += fmt(k.run->projectile_mass * 1e3, "%.6g") + " " + fmt(k.run->speed, "%.4g") + " " +
-                fmt(k.run->grain_density / 1000, "%.4g") + " " + fmt(k.fit.k, "%.6g") + " " + fmt(k.fit.d1 * 100, "%.6g") + "\n";
-    }
-    dir.write("kd_fits.dat", data);
-    md << "\n";
-    image("kd_scaling", "k and d1 against mass and density",
-          "set multiplot layout 2,2\nset grid\nset xlabel 'mass [g]'\nset ylabel 'k [N/m]'\n"
-          "plot 'kd_fits.dat' using 1:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
-          "plot 'kd_fits.dat' using 1:5 with points pt 7 notitle\nset xlabel 'ρ [g/cm³]'\nset ylabel 'k [N/m]'\n"
-          "plot 'kd_fits.dat' using 3:4 with points pt 7 notitle\nset ylabel 'd_1 [cm]'\n"
-          "plot 'kd_fits.dat' using 3:5 with points pt 7 notitle\nunset multiplot",
-          1000, 750);
-    write_kd_ensemble(page, fits);
-  }
-
-  // Δt study, with uncertainties; the spread of every case.
-  write_dt_study(page, in.dt_study);
-  write_ensemble_table(page, fits);
-
-  // Comparison with the paper.
-  md << "## Against the paper\n\n| paper reports | here |\n|---|---|\n";
-  if (ref)
-    md << "| D ≈ 20 cm at 11.3 g, 1.73 m/s, ρ = 0.2 g/cm³ (full bed) | " << fmt(ref->final_depth * 100, "%.2f") << " cm at "
-       << label(*ref) << (in.scale == "quick" ? " — quick scale: smaller bed and box, not comparable in absolute terms" : "")
-       << " |\n";
-  double min_r2 = 1.0;
-  for (const auto& m : fits.depth_vs_mass) min_r2 = std::min(min_r2, m.fit.r2);
-  if (!fits.depth_vs_mass.empty())
-    md << "| D linear in mass at every u₀ | lowest R² over speeds " << fmt(min_r2, "%.4f") << " (unweighted, on the means) |\n";
-  for (const auto& m : fits.depth_vs_mass)
-    if (m.weighted)
-      md << "| D grows with mass (u₀ = " << fmt(m.speed, "%.2f") << " m/s) | weighted slope "
-         << plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") << " cm/g, χ²_red "
-         << fmt(m.weighted->chi2_reduced, "%.2f") << " |\n";
-  for (const auto& d : fits.depth_vs_inverse_density)
-    md << "| D = A + B/ρ with B > 0 (" << fmt(d.mass * 1e3, "%.2f") << " g, " << fmt(d.speed, "%.2f") << " m/s) | B = "
-       << (d.weighted ? plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " cm·g/cm³ weighted, "
-                      : std::string())
-       << fmt(d.fit.B * 0.1) << " ± " << fmt(d.fit.B_stderr * 0.1) << " cm·g/cm³ unweighted, R² " << fmt(d.fit.r2, "%.4f") << " |\n";
-  md << "\n## Runs\n\n| run | seed | mass [g] | u₀ [m/s] | ρ [g/cm³] | Δt [µs] | h_s [cm] | D [cm] | max [cm] | rest | "
-        "rule |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : in.runs)
-    md << "| " << r.id << " | " << r.bed_seed << " | " << fmt(r.projectile_mass * 1e3, "%.2f") << " | " << fmt(r.speed, "%.2f") << " | "
-       << fmt(r.grain_density / 1000, "%.3g") << " | " << fmt(r.dt * 1e6, "%.3g") << " | "
-       << fmt(r.surface_height * 100, "%.2f") << " | " << fmt(r.final_depth * 100, "%.2f") << " | "
-       << fmt(r.max_depth * 100, "%.2f") << " | " << (r.at_rest ? fmt(r.time_to_rest, "%.3f") + " s" : "no (end of phase)")
-       << " | " << (r.rest_rule.empty() ? "—" : r.rest_rule) << " |\n";
-  dir.write("report.md", md.str());
+  if (!fits.depth_vs_mass.empty()) write_mass_figure(out, fits);
+  if (!fits.depth_vs_inverse_density.empty()) write_density_figure(out, fits);
+  if (!in.splash_run.empty() && std::filesystem::exists(in.splash_run / "splash.csv")) write_splash_figure(out, in);
+  if (!fits.katsuragi_durian.empty()) write_katsuragi_durian(out, fits);
+  write_time_step_and_spread(out, in, fits);
+  write_against_paper(out, in, fits, ref);
+  write_runs_table(out, in);
+  dir.write("report.md", out.md.str());
   return fits;
 }
 

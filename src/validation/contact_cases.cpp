@@ -7,19 +7,18 @@
 #include <numbers>
 
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 
 namespace impactdem {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-double sphere_mass(double r, double rho) { return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho; }
-
 void add_particle(ContactCase& c, double r, double rho, Vec3 x, Vec3 v, Vec3 w = Vec3::Zero()) {
   const double m = sphere_mass(r, rho);
   c.system.radius.push_back(r);
   c.system.mass.push_back(m);
-  c.system.inertia.push_back(0.4 * m * r * r);
+  c.system.inertia.push_back(sphere_inertia(m, r));
   c.initial.x.push_back(x);
   c.initial.v.push_back(v);
   c.initial.w.push_back(w);
@@ -51,6 +50,7 @@ void add_binary_observables(ContactCase& c, double v0, double m_eff) {
 ContactCase binary_equal() {
   ContactCase c;
   c.name = "binary_equal";
+  c.arkode_tolerance = 1e-6;
   c.title = "Binary normal impact, equal grains";
   c.description =
       "Two paper grains (R = 1 mm, ρ = 200 kg/m³) approach head-on at 0.5 m/s relative speed, gravity off. "
@@ -69,6 +69,7 @@ ContactCase binary_equal() {
 ContactCase binary_unequal() {
   ContactCase c;
   c.name = "binary_unequal";
+  c.arkode_tolerance = 1e-6;
   c.title = "Binary normal impact, grain vs 11.3 g projectile";
   c.description =
       "A paper grain hit by the paper's projectile (D = 1.5 cm, ρ = 6394 kg/m³, 11.3 g) at 1 m/s, gravity off; "
@@ -87,6 +88,7 @@ ContactCase binary_unequal() {
 ContactCase wall_impact() {
   ContactCase c;
   c.name = "wall_impact";
+  c.arkode_tolerance = 1e-6;
   c.title = "Sphere–wall normal impact";
   c.description =
       "A paper grain strikes a flat wall (z = 0) at 0.5 m/s, gravity off; the wall has infinite mass, so m* = m.";
@@ -238,7 +240,7 @@ ContactCase spinning_pair(bool opposite) {
                              const auto* ep = first_contact(r);
                              return ep && ep->ended() ? ep->restitution() : nan;
                            }});
-  const double inertia = 0.4 * m * grain_radius * grain_radius;
+  const double inertia = sphere_inertia(m, grain_radius);
   const double jn = 0.5 * m * (1.0 + e) * v0;
   const double w_after = opposite ? w0 : w0 - grain_radius * p.mu * jn / inertia;
   c.observables.push_back({"spin of sphere 0 after", "1/s", w_after,
