@@ -12,10 +12,24 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
+# Sanitizer builds (docs/reliability.md; .ci/run builds each): any report
+# fails the test (no recovery from undefined behaviour).
 option(IMPACTDEM_SANITIZE "Build with address + undefined-behaviour sanitizers" OFF)
 if(IMPACTDEM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+option(IMPACTDEM_TSAN "Build with the thread sanitizer (clang + libomp; docs/reliability.md)" OFF)
+if(IMPACTDEM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+# libFuzzer targets (clang only): coverage instrumentation everywhere, the
+# fuzzer's main only in tests/fuzz/ (tests/fuzz/CMakeLists.txt).
+option(IMPACTDEM_FUZZ "Build the libFuzzer targets (clang)" OFF)
+set(IMPACTDEM_FUZZ_SECONDS 45 CACHE STRING "Seconds each fuzz target runs under CTest (label fuzz)")
+if(IMPACTDEM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 option(IMPACTDEM_NATIVE "Tune for this CPU (-march=native)" OFF)
 if(IMPACTDEM_NATIVE)

@@ -13,7 +13,9 @@ packages=(
   nlohmann-json3-dev   # summary/provenance JSON
   libomp-dev           # OpenMP runtime headers (g++ uses libgomp)
   gnuplot-nox          # report plots (pngcairo)
+  parallel             # GNU parallel: the --case recipe of docs/impact.md (tested)
 )
+packages+=("$@")  # scripts/setup-ci-deps.sh adds the CI-only tools
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

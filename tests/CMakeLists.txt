@@ -7,17 +7,21 @@ foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE impactdem_core GTest::gtest_main)
+  # Every test has a timeout (a hang fails, it never blocks CI): unit tests
+  # take seconds, validation tests up to a few minutes on 2 loaded cores.
   if(name MATCHES "^unit_")
     set(label unit)
+    set(timeout 300)
   else()
     set(label validation)
+    set(timeout 1200)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label}
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # CLI end-to-end tests drive the built executable.
-foreach(t unit_cli unit_sweep)
+foreach(t unit_cli unit_sweep unit_durable_output unit_sweep_safety)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
     add_dependencies(${t} impactdem)
@@ -32,3 +36,11 @@ add_test(NAME layering_catches_engine_including_scene
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_probe
           -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_probe.cmake)
 set_tests_properties(layering layering_catches_engine_including_scene PROPERTIES LABELS unit TIMEOUT 60)
+
+# The OpenMP dynamic-team test interposes libgomp's GOMP_parallel (dlsym RTLD_NEXT).
+if(TARGET unit_omp_dynamic)
+  target_link_libraries(unit_omp_dynamic PRIVATE ${CMAKE_DL_LIBS})
+endif()
+
+add_subdirectory(fuzz)
+add_subdirectory(readers)

@@ -118,34 +118,55 @@ TEST(BedResume, KilledRunsResumeToIdenticalOutputs) {
 }
 
 TEST(BedResume, SigkillAtAnyMomentResumesIdentically) {
-  // A real kill: a child process runs the scene and is SIGKILLed at a
-  // moment after its first checkpoint; the parent resumes.
+  // A real kill: a child process runs the scene and is SIGKILLed once its
+  // checkpoint has reached a given step (in growth, in settling), a little
+  // after that checkpoint; the parent proves the kill came mid-run, then resumes.
   const std::string text = std::string(kScene) + "\n";
   Scene scene = load_scene_from_string(text, "resume.toml", {"bed.count=2000", "bed.size=[0.02,0.02,0.04]",
-                                                             "growth.steps=400", "settle.steps=400",
+                                                             "growth.steps=400", "settle.steps=800",
                                                              "output.checkpoint_every=100"});
+  const std::int64_t total = 1200;
   const fs::path full = fresh_dir("sig-full");
   ASSERT_EQ(run(scene, full, 2, false), 0);
-  for (const int delay_ms : {20, 120}) {
-    SCOPED_TRACE(delay_ms);
-    const fs::path d = fresh_dir("sig" + std::to_string(delay_ms));
+  for (const std::int64_t kill_after : {100, 600}) {
+    SCOPED_TRACE(kill_after);
+    const fs::path d = fresh_dir("sig" + std::to_string(kill_after));
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
       const int rc = run(scene, d, 1, false);
       ::_exit(rc);
     }
+    std::int64_t last_step = -1;  // none yet
+    fs::file_time_type last_time{};
+    auto checkpoint_step = [&]() {  // decoded only when the file changed
+      std::error_code ec;
+      const auto t = fs::last_write_time(d / "checkpoint.bin", ec);
+      if (ec || t == last_time) return last_step;
+      try {
+        last_step = bed::read_checkpoint(d / "checkpoint.bin").counters.step;
+        last_time = t;
+      } catch (const bed::CheckpointError&) {
+      }
+      return last_step;
+    };
     const auto t0 = std::chrono::steady_clock::now();
-    while (!fs::exists(d / "checkpoint.bin") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    while (checkpoint_step() < kill_after && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    std::this_thread::sleep_for(std::chrono::milliseconds(15));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
-    const bool killed = WIFSIGNALED(status);
-    if (!killed) std::cerr << "note: the child finished before the kill (delay " << delay_ms << " ms)\n";
+    // The kill happened, and before the end: the last checkpoint is short of it.
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child was not killed";
+    last_time = {};
+    const std::int64_t at = checkpoint_step();
+    ASSERT_GE(at, kill_after);
+    ASSERT_LT(at, total) << "the child had finished before the kill";
     ASSERT_EQ(run(scene, d, 2, true), 0);
     expect_same_outputs(full, d);
+    const auto prov = nlohmann::json::parse(slurp(d / "provenance.json"));
+    EXPECT_EQ(prov["resumed_from_step"].get<std::int64_t>(), at);  // it did resume, from there
     fs::remove_all(d);
   }
   fs::remove_all(full);

@@ -3,6 +3,7 @@
 // written), and byte-identical reruns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -138,6 +139,9 @@ TEST_P(CliBadInput, FailsWithOneMessageAndWritesNothing) {
   const fs::path out = dir_ / "out";
   const Result r = run(scene, out);
   EXPECT_NE(r.code, 0) << r.output;
+  // One message: a single line, the error (no trail of follow-up errors).
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_EQ(r.output.rfind("impactdem: error: ", 0), 0u) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ":" + std::to_string(b.line) + ":"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(b.key), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out)) << "output directory was created";

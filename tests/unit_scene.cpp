@@ -124,3 +124,63 @@ TEST(Scene, MissingDurationIsNamed) {
   const std::string msg = error_of(replace(kSpecExample, "duration = 0.01", ""));
   EXPECT_NE(msg.find("duration"), std::string::npos) << msg;
 }
+
+// inf and nan are valid TOML floats but no physical value: `!(x > 0)` let
+// inf through (run.duration = inf reached an undefined float → integer cast).
+TEST(Scene, InfAndNanAreRefusedEverywhere) {
+  struct Case {
+    std::string from, to, key;
+    int line;
+  };
+  for (const Case& c : {Case{"duration = 0.01", "duration = inf", "duration", 13},
+                        Case{"kn = 1000.0", "kn = +inf", "kn", 3},
+                        Case{"mu = 0.1", "mu = nan", "mu", 6},
+                        Case{"dt = 5e-6", "dt = inf", "dt", 11},
+                        Case{"interval = 1e-5", "interval = inf", "interval", 15},
+                        Case{"g = [0.0, 0.0, -9.8]", "g = [0.0, 0.0, -inf]", "g", 8},
+                        Case{"velocity = [0.0, 0.0, -0.5]", "velocity = [nan, 0.0, -0.5]", "velocity", 21},
+                        Case{"radius = 1e-3", "radius = inf", "radius", 23}}) {
+    SCOPED_TRACE(c.to);
+    const std::string msg = error_of(replace(kSpecExample, c.from, c.to));
+    ASSERT_FALSE(msg.empty()) << "accepted";
+    EXPECT_NE(msg.find("bad.toml:" + std::to_string(c.line) + ":"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.key + ": must be a finite number"), std::string::npos) << msg;
+  }
+  // through --set too
+  const std::string msg = error_of(kSpecExample, {"run.duration=inf"});
+  EXPECT_NE(msg.find("duration: must be a finite number"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(value from --set)"), std::string::npos) << msg;
+  // bed scenes: [bed], [projectile], [impact]
+  const std::string bed = "[bed]\ncount = 10\nradius = 1e-3\n[projectile]\nspeed = 1.0\n[impact]\nsteps = 10\n";
+  for (const char* set : {"bed.radius=inf", "bed.density=nan", "bed.size=[0.1,inf,0.1]", "bed.skin=inf",
+                          "projectile.speed=inf", "projectile.diameter=nan", "impact.splash_time=inf",
+                          "projectile.lateral_position=[0.0,nan]"}) {
+    SCOPED_TRACE(set);
+    EXPECT_NE(error_of(bed, {set}).find("must be a finite number"), std::string::npos) << error_of(bed, {set});
+  }
+}
+
+// --set on a section the scene format does not have: named as such, never
+// reported as line 0 of the file.
+TEST(Scene, SetOnAnUnknownSectionIsNamed) {
+  const std::string msg = error_of(kSpecExample, {"contcat.kn=5"});
+  EXPECT_NE(msg.find("--set contcat.kn=5: unknown section [contcat]"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("bad.toml:0:"), std::string::npos) << msg;
+  // an unknown key in a known section cites --set, not a line
+  const std::string key = error_of(kSpecExample, {"contact.kappa=5"});
+  EXPECT_NE(key.find("bad.toml (value from --set): [contact] kappa: unknown key"), std::string::npos) << key;
+}
+
+// A --set value that is not valid TOML is an error; only bare words
+// (method names) are taken as strings.
+TEST(Scene, SetValueThatIsNotTomlIsAnError) {
+  for (const char* set : {"contact.kn=1e3.5", "gravity.g=[0,0,-9.8", "contact.kn=5 N/m", "integrator.dt=5us2",
+                          "contact.kn=", "integrator.method=arkode!"}) {
+    SCOPED_TRACE(set);
+    const std::string msg = error_of(kSpecExample, {set});
+    EXPECT_NE(msg.find("value is not valid TOML"), std::string::npos) << msg;
+  }
+  // the bare word still works, and a quoted string too
+  EXPECT_EQ(error_of(kSpecExample, {"integrator.method=arkode"}), "");
+  EXPECT_EQ(error_of(kSpecExample, {"integrator.method=\"arkode\""}), "");
+}

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "output/checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "scene/scene_error.hpp"
 #include "study/sweep_spec.hpp"
@@ -152,8 +153,22 @@ TEST_F(Sweep, ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused) {
   const auto s = nlohmann::json::parse(slurp(ra / "summary.json"));
   for (const char* k : {"surface_height", "final_depth", "max_depth", "time_to_rest", "rest_criterion"})
     EXPECT_TRUE(s.contains(k)) << k;
-  // Depth is measured from the surface: the lowest point starts at or above h_s.
-  EXPECT_LE(s["projectile"]["start_gap_above_surface"].get<double>() * -1.0, 1e-12);
+  // The start (docs/impact.md): at h_s, or raised to the lowest height where
+  // it overlaps no grain (+0.1 µm). Checked against the settled bed's own
+  // positions: no overlap, and a raised start just clears some grain.
+  {
+    const bed::Checkpoint bed = bed::read_checkpoint(dir_ / "a" / "beds" / "rho0200" / "checkpoint.bin");
+    const auto& sp = s["projectile"]["start_position"];
+    const Vec3 start(sp[0].get<double>(), sp[1].get<double>(), sp[2].get<double>());
+    const double rp = 0.5 * s["projectile"]["diameter"].get<double>();
+    double clearance = 1e9;  // min over grains of |x_p − x_g| − (R_p + r_g), nearest images [m]
+    for (bed::Index i = 0; i < bed.state.size(); ++i)
+      clearance = std::min(clearance, bed.box.separation(start, bed.state.x[i]).norm() - rp - bed.state.radius[i]);
+    const double gap = s["projectile"]["start_gap_above_surface"].get<double>();
+    EXPECT_NEAR(start.z() - rp, s["surface_height"].get<double>() + gap, 1e-12);
+    EXPECT_GT(clearance, 0.0) << "the projectile starts inside a grain";
+    if (gap > 0.0) EXPECT_LE(clearance, 1e-7 + 1e-12) << "raised higher than needed (gap " << gap << " m)";
+  }
   // The second case reuses the bed: its preparation is not repeated.
   const auto bed_time = fs::last_write_time(dir_ / "a" / "beds" / "rho0200" / "checkpoint.bin");
   ASSERT_EQ(sh(exe() + " sweep " + (dir_ / "sweep.toml").string() + " --quiet --threads 1 --case rho0200-m0.20g-u0.50 -o " +
@@ -177,16 +192,21 @@ TEST_F(Sweep, KilledSweepResumesAndKeepsFinishedRuns) {
           nullptr);
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  // Killed once its impact has started (its run directory exists), and the
+  // kill is proven: the process died of the signal, before its summary.
+  const fs::path second = out / "runs" / "rho0200-m0.42g-u0.50";
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(second) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  // (if the kill came after it finished, the rerun below still must not redo anything)
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the case finished before the kill";
+  ASSERT_FALSE(fs::exists(second / "summary.json")) << "killed after it finished";
   // The same sweep command again: the finished case is kept, the other completed.
   std::string log;
   ASSERT_EQ(sh(sweep, &log), 0) << log;
-  EXPECT_TRUE(log.find("2 cases (1 finished already)") != std::string::npos ||
-              log.find("2 cases (2 finished already)") != std::string::npos)
-      << log;
+  EXPECT_NE(log.find("2 cases (1 finished already)"), std::string::npos) << log;
   EXPECT_EQ(fs::last_write_time(first), kept_time);
   EXPECT_EQ(slurp(first), kept);
   EXPECT_TRUE(fs::exists(out / "runs" / "rho0200-m0.42g-u0.50" / "summary.json"));

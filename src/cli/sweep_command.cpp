@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "study/sweep_runner.hpp"
+#include "study/sweep_worker.hpp"
 
 namespace impactdem::cli {
 
@@ -10,6 +11,7 @@ void add_sweep_command(CLI::App& app) {
   struct Args {
     std::string file, out, case_id, bed_id;
     int jobs = 1, threads = 0;
+    long lock_timeout = 24 * 3600;
     bool list = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -22,7 +24,11 @@ void add_sweep_command(CLI::App& app) {
   c->add_option("--case", a->case_id, "Run one case (preparing or waiting for its bed): for job arrays");
   c->add_option("--bed", a->bed_id, "Prepare one bed only");
   c->add_flag("-q,--quiet", a->quiet, "No progress lines");
+  c->add_option("--lock-timeout", a->lock_timeout,
+                "Seconds to wait for a bed or case another process holds before giving up (default: a day)")
+      ->check(CLI::NonNegativeNumber);
   c->callback([a] {
+    if (!a->bed_id.empty() || !a->case_id.empty()) tie_to_sweep_parent();  // a --jobs worker dies with its parent
     const SweepSpec spec = load_sweep(a->file);
     if (a->list) {
       for (const auto& k : spec.cases) std::cout << k.id << "\n";
@@ -35,6 +41,7 @@ void add_sweep_command(CLI::App& app) {
     o.threads = a->threads;
     o.progress = !a->quiet;
     o.command_line = command_line();
+    o.lock_timeout = std::chrono::seconds(a->lock_timeout);
     int rc = 0;
     if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
     else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);

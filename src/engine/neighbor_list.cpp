@@ -10,6 +10,7 @@ namespace impactdem::bed {
 
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& id, const CellGrid& grid,
                          const PeriodicBox& box, double cutoff_in, int threads) {
+  omp_set_dynamic(0);  // the second region below reuses the first's split: same team size (OMP_DYNAMIC=true breaks it)
   cutoff = cutoff_in;
   const Index n = static_cast<Index>(x.size());
   const double cut2 = cutoff * cutoff;

@@ -69,7 +69,7 @@ class Reader {
 
  private:
   void need(std::size_t n) const {
-    if (pos_ + n > b_.size()) fail("the file is truncated");
+    if (n > b_.size() - pos_) fail("the file is truncated");  // (pos_ + n could wrap around)
   }
   const std::string& b_;
   std::size_t pos_;

@@ -1,7 +1,12 @@
 #include "output/output_dir.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -13,17 +18,79 @@ OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
 }
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
-  const auto tmp = path.parent_path() /
-                   ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
+namespace {
+
+// Test seam (docs/reliability.md): IMPACTDEM_FAIL_WRITE_AFTER=N makes every
+// write_file_atomic of this process after its first N fail as a full disk
+// would (ENOSPC, after part of the bytes). Unset: no effect.
+bool injected_write_failure() {
+  static const long after = [] {
+    const char* v = std::getenv("IMPACTDEM_FAIL_WRITE_AFTER");
+    return v && *v ? std::strtol(v, nullptr, 10) : -1L;
+  }();
+  static std::atomic<long> writes{0};
+  return after >= 0 && writes.fetch_add(1) >= after;
+}
+
+[[noreturn]] void write_error(const std::filesystem::path& path, const std::string& what, int err) {
+  throw std::runtime_error("cannot write " + path.string() + ": " + what + ": " + std::strerror(err) +
+                           " (the previous version of the file, if any, is unchanged)");
+}
+
+// All of `data` to `fd`, retrying short writes and EINTR; false with errno set on failure.
+bool write_all(int fd, const char* data, std::size_t size, bool fail_half_way) {
+  if (fail_half_way) {
+    if (::write(fd, data, size / 2) < 0) return false;
+    errno = ENOSPC;
+    return false;
   }
-  std::filesystem::rename(tmp, path);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+// Durable atomic replace: a temporary of a name unique to this process and
+// call (.NAME.tmp.PID.K) in the target directory, written in full and
+// fsync'ed, renamed over NAME, then the directory fsync'ed so that the rename
+// itself survives a crash. On any error the temporary is removed and NAME is
+// left as it was (docs/reliability.md).
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  static std::atomic<unsigned long> counter{0};
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  const auto tmp = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                          std::to_string(counter.fetch_add(1)));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) write_error(path, "cannot create a temporary file in " + dir.string(), errno);
+  const bool written = write_all(fd, content.data(), content.size(), injected_write_failure()) && ::fsync(fd) == 0;
+  const int err = errno;
+  if (::close(fd) != 0 && written) {
+    const int close_err = errno;
+    ::unlink(tmp.c_str());
+    write_error(path, "closing the temporary file", close_err);
+  }
+  if (!written) {
+    ::unlink(tmp.c_str());
+    write_error(path, "writing " + std::to_string(content.size()) + " bytes", err);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int rename_err = errno;
+    ::unlink(tmp.c_str());
+    write_error(path, "renaming the temporary file", rename_err);
+  }
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0 || ::fsync(dfd) != 0) {
+    const int dir_err = errno;
+    if (dfd >= 0) ::close(dfd);
+    write_error(path, "syncing the directory " + dir.string(), dir_err);
+  }
+  ::close(dfd);
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) const {

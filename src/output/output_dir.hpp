@@ -1,6 +1,6 @@
 #pragma once
 // Output directories: files appear whole or not at all (written to a
-// temporary name in the same directory, then renamed), and a run validates
+// temporary name in the same directory, synced, then renamed), and a run validates
 // its input before the directory is created, so bad input leaves nothing.
 #include <chrono>
 #include <filesystem>
@@ -25,7 +25,10 @@ class OutputDir {
   std::filesystem::path dir_;
 };
 
-// Write `content` to `path` atomically (temp file + rename).
+// Write `content` to `path` atomically and durably: a temporary file unique
+// to this call in the same directory, fsync, rename, fsync of the directory.
+// Errors (a full disk, an unwritable directory) throw std::runtime_error
+// naming `path`; the temporary is removed and the old `path` is untouched.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 // provenance.json: version/commit, compiler and flags, resolved scene, seed,

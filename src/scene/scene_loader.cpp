@@ -1,5 +1,7 @@
 // TOML → Scene (SPEC §4). Sections are read in the order of the SPEC; each
 // value is range-checked where it is read so the error cites its line.
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -113,6 +115,31 @@ void read_projectile(const toml::table& t, const std::string& file, ProjectileSe
   s.finish();
 }
 
+// The top-level tables and arrays of tables a scene may have (docs/scenes.md).
+const std::set<std::string, std::less<>>& known_sections() {
+  static const std::set<std::string, std::less<>> known = {
+      "contact", "gravity", "integrator", "run", "output", "wall", "particle",
+      "bed", "growth", "settle", "projectile", "impact"};
+  return known;
+}
+
+// A --set value: TOML syntax; a bare word (letters, digits, '_', '-',
+// starting with a letter) is taken as a string (--set integrator.method=arkode).
+// Anything else that is not valid TOML is an error, never a string.
+toml::table parse_override_value(const std::string& text, const std::string& value, const std::string& file) {
+  try {
+    return toml::parse("v = " + value);
+  } catch (const toml::parse_error& e) {
+    const bool bare_word = !value.empty() && std::isalpha(static_cast<unsigned char>(value[0])) &&
+                           std::all_of(value.begin(), value.end(), [](char c) {
+                             return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                           });
+    if (bare_word) return toml::parse("v = \"" + value + "\"");
+    throw SceneError(file + ": --set " + text + ": value is not valid TOML (" + std::string(e.description()) +
+                     "); quote strings that are not bare words: --set 'section.key=\"text\"'");
+  }
+}
+
 // "section.key=value" (value in TOML syntax) → root[section][key] = value.
 void apply_override(toml::table& root, const std::string& text, const std::string& file) {
   const auto eq = text.find('=');
@@ -122,18 +149,10 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
   const std::string section = text.substr(0, dot);
   const std::string key = text.substr(dot + 1, eq - dot - 1);
   const std::string value = text.substr(eq + 1);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error& e) {
-    // Bare words are taken as strings: --set integrator.method=arkode
-    try {
-      parsed = toml::parse("v = \"" + value + "\"");
-    } catch (const toml::parse_error&) {
-      throw SceneError(file + ": --set " + text + ": value is not valid TOML: " +
-                       std::string(e.description()));
-    }
-  }
+  if (!known_sections().contains(section))
+    throw SceneError(file + ": --set " + text + ": unknown section [" + section + "]");
+  if (key.empty()) throw SceneError(file + ": --set " + text + ": expected section.key=value");
+  toml::table parsed = parse_override_value(text, value, file);
   toml::node* sec = root.get(section);
   if (!sec) sec = &root.insert_or_assign(section, toml::table{}).first->second;
   if (!sec->is_table())
@@ -150,9 +169,7 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
     s << root;
     scene.resolved_toml = s.str();
   }
-  static const std::set<std::string, std::less<>> known = {
-      "contact", "gravity", "integrator", "run", "output", "wall", "particle",
-      "bed", "growth", "settle", "projectile", "impact"};
+  const auto& known = known_sections();
   for (auto&& [key, node] : root)
     if (!known.contains(key.str()))
       throw SceneError(file + ":" + std::to_string(node.source().begin.line) + ": unknown section or key '" +

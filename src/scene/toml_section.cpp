@@ -1,5 +1,6 @@
 #include "scene/toml_section.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace impactdem {
@@ -30,12 +31,27 @@ const toml::node* TomlSection::find(std::string_view key) {
   return table_.get(key);
 }
 
+// Every number of a scene is a physical quantity: inf and nan (valid TOML
+// floats) are refused here, before any range check (`!(x > 0)` would let
+// inf through, docs/scenes.md).
+double TomlSection::finite_number(const toml::node& e, const toml::node& where, std::string_view key,
+                                  const char* expected) const {
+  double v = 0.0;
+  if (auto d = e.value_exact<double>()) v = *d;
+  else if (auto i = e.value_exact<std::int64_t>()) v = static_cast<double>(*i);
+  else fail_at(where.source(), key, expected);
+  if (!std::isfinite(v)) {
+    std::ostringstream s;
+    s << "must be a finite number (got " << v << ")";
+    fail_at(where.source(), key, s.str());
+  }
+  return v;
+}
+
 bool TomlSection::read(std::string_view key, double& out) {
   const toml::node* n = find(key);
   if (!n) return false;
-  if (auto v = n->value_exact<double>()) out = *v;
-  else if (auto i = n->value_exact<std::int64_t>()) out = static_cast<double>(*i);
-  else fail_at(n->source(), key, "expected a number");
+  out = finite_number(*n, *n, key, "expected a number");
   return true;
 }
 
@@ -76,12 +92,7 @@ bool TomlSection::read(std::string_view key, Vec3& out) {
   if (!n) return false;
   const toml::array* a = n->as_array();
   if (!a || a->size() != 3) fail_at(n->source(), key, "expected an array of 3 numbers");
-  for (std::size_t c = 0; c < 3; ++c) {
-    const toml::node& e = *a->get(c);
-    if (auto v = e.value_exact<double>()) out[c] = *v;
-    else if (auto i = e.value_exact<std::int64_t>()) out[c] = static_cast<double>(*i);
-    else fail_at(n->source(), key, "expected an array of 3 numbers");
-  }
+  for (std::size_t c = 0; c < 3; ++c) out[c] = finite_number(*a->get(c), *n, key, "expected an array of 3 numbers");
   return true;
 }
 
@@ -89,15 +100,9 @@ bool TomlSection::read_pair(std::string_view key, double& a, double& b) {
   const toml::node* n = find(key);
   if (!n) return false;
   const toml::array* arr = n->as_array();
-  auto number = [&](std::size_t c) {
-    const toml::node& e = *arr->get(c);
-    if (auto v = e.value_exact<double>()) return *v;
-    if (auto i = e.value_exact<std::int64_t>()) return static_cast<double>(*i);
-    fail_at(n->source(), key, "expected an array of 2 numbers");
-  };
   if (!arr || arr->size() != 2) fail_at(n->source(), key, "expected an array of 2 numbers");
-  a = number(0);
-  b = number(1);
+  a = finite_number(*arr->get(0), *n, key, "expected an array of 2 numbers");
+  b = finite_number(*arr->get(1), *n, key, "expected an array of 2 numbers");
   return true;
 }
 

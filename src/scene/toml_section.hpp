@@ -44,6 +44,9 @@ class TomlSection {
 
  private:
   const toml::node* find(std::string_view key);
+  // The number in `e` (an integer or a float), refusing inf and nan; errors cite `where`.
+  double finite_number(const toml::node& e, const toml::node& where, std::string_view key,
+                       const char* expected) const;
   [[noreturn]] void fail_at(const toml::source_region& where, std::string_view key,
                             const std::string& what) const;
   std::string location(const toml::source_region& where) const;

@@ -23,8 +23,8 @@
 
 #include "runs/impact_run.hpp"
 #include "output/output_dir.hpp"
-
-extern char** environ;
+#include "study/sweep_lock.hpp"
+#include "study/sweep_worker.hpp"
 
 namespace impactdem {
 namespace fs = std::filesystem;
@@ -45,12 +45,6 @@ bool completed(const fs::path& dir) {
   return s.is_object() && s.value("status", "") == "completed";
 }
 
-std::string host_name() {
-  char b[256] = {0};
-  gethostname(b, sizeof b - 1);
-  return b;
-}
-
 int default_threads(const SweepOptions& o) {
   if (o.threads > 0) return o.threads;
   return std::max(1, omp_get_num_procs() / std::max(1, o.jobs));
@@ -69,7 +63,7 @@ pid_t spawn_self(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, self.c_str(), &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, self.c_str(), &fa, nullptr, argv.data(), sweep_worker_environment());
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error("cannot start a sweep worker: " + std::string(strerror(rc)));
   return pid;
@@ -126,7 +120,8 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
       const Task t = *it;
       tasks.erase(it);
       const pid_t pid = spawn_self({"sweep", t.spec->file.string(), "-o", o.out_dir.string(), t.kind, t.id,
-                                    "--threads", std::to_string(default_threads(o)), "--quiet"},
+                                    "--threads", std::to_string(default_threads(o)), "--quiet",
+                                    "--lock-timeout", std::to_string(o.lock_timeout.count())},
                                    logs / (t.id + ".log"));
       running[pid] = {t, std::chrono::steady_clock::now()};
     }
@@ -163,51 +158,31 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
 
 bool case_finished(const fs::path& case_dir) { return completed(case_dir); }
 
+// The bed under its lock (sweep_lock.hpp): whoever holds it prepares the bed,
+// the others wait and then find it ready. A bed killed part-way resumes from
+// its checkpoint when it has one; without one (killed before its first
+// checkpoint: only vtk/ or a series) it starts afresh — never "resume" from
+// nothing (docs/reliability.md).
 fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& o) {
   const fs::path bed_dir = o.out_dir / "beds" / bed_id;
-  const fs::path lock = o.out_dir / "beds" / (bed_id + ".lock");
   fs::create_directories(bed_dir.parent_path());
-  auto last_note = std::chrono::steady_clock::now();
-  while (!bed_ready(bed_dir)) {
-    const int fd = ::open(lock.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
-    if (fd >= 0) {
-      const std::string who = host_name() + " " + std::to_string(::getpid()) + "\n";
-      if (::write(fd, who.data(), who.size()) < 0) { /* the lock stands without its note */ }
-      ::close(fd);
-      try {
-        const Scene scene = load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
-        RunOptions ro;
-        ro.out_dir = bed_dir;
-        ro.threads = default_threads(o);
-        ro.resume = fs::exists(bed_dir) && !fs::is_empty(bed_dir);
-        ro.progress = o.progress;
-        ro.command_line = o.command_line;
-        if (o.progress) std::fprintf(stderr, "sweep: preparing bed %s in %s\n", bed_id.c_str(), bed_dir.c_str());
-        const int rc = prepare_bed(scene, ro);
-        fs::remove(lock);
-        if (rc != 0) throw std::runtime_error("bed " + bed_id + " failed (exit " + std::to_string(rc) + ")");
-      } catch (...) {
-        fs::remove(lock);
-        throw;
-      }
-      break;
-    }
-    // Someone else holds the lock: a dead holder on this host is stale.
-    std::ifstream in(lock);
-    std::string host;
-    long pid = 0;
-    in >> host >> pid;
-    if (host == host_name() && pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::fprintf(stderr, "sweep: removing the stale lock of bed %s (process %ld is gone)\n", bed_id.c_str(), pid);
-      fs::remove(lock);
-      continue;
-    }
-    if (std::chrono::steady_clock::now() - last_note > std::chrono::seconds(60) || o.progress) {
-      std::fprintf(stderr, "sweep: waiting for bed %s (prepared by %s process %ld)\n", bed_id.c_str(), host.c_str(), pid);
-      last_note = std::chrono::steady_clock::now();
-    }
-    std::this_thread::sleep_for(std::chrono::seconds(2));
-  }
+  if (bed_ready(bed_dir)) return bed_dir;
+  const SweepLock lock(o.out_dir / "beds" / (bed_id + ".lock"), "bed " + bed_id, o.lock_timeout);
+  if (bed_ready(bed_dir)) return bed_dir;  // prepared by the holder we waited for
+  const Scene scene = load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
+  RunOptions ro;
+  ro.out_dir = bed_dir;
+  ro.threads = default_threads(o);
+  ro.resume = fs::exists(bed_dir / "checkpoint.bin");
+  ro.progress = o.progress;
+  ro.command_line = o.command_line;
+  if (o.progress)
+    std::fprintf(stderr, "sweep: %s bed %s in %s\n", ro.resume ? "resuming" : "preparing", bed_id.c_str(),
+                 bed_dir.c_str());
+  ledger_note(o.out_dir, ro.resume ? "resume-bed" : "start-bed", bed_id);
+  const int rc = prepare_bed(scene, ro);
+  ledger_note(o.out_dir, rc == 0 ? "end-bed" : "failed-bed", bed_id);
+  if (rc != 0) throw std::runtime_error("bed " + bed_id + " failed (exit " + std::to_string(rc) + ")");
   return bed_dir;
 }
 
@@ -219,6 +194,14 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
     return 0;
   }
   const fs::path bed_dir = ensure_bed(spec, c.bed_id, o);
+  // One process per case at a time (two sweeps, --jobs beside --case): the
+  // second waits, then finds it finished.
+  fs::create_directories(case_dir.parent_path());
+  const SweepLock lock(o.out_dir / "runs" / (c.id + ".lock"), "case " + c.id, o.lock_timeout);
+  if (case_finished(case_dir)) {
+    std::fprintf(stderr, "sweep: %s was finished by another process\n", c.id.c_str());
+    return 0;
+  }
   const Scene scene = load_scene(spec.scene.string(), c.overrides);
   RunOptions ro;
   ro.out_dir = case_dir;
@@ -226,7 +209,10 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   ro.resume = fs::exists(case_dir) && !fs::is_empty(case_dir);
   ro.progress = o.progress;
   ro.command_line = o.command_line;
-  return run_impact_from_bed(scene, bed_dir, ro);
+  ledger_note(o.out_dir, "start", c.id);
+  const int rc = run_impact_from_bed(scene, bed_dir, ro);
+  ledger_note(o.out_dir, rc == 0 ? "end" : "failed", c.id);
+  return rc;
 }
 
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }

@@ -6,9 +6,12 @@
 //   DIR/runs/<case_id>/            one impact per case, its own provenance
 // A case is finished when its summary.json says "completed"; a killed sweep
 // re-run with the same command skips finished cases and resumes the rest.
-// Beds are prepared under a lock file (DIR/beds/<bed_id>.lock, created with
-// O_EXCL) so that several processes — `--jobs`, or cluster jobs through
-// `--case` — prepare each bed once and the others wait for it.
+// Beds are prepared, and cases run, under flock(2) locks
+// (DIR/beds/<bed_id>.lock, DIR/runs/<case_id>.lock; study/sweep_lock.hpp)
+// so that several processes — two sweeps, `--jobs`, cluster jobs through
+// `--case` — prepare each bed and run each case once; the others wait for it.
+// DIR/ledger.txt records every start and end.
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +26,9 @@ struct SweepOptions {
   int threads = 0;       // per process; 0 = cores / jobs
   bool progress = true;
   std::string command_line;
+  // How long to wait for a bed or case lock held by another process
+  // (sweep_lock.hpp) before giving up with an error naming the holder.
+  std::chrono::seconds lock_timeout{24 * 3600};
 };
 
 // All cases, `jobs` at a time: beds first, each case as soon as its bed is

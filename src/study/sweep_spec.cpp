@@ -112,6 +112,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
         if (auto d = e.value_exact<double>()) v.push_back(*d);
         else if (auto i = e.value_exact<std::int64_t>()) v.push_back(static_cast<double>(*i));
         else gs.fail(key, "expected a non-empty array of numbers");
+        if (!std::isfinite(v.back())) gs.fail(key, "every value must be a finite number");  // inf, nan
       }
       return v;
     };

@@ -1,0 +1,47 @@
+// Fuzz target: the checkpoint decoder (decode_checkpoint). Input byte 0
+// chooses what the rest is: even — a whole file (header and all); odd — a
+// payload, wrapped here in a valid header with its true checksum, so that
+// the fuzzer reaches the payload parser past the checksum. A damaged
+// checkpoint must end in a CheckpointError.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "output/checkpoint.hpp"
+#include "output/fnv1a.hpp"
+
+namespace {
+template <class T>
+void put(std::string& s, const T& v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+void put_str(std::string& s, const std::string& v) {
+  put<std::uint64_t>(s, v.size());
+  s += v;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  std::string bytes;
+  const std::string rest(reinterpret_cast<const char*>(data) + 1, size - 1);
+  if (data[0] % 2 == 0) {
+    bytes = rest;
+  } else {  // the layout of docs/bed.md / checkpoint.hpp
+    bytes = "IMPACTDEM-BED-CHECKPOINT\n";
+    put<std::uint32_t>(bytes, impactdem::bed::kCheckpointFormat);
+    put<std::uint32_t>(bytes, 0x01020304u);
+    put_str(bytes, "fuzz build");
+    put<std::uint64_t>(bytes, 0);
+    put_str(bytes, "fuzz.toml");
+    put<std::uint64_t>(bytes, rest.size());
+    put<std::uint64_t>(bytes, impactdem::fnv1a(rest.data(), rest.size()));
+    bytes += rest;
+  }
+  try {
+    impactdem::bed::decode_checkpoint(bytes, "fuzz.bin");
+  } catch (const impactdem::bed::CheckpointError&) {
+  }
+  return 0;
+}

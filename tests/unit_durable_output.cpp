@@ -1,0 +1,144 @@
+// Durable output (docs/reliability.md): a write that fails — a full disk, an
+// unwritable directory — is an error naming the file, exits non-zero, leaves
+// no temporary behind and the previous version of every file intact.
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "output/output_dir.hpp"
+
+namespace fs = std::filesystem;
+using namespace impactdem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result sh(const std::string& cmd) {
+  Result r{0, ""};
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Names in `dir` that look like a temporary of write_file_atomic.
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> t;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) t.push_back(e.path().string());
+  return t;
+}
+
+// One grain dropped on the floor: trajectory.csv, summary.json, provenance.json.
+const char* kDrop = R"([run]
+duration = 0.002
+[output]
+interval = 1e-5
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+[[particle]]
+position = [0.0, 0.0, 0.0011]
+velocity = [0.0, 0.0, -0.5]
+radius = 1e-3
+density = 200.0
+)";
+
+class Durable : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("impactdem_durable_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "drop.toml") << kDrop;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  Result run(const fs::path& out, const std::string& env = "", const std::string& extra = "") {
+    return sh(env + " " + IMPACTDEM_EXE + " run " + (dir_ / "drop.toml").string() + " -o " + out.string() + " " + extra);
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Durable, ReplacesWholeAndLeavesNoTemporary) {
+  write_file_atomic(dir_ / "a.txt", "first");
+  write_file_atomic(dir_ / "a.txt", "second version");
+  EXPECT_EQ(slurp(dir_ / "a.txt"), "second version");
+  EXPECT_TRUE(temporaries(dir_).empty());
+}
+
+TEST_F(Durable, UnwritableDirectoryNamesThePathAndKeepsNothingHalfWritten) {
+  // A regular file where the directory should be: refused even for root
+  // (permission bits do not stop root).
+  std::ofstream(dir_ / "not-a-dir") << "x";
+  try {
+    write_file_atomic(dir_ / "not-a-dir" / "summary.json", "{}");
+    FAIL() << "wrote into a file";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find((dir_ / "not-a-dir" / "summary.json").string()), std::string::npos) << m;
+    EXPECT_NE(m.find("Not a directory"), std::string::npos) << m;
+  }
+  EXPECT_EQ(slurp(dir_ / "not-a-dir"), "x");
+}
+
+// The test seam IMPACTDEM_FAIL_WRITE_AFTER=1: the run's first file write
+// succeeds, the second fails half-way with ENOSPC, as on a full disk.
+TEST_F(Durable, InjectedFullDiskFailsTheRunAndKeepsEarlierOutputs) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run(out).code, 0);
+  const std::string trajectory = slurp(out / "trajectory.csv"), summary = slurp(out / "summary.json");
+  ASSERT_FALSE(summary.empty());
+  // Rerun a longer scene into the same directory with the second write failing.
+  const Result r = run(out, "IMPACTDEM_FAIL_WRITE_AFTER=1", "--set run.duration=0.003");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (out / "summary.json").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  EXPECT_TRUE(temporaries(out).empty());
+  EXPECT_NE(slurp(out / "trajectory.csv"), trajectory);  // the first write did happen (the seam counted right)
+  EXPECT_EQ(slurp(out / "summary.json"), summary);      // the failed one left the old file
+}
+
+// A real full disk: a 64 KiB tmpfs (needs mount(2), i.e. root with
+// CAP_SYS_ADMIN; skipped elsewhere — the injected failure above covers the path).
+TEST_F(Durable, RealFullDiskOnASmallTmpfs) {
+  const fs::path mnt = dir_ / "tiny";
+  fs::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno) << ")";
+  const fs::path out = mnt / "out";
+  const Result small = run(out);  // ≈ 20 KB of trajectory: fits
+  const std::string trajectory = slurp(out / "trajectory.csv");
+  // 0.2 s of trajectory (≈ 2 MB) cannot fit
+  const Result big = run(out, "", "--set run.duration=0.2");
+  const std::string after = slurp(out / "trajectory.csv");
+  const auto left = temporaries(out);
+  ::umount(mnt.c_str());
+  ASSERT_EQ(small.code, 0) << small.output;
+  EXPECT_NE(big.code, 0) << big.output;
+  EXPECT_NE(big.output.find("cannot write " + (out / "trajectory.csv").string()), std::string::npos) << big.output;
+  EXPECT_NE(big.output.find("No space left on device"), std::string::npos) << big.output;
+  EXPECT_EQ(after, trajectory);
+  EXPECT_TRUE(left.empty());
+}
