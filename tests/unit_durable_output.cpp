@@ -142,3 +142,27 @@ TEST_F(Durable, RealFullDiskOnASmallTmpfs) {
   EXPECT_EQ(after, trajectory);
   EXPECT_TRUE(left.empty());
 }
+
+// A kill -9 during a write leaves a temporary nothing could remove; the next
+// run in the directory removes those of dead processes of this host, and
+// leaves a live process's (or another host's) alone.
+TEST_F(Durable, StaleTemporariesOfDeadProcessesAreRemovedByTheNextRun) {
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / "vtk");
+  const std::string h = host;
+  const fs::path stale = out / (".series.csv.tmp." + h + "." + std::to_string(dead) + ".3");
+  const fs::path stale_vtk = out / "vtk" / (".bed_0.vtp.tmp." + h + "." + std::to_string(dead) + ".0");
+  const fs::path live = out / (".summary.json.tmp." + h + "." + std::to_string(::getpid()) + ".0");
+  const fs::path other_host = out / (".summary.json.tmp.some-other-host." + std::to_string(dead) + ".0");
+  for (const auto& p : {stale, stale_vtk, live, other_host}) std::ofstream(p) << "half";
+  ASSERT_EQ(run(out).code, 0);
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(stale_vtk));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other_host));
+}

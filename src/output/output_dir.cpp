@@ -1,6 +1,7 @@
 #include "output/output_dir.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -11,11 +12,49 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace impactdem {
 
+namespace {
+
+std::string host_name() {
+  char b[256] = {0};
+  ::gethostname(b, sizeof b - 1);
+  return b;
+}
+
+// ".NAME.tmp.HOST.PID.K" of write_file_atomic: the pid if HOST is this host, else -1.
+long temporary_of_this_host(const std::string& file) {
+  const std::string tag = ".tmp." + host_name() + ".";
+  const auto at = file.rfind(tag);
+  if (file.empty() || file[0] != '.' || at == std::string::npos) return -1;
+  const std::string rest = file.substr(at + tag.size());  // PID.K
+  const auto dot = rest.find('.');
+  if (dot == std::string::npos || dot == 0 || rest.find_first_not_of("0123456789.") != std::string::npos) return -1;
+  return std::stol(rest.substr(0, dot));
+}
+
+}  // namespace
+
+// A kill -9 in the middle of a write leaves its temporary behind (nothing can
+// remove it then). The next run in the directory removes those of processes of
+// this host that are gone — never another host's (docs/reliability.md).
+void remove_stale_temporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> dirs{dir};
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.is_directory(ec)) dirs.push_back(e.path());
+  for (const auto& d : dirs)
+    for (const auto& e : std::filesystem::directory_iterator(d, ec)) {
+      const long pid = temporary_of_this_host(e.path().filename().string());
+      if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+    }
+}
+
 OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
+  remove_stale_temporaries(dir_);
 }
 
 namespace {
@@ -56,15 +95,16 @@ bool write_all(int fd, const char* data, std::size_t size, bool fail_half_way) {
 
 }  // namespace
 
-// Durable atomic replace: a temporary of a name unique to this process and
-// call (.NAME.tmp.PID.K) in the target directory, written in full and
+// Durable atomic replace: a temporary of a name unique to this host, process
+// and call (.NAME.tmp.HOST.PID.K) in the target directory, written in full and
 // fsync'ed, renamed over NAME, then the directory fsync'ed so that the rename
 // itself survives a crash. On any error the temporary is removed and NAME is
 // left as it was (docs/reliability.md).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
   static std::atomic<unsigned long> counter{0};
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
-  const auto tmp = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+  static const std::string host = host_name();
+  const auto tmp = dir / ("." + path.filename().string() + ".tmp." + host + "." + std::to_string(::getpid()) + "." +
                           std::to_string(counter.fetch_add(1)));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) write_error(path, "cannot create a temporary file in " + dir.string(), errno);

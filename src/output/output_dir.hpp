@@ -31,6 +31,11 @@ class OutputDir {
 // naming `path`; the temporary is removed and the old `path` is untouched.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+// Removes the temporaries (.NAME.tmp.HOST.PID.K) left in `dir` and its
+// immediate subdirectories by processes of this host that are gone (a kill -9
+// during a write). OutputDir's constructor calls it.
+void remove_stale_temporaries(const std::filesystem::path& dir);
+
 // provenance.json: version/commit, compiler and flags, resolved scene, seed,
 // threads, command line, start/end times (SPEC §3).
 struct RunClock {
