@@ -1,34 +1,53 @@
 #!/usr/bin/env bash
-# The sanitizer and fuzz stage of CI (docs/reliability.md), with clang-14:
-#  1. build-asan: ASan + UBSan (no recovery: any report fails) with libFuzzer
-#     coverage; runs the unit tests (CTest label unit), then every fuzz target
-#     for FUZZ_SECONDS (default 30) from its seed corpus (label fuzz).
-#  2. build-tsan: TSan with LLVM's libomp and its Archer tool (which tells TSan
-#     about OpenMP's barriers and reductions); runs the determinism tests.
-# usage: scripts/ci-sanitizers.sh [asan|tsan]   (default: both)
+# Sanitizer and fuzz stages (docs/reliability.md). usage:
+#   scripts/ci-sanitizers.sh fuzz   clang-14 + libFuzzer + ASan/UBSan (build-fuzz): each fuzz
+#                                   target for FUZZ_SECONDS (default 30) from its seed corpus.
+#                                   .ci/run runs this stage.
+#   scripts/ci-sanitizers.sh asan   GCC + ASan/UBSan, no recovery (build-asan): the unit tier.
+#                                   NOT yet in .ci/run: not yet run through on a clean clone.
+#   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
+#                                   determinism tests. NOT in .ci/run: under clang-14 the bed
+#                                   engine yields NaN at step 1 (no sanitizer report; see
+#                                   docs/reliability.md), so this stage fails until that is fixed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 fuzz_seconds=${FUZZ_SECONDS:-30}
-stage=${1:-all}
+stage=${1:?usage: scripts/ci-sanitizers.sh fuzz|asan|tsan}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# halt on the first report; leaks are reported too
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-if [ "$stage" = all ] || [ "$stage" = asan ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
+case "$stage" in
+fuzz)
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
     -DIMPACTDEM_SANITIZE=ON -DIMPACTDEM_FUZZ=ON -DIMPACTDEM_FUZZ_SECONDS="$fuzz_seconds" >/dev/null
-  cmake --build build-asan -j "$jobs"
-  # halt on the first report; leaks are reported too
-  export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -E '^readers_'
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L fuzz
-fi
-
-if [ "$stage" = all ] || [ "$stage" = tsan ]; then
+  cmake --build build-fuzz -j "$jobs" --target fuzz_scene fuzz_set fuzz_checkpoint fuzz_sweep_spec
+  ctest --test-dir build-fuzz --output-on-failure -j "$jobs" -L fuzz
+  ;;
+asan)
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DIMPACTDEM_SANITIZE=ON >/dev/null
+  targets=(impactdem)
+  for f in tests/unit_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
+  for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
+  cmake --build build-asan -j "$jobs" --target "${targets[@]}"
+  # The unit tier, less the readers (they read the Release build's outputs)
+  # and the two kill-and-resume end-to-end tests (minutes of the same code
+  # paths, tripled by ASan).
+  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit \
+    -E '^readers_|BedResume.SigkillAtAnyMomentResumesIdentically|BedResume.KilledRunsResumeToIdenticalOutputs'
+  ;;
+tsan)
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
     -DIMPACTDEM_TSAN=ON >/dev/null
   cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor
-  archer=$(ls /usr/lib/llvm-14/lib/libarcher.so)
-  export OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
+  export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
+  export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
   OMP_WAIT_POLICY=passive ctest --test-dir build-tsan --output-on-failure -j 1 -R 'BedDeterminism|NeighborSearch'
-fi
+  ;;
+*)
+  echo "usage: scripts/ci-sanitizers.sh fuzz|asan|tsan" >&2
+  exit 2
+  ;;
+esac

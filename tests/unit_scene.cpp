@@ -184,3 +184,30 @@ TEST(Scene, SetValueThatIsNotTomlIsAnError) {
   EXPECT_EQ(error_of(kSpecExample, {"integrator.method=arkode"}), "");
   EXPECT_EQ(error_of(kSpecExample, {"integrator.method=\"arkode\""}), "");
 }
+
+// Non-ASCII characters: fine in comments and strings, an error naming the
+// line elsewhere (checked before toml++ 3.3's parser, which reaches
+// __builtin_unreachable on some of them: tests/fuzz/regressions/scene/).
+TEST(Scene, NonAsciiOutsideStringsAndCommentsIsAClearError) {
+  EXPECT_EQ(error_of(replace(kSpecExample, "dt = 5e-6", "dt = 5e-6  # 5 µs, Δt")), "");
+  EXPECT_EQ(error_of(replace(kSpecExample, "method = \"verlet\"", "method = \"vérlet\"")).find("vérlet") ==
+                std::string::npos,
+            false);  // a string: read, then refused by the method check, which quotes it
+  const std::string msg = error_of(replace(kSpecExample, "dt = 5e-6", "dt = 5e-6µ"));
+  EXPECT_NE(msg.find("bad.toml:11:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed TOML"), std::string::npos) << msg;
+  const std::string key = error_of(replace(kSpecExample, "mu = 0.1", "µ = 0.1"));
+  EXPECT_NE(key.find("bad.toml:6:"), std::string::npos) << key;
+}
+
+// The resolved scene (provenance, scene hash) is TOML that reads back to the
+// same scene, floats exactly.
+TEST(Scene, ResolvedSceneReadsBackToTheSameScene) {
+  const Scene s = load_scene_from_string(kSpecExample, "spec.toml", {"contact.kn=1234.5678901234567"});
+  const Scene t = load_scene_from_string(s.resolved_toml, "again.toml");
+  EXPECT_EQ(t.resolved_toml, s.resolved_toml);
+  EXPECT_EQ(t.contact.kn, 1234.5678901234567);
+  EXPECT_EQ(t.particles[0].position.z(), 0.0011);
+  EXPECT_EQ(t.integrator.dt, 5e-6);
+  EXPECT_NE(s.resolved_toml.find("dt = 5e-06"), std::string::npos) << s.resolved_toml;
+}

@@ -52,7 +52,7 @@ class Reader {
     if (n > b_.size()) fail("an array length is corrupt");
     need(n * sizeof(T));
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), b_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), b_.data() + pos_, n * sizeof(T));  // (data() may be null)
     pos_ += n * sizeof(T);
   }
   std::string str() {

@@ -2,6 +2,9 @@
 // value is range-checked where it is read so the error cites its line.
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -115,6 +118,106 @@ void read_projectile(const toml::table& t, const std::string& file, ProjectileSe
   s.finish();
 }
 
+// The resolved scene as TOML text (provenance.json, the scene hash; the
+// impact run parses it back). Not toml++'s own formatter: toml++ 3.3 sizes an
+// array for line wrapping with static_cast<size_t>(log10(|x|)), undefined for
+// any |x| < 1 (UBSan, found by tests/fuzz). Floats are written in the
+// shortest form that reads back to the same double.
+
+// A TOML basic string: quotes, backslashes and control characters escaped.
+void print_quoted(std::ostream& out, std::string_view text) {
+  out << '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out << '\\' << c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      out << b;
+    } else {
+      out << c;
+    }
+  }
+  out << '"';
+}
+
+void print_key(std::ostream& out, std::string_view k) {
+  const bool bare = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  if (bare) out << k;
+  else print_quoted(out, k);
+}
+
+void print_value(std::ostream& out, const toml::node& n) {
+  if (auto d = n.value_exact<double>()) {
+    if (std::isnan(*d)) out << "nan";
+    else if (std::isinf(*d)) out << (*d < 0 ? "-inf" : "inf");
+    else {
+      char b[40];
+      const auto end = std::to_chars(b, b + sizeof b, *d).ptr;  // the shortest text that reads back to *d
+      const std::string_view text(b, static_cast<std::size_t>(end - b));
+      out << text << (text.find_first_of(".e") == std::string_view::npos ? ".0" : "");
+    }
+  } else if (auto i = n.value_exact<std::int64_t>()) {
+    out << *i;
+  } else if (auto b = n.value_exact<bool>()) {
+    out << (*b ? "true" : "false");
+  } else if (auto str = n.value_exact<std::string>()) {
+    print_quoted(out, *str);
+  } else if (const toml::array* a = n.as_array()) {
+    out << '[';
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (k) out << ", ";
+      print_value(out, *a->get(k));
+    }
+    out << ']';
+  } else if (const toml::table* t = n.as_table()) {  // inline table
+    out << '{';
+    bool first = true;
+    for (auto&& [k, v] : *t) {
+      out << (first ? " " : ", ");
+      first = false;
+      print_key(out, k.str());
+      out << " = ";
+      print_value(out, v);
+    }
+    out << (first ? "}" : " }");
+  } else if (auto d = n.value_exact<toml::date>()) {  // dates and times: toml++ prints these without floats
+    out << *d;
+  } else if (auto t = n.value_exact<toml::time>()) {
+    out << *t;
+  } else if (auto dt = n.value_exact<toml::date_time>()) {
+    out << *dt;
+  }
+}
+
+// `table` under the dotted header `path` ("" for the root): its plain keys,
+// then its sub-tables and arrays of tables.
+void print_table(std::ostream& out, const toml::table& table, const std::string& path) {
+  for (auto&& [k, v] : table) {
+    if (v.is_table() || (v.is_array() && v.as_array()->is_array_of_tables() && !v.as_array()->empty())) continue;
+    print_key(out, k.str());
+    out << " = ";
+    print_value(out, v);
+    out << '\n';
+  }
+  for (auto&& [k, v] : table) {
+    std::ostringstream key;
+    print_key(key, k.str());
+    const std::string sub = path.empty() ? key.str() : path + "." + key.str();
+    if (const toml::table* t = v.as_table()) {
+      out << "\n[" << sub << "]\n";
+      print_table(out, *t, sub);
+    } else if (v.is_array() && v.as_array()->is_array_of_tables() && !v.as_array()->empty()) {
+      for (const auto& e : *v.as_array()) {
+        out << "\n[[" << sub << "]]\n";
+        print_table(out, *e.as_table(), sub);
+      }
+    }
+  }
+}
+
 // The top-level tables and arrays of tables a scene may have (docs/scenes.md).
 const std::set<std::string, std::less<>>& known_sections() {
   static const std::set<std::string, std::less<>> known = {
@@ -127,6 +230,7 @@ const std::set<std::string, std::less<>>& known_sections() {
 // starting with a letter) is taken as a string (--set integrator.method=arkode).
 // Anything else that is not valid TOML is an error, never a string.
 toml::table parse_override_value(const std::string& text, const std::string& value, const std::string& file) {
+  check_toml_text("v = " + value, file + ": --set " + text);
   try {
     return toml::parse("v = " + value);
   } catch (const toml::parse_error& e) {
@@ -166,7 +270,7 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
   scene.path = file;
   {
     std::ostringstream s;
-    s << root;
+    print_table(s, root, "");
     scene.resolved_toml = s.str();
   }
   const auto& known = known_sections();
@@ -226,6 +330,7 @@ Scene parse_and_build(const std::string& text, const std::string& file,
                       const std::vector<std::string>& overrides) {
   toml::table root;
   try {
+    check_toml_text(text, file);
     root = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;

@@ -1,9 +1,30 @@
 #include "scene/toml_section.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace impactdem {
+
+// The text with every non-ASCII byte replaced by '=' is parsed first: inside
+// a string or a comment that changes nothing of the structure, while anywhere
+// else a run of '=' (a UTF-8 character is two bytes or more) is a syntax
+// error. So toml++'s own lexer decides where the characters are, and the
+// original text reaches toml++ only when they all sit in strings and comments.
+void check_toml_text(std::string_view text, const std::string& file) {
+  if (std::none_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x80; })) return;
+  std::string ascii(text);
+  for (char& c : ascii)
+    if (static_cast<unsigned char>(c) >= 0x80) c = '=';
+  try {
+    (void)toml::parse(ascii, file);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << file << ':' << e.source().begin.line << ':' << e.source().begin.column << ": malformed TOML: "
+      << e.description() << " (a non-ASCII character outside a string or comment reads as '=' here)";
+    throw SceneError(s.str());
+  }
+}
 
 TomlSection::TomlSection(const toml::table& table, std::string name, std::string file)
     : table_(table), name_(std::move(name)), file_(std::move(file)) {}

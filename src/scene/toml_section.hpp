@@ -12,6 +12,13 @@
 
 namespace impactdem {
 
+// Refuses, with a SceneError at FILE:LINE:COL, a non-ASCII character outside
+// a string or a comment — which TOML forbids anyway — before the text reaches
+// toml++: its parser (3.3) hits __builtin_unreachable on some of them
+// (undefined behaviour, found by tests/fuzz/fuzz_scene). Call it on every
+// document given to toml::parse.
+void check_toml_text(std::string_view text, const std::string& file);
+
 class TomlSection {
  public:
   // `name` is how the section is shown in messages: "[contact]", "[[particle]] #2".

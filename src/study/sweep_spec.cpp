@@ -60,6 +60,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
   text << in.rdbuf();
   toml::table root;
   try {
+    check_toml_text(text.str(), name);
     root = toml::parse(text.str(), name);
   } catch (const toml::parse_error& e) {
     throw SceneError(name + ":" + std::to_string(e.source().begin.line) + ":" +
