@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "study/sweep_runner.hpp"
+#include "study/sweep_worker.hpp"
 
 namespace impactdem::cli {
 
@@ -10,6 +11,7 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
   struct Args {
     std::string file, out, case_id, bed_id;
     int jobs = 1, threads = 0, seeds = 0;
+    long lock_timeout = 24 * 3600;
     bool list = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -24,7 +26,11 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
   c->add_option("--seeds", a->seeds, "Every grid with N derived bed seeds (s + k, k < N) instead of its own")
       ->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", a->quiet, "No progress lines");
+  c->add_option("--lock-timeout", a->lock_timeout,
+                "Seconds to wait for a bed or case another process holds before giving up (default: a day)")
+      ->check(CLI::NonNegativeNumber);
   c->callback([a, command_line] {
+    if (!a->bed_id.empty() || !a->case_id.empty()) tie_to_sweep_parent();  // a --jobs worker dies with its parent
     const SweepSpec spec = load_sweep(a->file, a->seeds);
     if (a->list) {
       for (const auto& k : spec.cases) std::cout << k.id << "\n";
@@ -37,6 +43,7 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
     o.threads = a->threads;
     o.progress = !a->quiet;
     o.command_line = command_line;
+    o.lock_timeout = std::chrono::seconds(a->lock_timeout);
     int rc = 0;
     if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
     else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);

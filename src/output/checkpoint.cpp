@@ -72,7 +72,7 @@ class Reader {
     if (n > b_.size()) fail("an array length is corrupt");
     need(n * sizeof(T));
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), b_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), b_.data() + pos_, n * sizeof(T));  // (data() may be null)
     pos_ += n * sizeof(T);
   }
   void field(std::string& s) {
@@ -98,7 +98,7 @@ class Reader {
 
  private:
   void need(std::size_t n) const {
-    if (pos_ + n > b_.size()) fail("the file is truncated");
+    if (n > b_.size() - pos_) fail("the file is truncated");  // (pos_ + n could wrap around)
   }
   const std::string& b_;
   std::size_t pos_;

@@ -1,29 +1,136 @@
 #include "output/output_dir.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace impactdem {
 
-OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::filesystem::create_directories(dir_);
+namespace {
+
+std::string host_name() {
+  char b[256] = {0};
+  ::gethostname(b, sizeof b - 1);
+  return b;
 }
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
-  const auto tmp = path.parent_path() /
-                   ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
+// ".NAME.tmp.HOST.PID.K" of write_file_atomic: the pid if HOST is this host, else -1.
+long temporary_of_this_host(const std::string& file) {
+  const std::string tag = ".tmp." + host_name() + ".";
+  const auto at = file.rfind(tag);
+  if (file.empty() || file[0] != '.' || at == std::string::npos) return -1;
+  const std::string rest = file.substr(at + tag.size());  // PID.K
+  const auto dot = rest.find('.');
+  if (dot == std::string::npos || dot == 0 || rest.find_first_not_of("0123456789.") != std::string::npos) return -1;
+  return std::stol(rest.substr(0, dot));
+}
+
+}  // namespace
+
+// A kill -9 in the middle of a write leaves its temporary behind (nothing can
+// remove it then). The next run in the directory removes those of processes of
+// this host that are gone — never another host's (docs/reliability.md).
+void remove_stale_temporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> dirs{dir};
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.is_directory(ec)) dirs.push_back(e.path());
+  for (const auto& d : dirs)
+    for (const auto& e : std::filesystem::directory_iterator(d, ec)) {
+      const long pid = temporary_of_this_host(e.path().filename().string());
+      if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+    }
+}
+
+OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
+  std::filesystem::create_directories(dir_);
+  remove_stale_temporaries(dir_);
+}
+
+namespace {
+
+// Test seam (docs/reliability.md): IMPACTDEM_FAIL_WRITE_AFTER=N makes every
+// write_file_atomic of this process after its first N fail as a full disk
+// would (ENOSPC, after part of the bytes). Unset: no effect.
+bool injected_write_failure() {
+  static const long after = [] {
+    const char* v = std::getenv("IMPACTDEM_FAIL_WRITE_AFTER");
+    return v && *v ? std::strtol(v, nullptr, 10) : -1L;
+  }();
+  static std::atomic<long> writes{0};
+  return after >= 0 && writes.fetch_add(1) >= after;
+}
+
+[[noreturn]] void write_error(const std::filesystem::path& path, const std::string& what, int err) {
+  throw std::runtime_error("cannot write " + path.string() + ": " + what + ": " + std::strerror(err) +
+                           " (the previous version of the file, if any, is unchanged)");
+}
+
+// All of `data` to `fd`, retrying short writes and EINTR; false with errno set on failure.
+bool write_all(int fd, const char* data, std::size_t size, bool fail_half_way) {
+  if (fail_half_way) {
+    if (::write(fd, data, size / 2) < 0) return false;
+    errno = ENOSPC;
+    return false;
   }
-  std::filesystem::rename(tmp, path);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+// Durable atomic replace: a temporary of a name unique to this host, process
+// and call (.NAME.tmp.HOST.PID.K) in the target directory, written in full and
+// fsync'ed, renamed over NAME, then the directory fsync'ed so that the rename
+// itself survives a crash. On any error the temporary is removed and NAME is
+// left as it was (docs/reliability.md).
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  static std::atomic<unsigned long> counter{0};
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  static const std::string host = host_name();
+  const auto tmp = dir / ("." + path.filename().string() + ".tmp." + host + "." + std::to_string(::getpid()) + "." +
+                          std::to_string(counter.fetch_add(1)));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) write_error(path, "cannot create a temporary file in " + dir.string(), errno);
+  const bool written = write_all(fd, content.data(), content.size(), injected_write_failure()) && ::fsync(fd) == 0;
+  const int err = errno;
+  if (::close(fd) != 0 && written) {
+    const int close_err = errno;
+    ::unlink(tmp.c_str());
+    write_error(path, "closing the temporary file", close_err);
+  }
+  if (!written) {
+    ::unlink(tmp.c_str());
+    write_error(path, "writing " + std::to_string(content.size()) + " bytes", err);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int rename_err = errno;
+    ::unlink(tmp.c_str());
+    write_error(path, "renaming the temporary file", rename_err);
+  }
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0 || ::fsync(dfd) != 0) {
+    const int dir_err = errno;
+    if (dfd >= 0) ::close(dfd);
+    write_error(path, "syncing the directory " + dir.string(), dir_err);
+  }
+  ::close(dfd);
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) const {

@@ -1,6 +1,6 @@
 #pragma once
 // Output directories: files appear whole or not at all (written to a
-// temporary name in the same directory, then renamed), and a run validates
+// temporary name in the same directory, synced, then renamed), and a run validates
 // its input before the directory is created, so bad input leaves nothing.
 #include <chrono>
 #include <filesystem>
@@ -25,8 +25,16 @@ class OutputDir {
   std::filesystem::path dir_;
 };
 
-// Write `content` to `path` atomically (temp file + rename).
+// Write `content` to `path` atomically and durably: a temporary file unique
+// to this call in the same directory, fsync, rename, fsync of the directory.
+// Errors (a full disk, an unwritable directory) throw std::runtime_error
+// naming `path`; the temporary is removed and the old `path` is untouched.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+// Removes the temporaries (.NAME.tmp.HOST.PID.K) left in `dir` and its
+// immediate subdirectories by processes of this host that are gone (a kill -9
+// during a write). OutputDir's constructor calls it.
+void remove_stale_temporaries(const std::filesystem::path& dir);
 
 // provenance.json: version/commit, compiler and flags, resolved scene, seed,
 // threads, command line, start/end times (docs/scenes.md "Provenance").

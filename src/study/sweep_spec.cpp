@@ -104,6 +104,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
   text << in.rdbuf();
   toml::table root;
   try {
+    check_toml_text(text.str(), name);
     root = toml::parse(text.str(), name);
   } catch (const toml::parse_error& e) {
     throw SceneError(name + ":" + std::to_string(e.source().begin.line) + ":" +
@@ -157,6 +158,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
         if (auto d = e.value_exact<double>()) v.push_back(*d);
         else if (auto i = e.value_exact<std::int64_t>()) v.push_back(static_cast<double>(*i));
         else gs.fail(key, "expected a non-empty array of numbers");
+        if (!std::isfinite(v.back())) gs.fail(key, "every value must be a finite number");  // inf, nan
       }
       return v;
     };

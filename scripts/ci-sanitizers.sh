@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Sanitizer and fuzz stages (docs/reliability.md). usage:
+#   scripts/ci-sanitizers.sh fuzz   clang-14 + libFuzzer + ASan/UBSan (build-fuzz): each fuzz
+#                                   target for FUZZ_SECONDS (default 30) from its seed corpus.
+#                                   .ci/run runs this stage.
+#   scripts/ci-sanitizers.sh asan   GCC + ASan/UBSan, no recovery (build-asan): the unit tier.
+#                                   NOT yet in .ci/run: not yet run through on a clean clone.
+#   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
+#                                   determinism tests, on the scalar pair kernel (the SIMD
+#                                   kernels are wrong under clang-14: docs/reliability.md).
+#                                   .ci/run runs this stage.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+fuzz_seconds=${FUZZ_SECONDS:-30}
+stage=${1:?usage: scripts/ci-sanitizers.sh fuzz|asan|tsan}
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# halt on the first report; leaks are reported too
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+
+case "$stage" in
+fuzz)
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
+    -DIMPACTDEM_SANITIZE=ON -DIMPACTDEM_FUZZ=ON -DIMPACTDEM_FUZZ_SECONDS="$fuzz_seconds" >/dev/null
+  cmake --build build-fuzz -j "$jobs" --target fuzz_scene fuzz_set fuzz_checkpoint fuzz_sweep_spec
+  ctest --test-dir build-fuzz --output-on-failure -j "$jobs" -L fuzz
+  ;;
+asan)
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DIMPACTDEM_SANITIZE=ON >/dev/null
+  targets=(impactdem)
+  for f in tests/unit_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
+  for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
+  cmake --build build-asan -j "$jobs" --target "${targets[@]}"
+  # The unit tier, less the readers (they read the Release build's outputs)
+  # and the two kill-and-resume end-to-end tests (minutes of the same code
+  # paths, tripled by ASan).
+  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit \
+    -E '^readers_|BedResume.SigkillAtAnyMomentResumesIdentically|BedResume.KilledRunsResumeToIdenticalOutputs'
+  ;;
+tsan)
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
+    -DIMPACTDEM_TSAN=ON >/dev/null
+  cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor
+  export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
+  export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
+  # the scalar pair kernel: clang-14's build of the SIMD ones is wrong (NaN),
+  # and the thread structure (what TSan checks) is the same for every kernel
+  export IMPACTDEM_PAIR_KERNEL=scalar
+  OMP_WAIT_POLICY=passive ctest --test-dir build-tsan --output-on-failure -j 1 -R 'BedDeterminism|NeighborSearch' \
+    -E 'SameBitsForEveryPairKernel'
+  ;;
+*)
+  echo "usage: scripts/ci-sanitizers.sh fuzz|asan|tsan" >&2
+  exit 2
+  ;;
+esac
