@@ -24,9 +24,13 @@ BedSettings small_bed() {
 }
 
 // growth then settling, `chunk` steps per advance() call
-std::uint64_t run(int threads, std::int64_t chunk, std::int64_t* builds = nullptr) {
+std::uint64_t run(int threads, std::int64_t chunk, std::int64_t* builds = nullptr,
+                  const std::string& kernel = "auto") {
   const BedSettings b = small_bed();
-  BedEngine e(random_bed(b), engine_config(b, ContactParams{}, Vec3(0, 0, -9.8), 5e-6, threads));
+  EngineConfig cfg = engine_config(b, ContactParams{}, Vec3(0, 0, -9.8), 5e-6, threads);
+  cfg.pair_kernel = kernel;
+  BedEngine e(random_bed(b), cfg);
+  EXPECT_EQ(e.pair_kernel().name, resolve_pair_kernel(kernel).name);
   for (const BedPhase& ph : bed_phases(b, 250, 250)) {
     enter_phase(e, ph, b);
     e.start_phase();
@@ -72,15 +76,11 @@ TEST(BedDeterminism, ObservablesDoNotDependOnThreads) {
 TEST(BedDeterminism, SameBitsForEveryPairKernel) {
   // The pair pass evaluates its contacts 1, 2, 4 or 8 at a time depending on
   // the CPU (engine/pair_kernel.hpp): the trajectory must not notice.
-  const std::string chosen = pair_kernel().name;
-  use_pair_kernel("scalar");
-  const std::uint64_t reference = run(2, 500);
+  const std::uint64_t reference = run(2, 500, nullptr, "scalar");
   const auto kernels = available_pair_kernels();
   for (const PairKernelInfo& k : kernels) {
     if (k.name == "scalar") continue;
-    use_pair_kernel(k.name);
-    EXPECT_EQ(run(2, 500), reference) << k.name;
+    EXPECT_EQ(run(2, 500, nullptr, k.name), reference) << k.name;
   }
-  use_pair_kernel(chosen);
   EXPECT_GE(kernels.size(), 2u);
 }

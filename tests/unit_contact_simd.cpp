@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 
 #include <algorithm>
 #include <array>
@@ -200,6 +201,8 @@ TEST(PairKernels, ThePairPassTakesTheWidest) {
   const auto kernels = available_pair_kernels();
   ASSERT_GE(kernels.size(), 2u);
   EXPECT_EQ(kernels.front().name, "scalar");
+  EXPECT_EQ(resolve_pair_kernel(kernels.front().name).name, "scalar");
+  EXPECT_THROW(resolve_pair_kernel("avx1024"), std::runtime_error);
   if (std::getenv("IMPACTDEM_PAIR_KERNEL")) GTEST_SKIP() << "kernel set by IMPACTDEM_PAIR_KERNEL";
-  EXPECT_EQ(pair_kernel().name, kernels.back().name);
+  EXPECT_EQ(resolve_pair_kernel("auto").name, kernels.back().name);
 }

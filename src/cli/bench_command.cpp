@@ -1,6 +1,6 @@
 // impactdem bench --grains N --steps S --threads T -o DIR
 // Times the bed engine on a dense settled bed and writes the same bed for
-// the LAMMPS peer benchmark (src/bed/bench.hpp, docs/performance.md).
+// the LAMMPS peer benchmark (src/runs/bench.hpp, docs/performance.md).
 #include "runs/bench.hpp"
 #include "cli/commands.hpp"
 
@@ -10,9 +10,12 @@ void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<bed::BenchOptions>();
   auto out = std::make_shared<std::string>();
   auto bed_file = std::make_shared<std::string>();
+  auto scene = std::make_shared<std::string>(bed::default_bench_scene().string());
   auto quiet = std::make_shared<bool>(false);
   CLI::App* b = app.add_subcommand("bench", "Time the bed engine on a dense settled bed (and write it for LAMMPS)");
-  b->add_option("--grains", o->grains, "Grains in the bed (r = 1 mm, 7.5 x 7.5 cm periodic box)")
+  b->add_option("--scene", *scene, "Scene whose grain, contact law, gravity, time step and box the bench bed takes")
+      ->check(CLI::ExistingFile)->capture_default_str();
+  b->add_option("--grains", o->grains, "Grains in the bed (k x --tile grains: k stacked copies of the tile)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   b->add_option("--steps", o->steps, "Timed steps after settling")->check(CLI::PositiveNumber)->capture_default_str();
   b->add_option("--threads", o->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
@@ -25,14 +28,22 @@ void add_bench_command(CLI::App& app) {
   b->add_option("--prep-growth", o->prep_growth, "Growth steps when preparing the bed")->capture_default_str();
   b->add_option("--prep-settle", o->prep_settle, "Settling steps when preparing the bed")->capture_default_str();
   b->add_option("--seed", o->seed, "Seed of the bed")->capture_default_str();
-  b->add_option("--skin", o->skin, "Verlet-list skin [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  b->add_option("--tile", o->tile, "Beds of k x this many grains (k >= 2) are k stacked copies of a settled tile "
+                                   "(0: grow every bed whole)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  b->add_option("--relax", o->relax, "Settling steps of a stacked bed")->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  b->add_option("--skin", o->skin, "Verlet-list skin [m] (default: the scene's)")->check(CLI::PositiveNumber);
+  b->add_option("--pair-kernel", o->pair_kernel,
+                "Pair kernel: auto (IMPACTDEM_PAIR_KERNEL, else the widest this CPU has), scalar, base, avx2, avx512")
+      ->check(CLI::IsMember({"auto", "scalar", "base", "avx2", "avx512"}))->capture_default_str();
   b->add_option("--sort-every", o->sort_every, "Spatial sort every k-th list build (0 = never)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   b->add_option("--bed", *bed_file, "Use this settled bed (a run's checkpoint.bin) instead of preparing one")
       ->check(CLI::ExistingFile);
   b->add_flag("-q,--quiet", *quiet, "No progress lines");
-  b->callback([o, out, bed_file, quiet] {
+  b->callback([o, out, bed_file, scene, quiet] {
     o->out_dir = *out;
+    o->scene = *scene;
     o->bed_file = *bed_file;
     o->progress = !*quiet;
     const int rc = bed::run_bench(*o, command_line());

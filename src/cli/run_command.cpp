@@ -17,6 +17,7 @@ void add_run_command(CLI::App& app) {
     int threads = 0;
     bool resume = false;
     bool quiet = false;
+    std::string pair_kernel = "auto";
   };
   auto args = std::make_shared<Args>();
   CLI::App* run = app.add_subcommand("run", "Run a scene (explicit particles or a granular bed)");
@@ -26,6 +27,11 @@ void add_run_command(CLI::App& app) {
   run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   run->add_flag("--resume", args->resume, "Resume from the output directory's last checkpoint");
   run->add_flag("-q,--quiet", args->quiet, "No progress lines");
+  run->add_option("--pair-kernel", args->pair_kernel,
+                  "Bed pair kernel: auto (IMPACTDEM_PAIR_KERNEL, else the widest this CPU has), scalar, base, "
+                  "avx2, avx512; every kernel gives the same bits")
+      ->check(CLI::IsMember({"auto", "scalar", "base", "avx2", "avx512"}))
+      ->capture_default_str();
   run->callback([args] {
     // The scene is validated before the output directory exists: bad input
     // leaves nothing behind.
@@ -35,6 +41,7 @@ void add_run_command(CLI::App& app) {
     opt.threads = args->threads;
     opt.resume = args->resume;
     opt.progress = !args->quiet;
+    opt.pair_kernel = args->pair_kernel;
     opt.command_line = command_line();
     const int rc = scene.is_explicit() ? run_explicit_scene(scene, opt) : run_bed_scene(scene, opt);
     if (rc != 0) throw CLI::RuntimeError(rc);

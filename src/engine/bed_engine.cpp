@@ -9,10 +9,11 @@
 namespace impactdem::bed {
 
 BedEngine::BedEngine(BedState state, const EngineConfig& config)
-    : state_(std::move(state)), config_(config) {
+    : state_(std::move(state)), config_(config), kernel_(resolve_pair_kernel(config.pair_kernel)) {
   if (config_.threads < 1) config_.threads = 1;
   state_.set_time_step(config_.dt);
   state_.update_index_of_id();
+  state_.prefer_huge_pages();
 }
 
 void BedEngine::rebuild(bool wrap_and_sort) {
@@ -47,7 +48,7 @@ void BedEngine::rebuild(bool wrap_and_sort) {
 }
 
 void BedEngine::pair_pass(double dt_spring) {
-  evaluate_pairs(state_, list_, config_.field, dt_spring, pair_forces_, config_.threads);
+  evaluate_pairs(state_, list_, config_.field, dt_spring, kernel_.run, pair_forces_, config_.threads);
   // serially, before the grains' sums: a fixed order for the reactions
   if (projectile_) add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
 }

@@ -18,11 +18,13 @@
 // bitwise independent of the thread count.
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "engine/bed_state.hpp"
 #include "engine/cell_grid.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/pair_forces.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/projectile.hpp"
 
 namespace impactdem::bed {
@@ -39,6 +41,9 @@ struct EngineConfig {
   double max_radius = 1e-3;  // largest radius any grain reaches: cutoff = 2 R_max + skin
   int threads = 1;
   int sort_every = 1;        // spatial sort every k-th list build; 0 = never
+  // The pair kernel (engine/pair_kernel.hpp): "auto" or a kernel name.
+  // Every kernel gives the same bits; this only chooses the speed.
+  std::string pair_kernel = "auto";
 };
 
 // Growth: for steps first < s ≤ first + steps, every radius is
@@ -90,6 +95,7 @@ class BedEngine {
   const CellGrid& grid() const { return grid_; }
   const EngineConfig& config() const { return config_; }
   const EngineCounters& counters() const { return counters_; }
+  const PairKernelInfo& pair_kernel() const { return kernel_; }  // the one config().pair_kernel chose
   double cutoff() const { return 2.0 * config_.max_radius + config_.skin; }
   ContactHistory history() const { return list_.history(state_.id); }
   std::size_t bytes() const { return state_.bytes() + grid_.bytes() + list_.bytes() + pair_forces_.bytes(); }
@@ -100,6 +106,7 @@ class BedEngine {
 
   BedState state_;
   EngineConfig config_;
+  PairKernelInfo kernel_;
   GrowthSchedule growth_;
   EngineCounters counters_;
   CellGrid grid_;

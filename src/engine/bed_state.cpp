@@ -1,12 +1,16 @@
 #include "engine/bed_state.hpp"
 
+#include "engine/huge_pages.hpp"
+
 namespace impactdem::bed {
 namespace {
 
 template <class T>
 void permute_array(std::vector<T>& a, const std::vector<Index>& order, int threads) {
   if (a.empty()) return;
-  std::vector<T> out(a.size());
+  std::vector<T> out;
+  reserve_huge(out, a.size());  // a new buffer: huge pages before its first touch
+  out.resize(a.size());
   const Index n = static_cast<Index>(order.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (Index k = 0; k < n; ++k) out[k] = a[order[k]];
@@ -58,6 +62,15 @@ void BedState::permute(const std::vector<Index>& order, int threads) {
   permute_array(kick_v, order, threads);
   permute_array(kick_w, order, threads);
   update_index_of_id();
+}
+
+void BedState::prefer_huge_pages() {
+  rehome_huge(id);
+  for (auto* a : {&x, &v, &w, &f, &t, &x_ref, &floor_spring, &lid_spring}) rehome_huge(*a);
+  for (auto* a : {&radius, &mass, &inertia, &kick_v, &kick_w}) rehome_huge(*a);
+  rehome_huge(floor_touch);
+  rehome_huge(lid_touch);
+  rehome_huge(index_of_id);
 }
 
 void BedState::set_time_step(double dt) {

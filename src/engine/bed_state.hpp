@@ -39,6 +39,8 @@ struct BedState {
   // new[k] = old[order[k]] for every per-particle array; index_of_id follows.
   void permute(const std::vector<Index>& order, int threads);
   void set_time_step(double dt);
+  // Moves the big arrays into buffers backed by huge pages (engine/huge_pages.hpp).
+  void prefer_huge_pages();
   void update_index_of_id();
   // Heap bytes held by the arrays (capacity, not size).
   std::size_t bytes() const;

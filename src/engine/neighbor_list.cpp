@@ -1,5 +1,7 @@
 #include "engine/neighbor_list.hpp"
 
+#include "engine/huge_pages.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -58,6 +60,12 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& i
   }
   pairs_ = static_cast<std::size_t>(total);
   const Index padded = static_cast<Index>((total + kSlotBlock - 1) / kSlotBlock * kSlotBlock);
+  // growing arrays get new buffers on huge pages, with 1/8 to spare (the
+  // list's size drifts by a few slots from build to build)
+  for (auto* a : {&owner, &partner}) reserve_huge(*a, padded, padded / 8);
+  for (auto& component : spring) reserve_huge(component, padded, padded / 8);
+  reserve_huge(touching, padded, padded / 8);
+  reserve_huge(incoming, static_cast<std::size_t>(total), static_cast<std::size_t>(total) / 8);
   owner.assign(padded, 0);
   partner.assign(padded, 0);
 #pragma omp parallel num_threads(threads)

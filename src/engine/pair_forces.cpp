@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "engine/huge_pages.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/thread_share.hpp"
 
@@ -13,7 +14,8 @@ void PairForces::resize(Index slots) {
     for (auto& component : *group) {
       // grow by 1/8 at a time, not the vector's doubling: the list's size
       // drifts by a few slots from build to build
-      if (static_cast<std::size_t>(slots) > component.capacity()) component.reserve(slots + slots / 8);
+      // (new buffers on huge pages, engine/huge_pages.hpp)
+      reserve_huge(component, static_cast<std::size_t>(slots), static_cast<std::size_t>(slots) / 8);
       component.resize(slots);
     }
 }
@@ -38,7 +40,7 @@ void reset_forces(BedState& s, const ForceField& field, int threads) {
 }
 
 void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
-                    PairForces& out, int threads) {
+                    PairKernel kernel, PairForces& out, int threads) {
   const Index slots = list.padded_slots();
   out.resize(slots);
   PairSlots v;
@@ -56,7 +58,6 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
     v.force[d] = out.force[d].data();
     v.moment[d] = out.moment[d].data();
   }
-  const PairKernel kernel = pair_kernel().run;
   const Index n = s.size();
 #pragma omp parallel num_threads(threads)
   {

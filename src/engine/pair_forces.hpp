@@ -25,6 +25,7 @@
 
 #include "engine/bed_state.hpp"
 #include "engine/neighbor_list.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/periodic_box.hpp"
 #include "engine/wall_forces.hpp"
 #include "physics/contact_params.hpp"
@@ -53,8 +54,9 @@ void reset_forces(BedState& s, const ForceField& field, int threads);
 
 // Pass 1: evaluates every slot of `list` into `out` (resized to the list),
 // advancing the springs by Δt = dt_spring (0 at the start of a phase).
+// `kernel`: one of engine/pair_kernel.hpp's (all give the same bits).
 void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
-                    PairForces& out, int threads);
+                    PairKernel kernel, PairForces& out, int threads);
 
 // Pass 2 for one particle: its walls and its slots' results added to F_i,
 // τ_i (written into `s`; each add(i) touches particle i only, so threads may

@@ -26,32 +26,28 @@ std::vector<PairKernelInfo> available_pair_kernels() {
   return k;
 }
 
-namespace {
-
-PairKernelInfo find_kernel(const std::string& name) {
+PairKernelInfo find_pair_kernel(const std::string& name) {
   for (const PairKernelInfo& k : available_pair_kernels())
     if (k.name == name) return k;
-  throw std::runtime_error("pair kernel '" + name + "' is not available in this build or on this CPU");
+  throw std::runtime_error("pair kernel '" + name + "' is not available in this build or on this CPU (" +
+                           pair_kernel_names() + ")");
 }
 
-PairKernelInfo choose_kernel() {
-  if (const char* env = std::getenv("IMPACTDEM_PAIR_KERNEL"); env && *env) return find_kernel(env);
+std::string pair_kernel_names() {
+  std::string names = "auto";
+  for (const PairKernelInfo& k : available_pair_kernels()) names += ", " + k.name;
+  return names;
+}
+
+PairKernelInfo resolve_pair_kernel(const std::string& choice) {
+  if (choice != "auto") return find_pair_kernel(choice);
+  if (const char* env = std::getenv("IMPACTDEM_PAIR_KERNEL"); env && *env) return find_pair_kernel(env);
   return available_pair_kernels().back();
 }
 
-PairKernelInfo& chosen_kernel() {
-  static PairKernelInfo chosen = choose_kernel();
-  return chosen;
-}
-
-}  // namespace
-
-const PairKernelInfo& pair_kernel() { return chosen_kernel(); }
-void use_pair_kernel(const std::string& name) { chosen_kernel() = find_kernel(name); }
-
 void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
                     const ContactParams& p, double dt) {
-  find_kernel(kernel).run(s, begin, end, p, dt);
+  find_pair_kernel(kernel).run(s, begin, end, p, dt);
 }
 
 }  // namespace impactdem::bed

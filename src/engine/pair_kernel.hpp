@@ -16,8 +16,10 @@
 //   avx2     4 lanes, a translation unit built with -mavx2 (x86-64 only)
 //   avx512   8 lanes, -mavx512f -mfma (x86-64 only; no FMA is emitted:
 //            -ffp-contract=off), hardware gathers
-// The widest the CPU supports is taken at the first call; the environment
-// variable IMPACTDEM_PAIR_KERNEL (scalar, base, avx2, avx512) overrides it.
+// The engine takes the kernel named in its configuration
+// (EngineConfig::pair_kernel, the command line's --pair-kernel); "auto" is
+// the environment variable IMPACTDEM_PAIR_KERNEL if set, else the widest
+// the CPU supports.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -54,11 +56,13 @@ struct PairKernelInfo {
 
 // The kernels this build has and this CPU can run, narrowest first.
 std::vector<PairKernelInfo> available_pair_kernels();
-// The one the pair pass uses (chosen once; see above).
-const PairKernelInfo& pair_kernel();
-// From now on the pair pass uses the named kernel (tests, benchmarks; not
-// while a pass runs); throws if it is not available.
-void use_pair_kernel(const std::string& name);
+// The named kernel; throws (naming the available ones) if this build or CPU
+// has no such kernel.
+PairKernelInfo find_pair_kernel(const std::string& name);
+// "auto" (see above) or a kernel name → the kernel.
+PairKernelInfo resolve_pair_kernel(const std::string& choice);
+// "auto, scalar, base, ..." — for messages.
+std::string pair_kernel_names();
 // Runs one named kernel; throws if it is not available.
 void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
                     const ContactParams& p, double dt);

@@ -14,25 +14,43 @@ constexpr char kMagic[] = "IMPACTDEM-BED-CHECKPOINT\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 
+// Byte sinks of the encoder: the payload is encoded twice — once into a
+// HashSink (its size and FNV-1a for the header), once into the file — so a
+// checkpoint is never held in memory whole (docs/performance.md, memory).
+struct HashSink {
+  std::uint64_t size = 0;
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis (output/fnv1a.hpp)
+  void put(const char* p, std::size_t n) {
+    hash = fnv1a(p, n, hash);
+    size += n;
+  }
+};
+struct StreamSink {
+  std::ostream& out;
+  void put(const char* p, std::size_t n) { out.write(p, static_cast<std::streamsize>(n)); }
+};
+
+template <class Sink>
 class Writer {
  public:
+  explicit Writer(Sink& sink) : sink_(sink) {}
   template <class T>
   void pod(const T& v) {
-    out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    sink_.put(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
   void array(const std::vector<T>& v) {
     pod<std::uint64_t>(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    sink_.put(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void str(const std::string& s) {
     pod<std::uint64_t>(s.size());
-    out_.append(s);
+    sink_.put(s.data(), s.size());
   }
-  std::string& bytes() { return out_; }
+  void raw(const char* p, std::size_t n) { sink_.put(p, n); }
 
  private:
-  std::string out_;
+  Sink& sink_;
 };
 
 class Reader {
@@ -93,8 +111,12 @@ std::uint64_t scene_hash(const std::string& resolved_toml) {
   return fnv1a(resolved_toml.data(), resolved_toml.size());
 }
 
-std::string encode_checkpoint(const Checkpoint& c) {
-  Writer p;  // payload
+namespace {
+
+// The payload: every field of the checkpoint after the header, in order.
+template <class Sink>
+void encode_payload(Sink& sink, const CheckpointView& c) {
+  Writer<Sink> p(sink);
   p.pod(c.box.lx);
   p.pod(c.box.ly);
   p.pod(c.box.height);
@@ -120,28 +142,46 @@ std::string encode_checkpoint(const Checkpoint& c) {
   p.array(c.history.offset);
   p.array(c.history.partner_id);
   p.array(c.history.spring);
-  p.pod<std::uint64_t>(c.record.series_rows.size());
+  p.template pod<std::uint64_t>(c.record.series_rows.size());
   for (const auto& r : c.record.series_rows) p.str(r);
-  p.pod<std::uint64_t>(c.record.snapshots.size());
+  p.template pod<std::uint64_t>(c.record.snapshots.size());
   for (const auto& e : c.record.snapshots) {
     p.pod(e.step);
     p.pod(e.time);
     p.str(e.file);
   }
   p.pod(c.record.energy_reference);
-  p.pod<std::uint8_t>(c.record.has_energy_reference);
+  p.template pod<std::uint8_t>(c.record.has_energy_reference);
+}
 
-  Writer h;  // header
-  h.bytes().append(kMagic, kMagicSize);
+// Header (with the payload's size and checksum from a first, hashing pass),
+// then the payload.
+void encode(std::ostream& out, const CheckpointView& c) {
+  HashSink payload;
+  encode_payload(payload, c);
+  StreamSink sink{out};
+  Writer<StreamSink> h(sink);
+  h.raw(kMagic, kMagicSize);
   h.pod(kCheckpointFormat);
   h.pod(kByteOrder);
   h.str(c.build);
   h.pod(c.scene_hash);
   h.str(c.scene_path);
-  h.pod<std::uint64_t>(p.bytes().size());
-  h.pod(fnv1a(p.bytes().data(), p.bytes().size()));
-  h.bytes() += p.bytes();
-  return std::move(h.bytes());
+  h.pod<std::uint64_t>(payload.size);
+  h.pod(payload.hash);
+  encode_payload(sink, c);
+}
+
+}  // namespace
+
+CheckpointView Checkpoint::view() const {
+  return {build, scene_hash, scene_path, box, scheduled_steps, counters, state, history, record};
+}
+
+std::string encode_checkpoint(const Checkpoint& c) {
+  std::ostringstream out;
+  encode(out, c.view());
+  return out.str();
 }
 
 Checkpoint decode_checkpoint(const std::string& b, const std::string& where) {
@@ -211,16 +251,21 @@ Checkpoint decode_checkpoint(const std::string& b, const std::string& where) {
   return c;
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
-  write_file_atomic(path, encode_checkpoint(c));
+void write_checkpoint(const std::filesystem::path& path, const CheckpointView& c) {
+  write_file_atomic(path, [&](std::ostream& out) { encode(out, c); });
 }
 
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) { write_checkpoint(path, c.view()); }
+
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw CheckpointError(path.string() + ": no checkpoint to resume from (cannot open the file)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return decode_checkpoint(s.str(), path.string());
+  // one copy of the file in memory, read in place
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw CheckpointError(path.string() + ": cannot read the checkpoint");
+  return decode_checkpoint(bytes, path.string());
 }
 
 void check_compatible(const Checkpoint& c, const std::filesystem::path& path, std::uint64_t hash,

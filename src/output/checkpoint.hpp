@@ -41,6 +41,20 @@ struct RunRecord {
   // so its bytes are the same for every thread count and every session.
 };
 
+// A checkpoint's fields by reference: what a running engine writes without
+// copying its state (write_checkpoint streams it to the file).
+struct CheckpointView {
+  const std::string& build;
+  std::uint64_t scene_hash;
+  const std::string& scene_path;
+  const PeriodicBox& box;
+  std::int64_t scheduled_steps;
+  const EngineCounters& counters;
+  const BedState& state;
+  const ContactHistory& history;
+  const RunRecord& record;
+};
+
 struct Checkpoint {
   std::string build;                     // build_identity() of the writer
   std::uint64_t scene_hash = 0;
@@ -51,6 +65,7 @@ struct Checkpoint {
   BedState state;
   ContactHistory history;
   RunRecord record;
+  CheckpointView view() const;
 };
 
 // "impactdem <version> (<commit>; <compiler>; <flags>)"
@@ -59,6 +74,9 @@ std::uint64_t scene_hash(const std::string& resolved_toml);
 
 std::string encode_checkpoint(const Checkpoint& c);
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& where);
+// Streams the checkpoint to `path` atomically (temporary file + rename);
+// nothing the size of the bed is built in memory.
+void write_checkpoint(const std::filesystem::path& path, const CheckpointView& c);
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c);
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 // Throws CheckpointError unless `c` was written by this build for this scene.

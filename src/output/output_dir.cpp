@@ -13,17 +13,21 @@ OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
 }
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   const auto tmp = path.parent_path() /
                    ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
-    out << content;
+    write(out);
     out.flush();
     if (!out) throw std::runtime_error(tmp.string() + ": write failed");
   }
   std::filesystem::rename(tmp, path);
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  write_file_atomic(path, [&](std::ostream& out) { out << content; });
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) const {

@@ -4,6 +4,8 @@
 // its input before the directory is created, so bad input leaves nothing.
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +29,8 @@ class OutputDir {
 
 // Write `content` to `path` atomically (temp file + rename).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+// The same, the content streamed by `write` (large files: nothing held in memory).
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 // provenance.json: version/commit, compiler and flags, resolved scene, seed,
 // threads, command line, start/end times (SPEC §3).

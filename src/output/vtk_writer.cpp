@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "output/output_dir.hpp"
+
 namespace impactdem::bed {
 namespace {
 
@@ -12,50 +14,37 @@ std::string number(double v) {
   return buf;
 }
 
-// One appended block: UInt64 byte count, then the bytes.
-template <class T>
-void append_block(std::string& blob, const std::vector<T>& data) {
-  const std::uint64_t bytes = data.size() * sizeof(T);
-  blob.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-  blob.append(reinterpret_cast<const char*>(data.data()), bytes);
+// One appended block: UInt64 byte count, then `count` tuples of `comps`
+// values value(id, c), streamed in id order through a small buffer.
+template <class T, class F>
+void stream_block(std::ostream& out, std::size_t count, int comps, F value) {
+  const std::uint64_t bytes = count * comps * sizeof(T);
+  out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+  std::vector<T> buf;
+  constexpr std::size_t kChunk = 4096;
+  buf.reserve(kChunk * comps);
+  auto flush = [&] {
+    out.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size() * sizeof(T)));
+    buf.clear();
+  };
+  for (std::size_t id = 0; id < count; ++id) {
+    for (int c = 0; c < comps; ++c) buf.push_back(value(id, c));
+    if (buf.size() >= kChunk * comps) flush();
+  }
+  flush();
 }
 
 }  // namespace
 
-std::string vtp_document(const BedState& s, const std::vector<std::int32_t>& contacts, double time) {
+void write_vtp(std::ostream& out, const BedState& s, const std::vector<std::int32_t>& contacts, double time) {
   const Index n = s.size();
-  std::vector<std::int32_t> ids(n), count(n);
-  std::vector<double> radius(n), pos(3 * static_cast<std::size_t>(n)), vel(pos.size()), ang(pos.size());
-  std::vector<std::int64_t> conn(n), offs(n);
-  for (Index id = 0; id < n; ++id) {
-    const Index i = s.index_of_id[id];
-    ids[id] = id;
-    count[id] = contacts[i];
-    radius[id] = s.radius[i];
-    for (int c = 0; c < 3; ++c) {
-      pos[3 * id + c] = s.x[i][c];
-      vel[3 * id + c] = s.v[i][c];
-      ang[3 * id + c] = s.w[i][c];
-    }
-    conn[id] = id;
-    offs[id] = id + 1;
-  }
-  std::string blob;
-  std::vector<std::uint64_t> offset;
-  auto add = [&](const auto& v) {
-    offset.push_back(blob.size());
-    append_block(blob, v);
-  };
-  add(ids);
-  add(radius);
-  add(vel);
-  add(ang);
-  add(count);
-  add(pos);
-  add(conn);
-  add(offs);
-  std::vector<double> t{time};
-  add(t);
+  const std::size_t un = static_cast<std::size_t>(n);
+  // appended blocks in file order: id, radius, velocity, angular velocity,
+  // contact count, position, connectivity, offsets, TIME; each 8 + bytes long
+  const std::size_t block_bytes[9] = {4 * un, 8 * un, 24 * un, 24 * un, 4 * un, 24 * un, 8 * un, 8 * un, 8};
+  std::uint64_t offset[9];
+  offset[0] = 0;
+  for (int k = 1; k < 9; ++k) offset[k] = offset[k - 1] + 8 + block_bytes[k - 1];
 
   std::ostringstream x;
   auto array = [&](const char* type, const char* name, int comps, std::size_t k) {
@@ -84,10 +73,30 @@ std::string vtp_document(const BedState& s, const std::vector<std::int32_t>& con
   array("Int64", "connectivity", 1, 6);
   array("Int64", "offsets", 1, 7);
   x << "      </Verts>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _";
-  std::string doc = x.str();
-  doc += blob;
-  doc += "\n  </AppendedData>\n</VTKFile>\n";
-  return doc;
+  out << x.str();
+
+  const auto at = [&](std::size_t id) { return s.index_of_id[id]; };  // particles in id order
+  stream_block<std::int32_t>(out, un, 1, [&](std::size_t id, int) { return static_cast<std::int32_t>(id); });
+  stream_block<double>(out, un, 1, [&](std::size_t id, int) { return s.radius[at(id)]; });
+  stream_block<double>(out, un, 3, [&](std::size_t id, int c) { return s.v[at(id)][c]; });
+  stream_block<double>(out, un, 3, [&](std::size_t id, int c) { return s.w[at(id)][c]; });
+  stream_block<std::int32_t>(out, un, 1, [&](std::size_t id, int) { return contacts[at(id)]; });
+  stream_block<double>(out, un, 3, [&](std::size_t id, int c) { return s.x[at(id)][c]; });
+  stream_block<std::int64_t>(out, un, 1, [&](std::size_t id, int) { return static_cast<std::int64_t>(id); });
+  stream_block<std::int64_t>(out, un, 1, [&](std::size_t id, int) { return static_cast<std::int64_t>(id + 1); });
+  stream_block<double>(out, 1, 1, [&](std::size_t, int) { return time; });
+  out << "\n  </AppendedData>\n</VTKFile>\n";
+}
+
+void write_vtp(const std::filesystem::path& path, const BedState& s, const std::vector<std::int32_t>& contacts,
+               double time) {
+  write_file_atomic(path, [&](std::ostream& out) { write_vtp(out, s, contacts, time); });
+}
+
+std::string vtp_document(const BedState& s, const std::vector<std::int32_t>& contacts, double time) {
+  std::ostringstream out;
+  write_vtp(out, s, contacts, time);
+  return out.str();
 }
 
 std::string pvd_document(const std::vector<VtkEntry>& entries) {

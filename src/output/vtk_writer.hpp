@@ -5,6 +5,7 @@
 // and a .pvd collection that indexes the snapshots by simulated time.
 #include <cstdint>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,12 @@ struct VtkEntry {
   std::string file;    // relative to the run directory
 };
 
-// The .vtp document (bytes) of `s`; `contacts` by index.
+// The .vtp document of `s` (`contacts` by index), streamed to `out` in id
+// order through a small buffer; to `path` atomically (temporary file +
+// rename); or as a string (tests, small documents).
+void write_vtp(std::ostream& out, const BedState& s, const std::vector<std::int32_t>& contacts, double time);
+void write_vtp(const std::filesystem::path& path, const BedState& s, const std::vector<std::int32_t>& contacts,
+               double time);
 std::string vtp_document(const BedState& s, const std::vector<std::int32_t>& contacts, double time);
 // The .pvd collection of `entries`.
 std::string pvd_document(const std::vector<VtkEntry>& entries);

@@ -83,7 +83,8 @@ int run_bed(const Scene& scene, const RunOptions& opt, const BedRunHooks& hooks)
   const std::string note =
       check_bed_time_step(bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
   const int threads = resolve_threads(opt.threads);
-  const EngineConfig config = engine_config(scene, threads);
+  EngineConfig config = engine_config(scene, threads);
+  config.pair_kernel = opt.pair_kernel;
   const double dt = config.dt;
   const std::vector<BedPhase> phases = bed_phases(bed, scene.growth.steps, scene.settle.steps);
   const std::int64_t total = phases.back().end;
@@ -132,24 +133,18 @@ int run_bed(const Scene& scene, const RunOptions& opt, const BedRunHooks& hooks)
     for (const auto& r : record.series_rows) csv += r;
     out.write("series.csv", csv);
   };
+  const std::string build = build_identity();
   auto checkpoint = [&] {
-    Checkpoint c;
-    c.build = build_identity();
-    c.scene_hash = hash;
-    c.scene_path = scene.path;
-    c.box = engine->field().box;
-    c.scheduled_steps = total;
-    c.counters = engine->counters();
-    c.state = engine->state();
-    c.history = engine->history();
-    c.record = record;
-    write_checkpoint(ck_path, c);
+    // streamed from the engine's own arrays: no copy of the state
+    const ContactHistory history = engine->history();
+    write_checkpoint(ck_path, CheckpointView{build, hash, scene.path, engine->field().box, total, engine->counters(),
+                                             engine->state(), history, record});
     write_series();
   };
   auto snapshot = [&](std::int64_t step) {
     const std::string name = vtk_name(step);
-    out.write(name, vtp_document(engine->state(), contact_counts(engine->state(), engine->list()),
-                                 static_cast<double>(step) * dt));
+    write_vtp(out.file(name), engine->state(), contact_counts(engine->state(), engine->list()),
+              static_cast<double>(step) * dt);
     if (record.snapshots.empty() || record.snapshots.back().step < step)
       record.snapshots.push_back({step, static_cast<double>(step) * dt, name});
     out.write("bed.pvd", pvd_document(record.snapshots));
@@ -245,6 +240,7 @@ int run_bed(const Scene& scene, const RunOptions& opt, const BedRunHooks& hooks)
   out.write_json("summary.json", summary_json(a, facts));
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
+  prov["pair_kernel"] = engine->pair_kernel().name;
   out.write_json("provenance.json", prov);
   std::cout << one_line_report(a) << "\n";
   if (failure) {

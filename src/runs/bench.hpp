@@ -1,25 +1,33 @@
 #pragma once
 // `impactdem bench`: the engine's speed on a dense settled bed, in a form
 // the peer benchmark (/work/shared/bench/peer-bench.sh, LAMMPS
-// gran/hooke/history) runs on the very same bed:
-//   1. prepare (or reuse) a dense settled bed of N grains, r = 1 mm,
-//      ρ = 200 kg/m³, the paper's contact law, Δt = 5 µs, 7.5 × 7.5 cm
-//      periodic box: the SPEC protocol (growth with the lid, settling) in a
-//      lid box of height N V_grain/(φ_fill Lx Ly) — φ_fill = 0.5 by default,
-//      below the jamming of the growing packing, so the bed pours and packs
-//      (≈ 5.2 contacts per grain) instead of bursting when the lid goes
-//      (docs/bed.md); `--bed` takes a run's settled checkpoint instead;
+// gran/hooke/history) runs on the very same bed (docs/performance.md):
+//   1. the bed: the scene's grain, contact law, gravity, Δt and box
+//      (scenes/paper.toml by default), N grains grown and settled by the
+//      bed run itself (runs/bed_run.hpp) in a lid box of height
+//      N V_grain/(φ_fill Lx Ly) — φ_fill = 0.5, below the jamming of the
+//      growing packing, so the bed pours and packs (≈ 5.3 contacts per
+//      grain) instead of bursting when the lid goes (docs/bed.md). A bed of
+//      k × `tile` grains (k ≥ 2, e.g. 207,360 = 10 × 20,736) is k copies of
+//      the settled tile stacked without overlap and relaxed under gravity
+//      for `relax` steps: the paper's 25 cm bed in minutes instead of a
+//      20-minute growth. Beds are cached in DIR; `--bed` takes a run's
+//      settled checkpoint instead;
 //   2. write it as bed.lammps.data;
 //   3. start from those positions at rest with no contact history (what
 //      LAMMPS starts from), run the same untimed warm-up (500 steps), then
-//      time S steps, `repeats` times; report the median.
+//      time S steps, `repeats` times; report the median in bench.json.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 
 namespace impactdem::bed {
 
+// scenes/paper.toml of the source tree this binary was built from.
+std::filesystem::path default_bench_scene();
+
 struct BenchOptions {
+  std::filesystem::path scene = default_bench_scene();  // grain, law, g, Δt, box (Lx, Ly)
   std::int64_t grains = 20736;
   std::int64_t steps = 2000;
   int threads = 0;                     // 0 = all cores
@@ -27,12 +35,15 @@ struct BenchOptions {
   std::int64_t warmup = 500;           // as peer-bench.sh
   int repeats = 3;
   double fill = 0.5;                   // packing fraction at full radius in the lid box
-  std::int64_t prep_growth = 5000;
+  std::int64_t prep_growth = 5000;     // protocol of a bed of ≤ `tile` grains (or of the tile)
   std::int64_t prep_settle = 30000;
+  std::int64_t tile = 20736;           // beds of k × tile grains (k ≥ 2) are stacked copies of the tile
+  std::int64_t relax = 2000;           // settling steps of the stacked bed
   std::uint64_t seed = 1;
-  double skin = 0.2e-3;                // as in.peer.lmp (neighbor 0.0002 bin)
+  double skin = 0.0;                   // Verlet-list skin [m]; 0 = the scene's
   int sort_every = 1;
   std::filesystem::path bed_file;      // reuse this settled bed (a run's checkpoint.bin) instead
+  std::string pair_kernel = "auto";    // engine/pair_kernel.hpp
   bool progress = true;
 };
 

@@ -139,6 +139,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   if (!note.empty() && opt.progress) std::cerr << "impactdem: " << note << "\n";
 
   EngineConfig config = engine_config(scene, threads);
+  config.pair_kernel = opt.pair_kernel;
   BedEngine engine(std::move(ck.state), config);
   engine.resume(ck.history, ck.counters);
   BedPhase phase{"impact", ck.counters.step, ck.counters.step + scene.impact.steps, true, false, false};
@@ -216,7 +217,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   auto snapshot = [&](std::int64_t k) {
     char name[64];
     std::snprintf(name, sizeof name, "vtk/impact_%07lld.vtp", static_cast<long long>(k));
-    out.write(name, vtp_document(engine.state(), contact_counts(engine.state(), engine.list()), k * dt));
+    write_vtp(out.file(name), engine.state(), contact_counts(engine.state(), engine.list()), k * dt);
     snapshots.push_back({k, k * dt, name});
     out.write("impact.pvd", pvd_document(snapshots));
     BedState one;
@@ -325,6 +326,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   out.write_json("summary.json", s);
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["bed_dir"] = fs::absolute(bed_dir).string();
+  prov["pair_kernel"] = engine.pair_kernel().name;
   out.write_json("provenance.json", prov);
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,

@@ -10,6 +10,7 @@ struct RunOptions {
   int threads = 0;           // 0 = all cores
   bool resume = false;       // continue from DIR's last checkpoint
   bool progress = true;      // progress lines on stderr for long runs
+  std::string pair_kernel = "auto";  // bed engine's pair kernel (engine/pair_kernel.hpp); same bits for every one
   std::string command_line;  // for provenance.json
 };
 
