@@ -2,29 +2,33 @@
 # Alternating benchmark rounds, impactdem against LAMMPS on the same beds, in
 # one session (docs/performance.md). Absolute figures drift with the load of
 # this shared machine: quote the medians and the same-round ratios.
-# usage: scripts/bench-rounds.sh [ROUNDS=3] [PAPER_BED_CHECKPOINT]
-#   the 20k bed is prepared (then cached) in /tmp/perfbench/b20k; with a
-#   checkpoint of `impactdem run scenes/paper.toml` (RUN/checkpoint.bin) it
-#   also runs two rounds on the 207k bed, on 2 cores.
+# usage: scripts/bench-rounds.sh [ROUNDS=3] [ROUNDS_207K=2] [STEPS=1000]
+#   the 20k bed is prepared (then cached) in /tmp/perfbench/b20k, the 207k
+#   bed (10 stacked copies of the 20k bed, `bench --grains 207360`) in
+#   /tmp/perfbench/b207k. Extra bench options (e.g. --pair-kernel avx2) go in
+#   $BENCH_ARGS. Each line: what, grains, threads/ranks, particle-steps/s, load.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${IMPACTDEM:-$here/build/src/impactdem}
 peer=$here/../shared/bench/peer-bench.sh
 [ -x "$peer" ] || peer=/work/shared/bench/peer-bench.sh
 rounds=${1:-3}
-paper=${2:-}
-median() { "$bin" bench "$@" 2>&1 | tail -1 | awk '{print $1}'; }
-for r in $(seq "$rounds"); do
-  echo "round $r $(date +%T) load $(cut -d' ' -f1 /proc/loadavg)"
-  echo "impactdem 20k 2 threads $(median --grains 20736 --steps 1000 --threads 2 -o /tmp/perfbench/b20k)"
-  echo "lammps    20k 2 ranks   $("$peer" /tmp/perfbench/b20k/bed.lammps.data 1000 2 2>/dev/null)"
-  echo "impactdem 20k 1 thread  $(median --grains 20736 --steps 1000 --threads 1 -o /tmp/perfbench/b20k)"
-  echo "lammps    20k 1 rank    $("$peer" /tmp/perfbench/b20k/bed.lammps.data 1000 1 2>/dev/null)"
-done
-if [ -n "$paper" ]; then
-  for r in 1 2; do
-    echo "round 207k-$r $(date +%T) load $(cut -d' ' -f1 /proc/loadavg)"
-    echo "impactdem 207k 2 threads $(median --bed "$paper" --steps 1000 --threads 2 -o /tmp/perfbench/b207k)"
-    echo "lammps    207k 2 ranks   $("$peer" /tmp/perfbench/b207k/bed.lammps.data 1000 2 2>/dev/null)"
+rounds207=${2:-2}
+steps=${3:-1000}
+load() { cut -d' ' -f1 /proc/loadavg; }
+engine() { "$bin" bench --steps "$steps" ${BENCH_ARGS:-} "$@" 2>&1 | tail -1 | awk '{print $1}'; }
+lammps() { "$peer" "$1" "$steps" "$2" 2>/dev/null; }
+round() {  # grains dir repeats
+  for t in 2 1; do
+    echo "impactdem $1 $t $(engine --grains "$1" --threads $t --repeats "$3" -o "$2") $(load)"
+    echo "lammps    $1 $t $(lammps "$2/bed.lammps.data" $t) $(load)"
   done
-fi
+}
+for r in $(seq "$rounds"); do
+  echo "round 20k-$r $(date +%T)"
+  round 20736 /tmp/perfbench/b20k 3
+done
+for r in $(seq "$rounds207"); do
+  echo "round 207k-$r $(date +%T)"
+  round 207360 /tmp/perfbench/b207k 1
+done

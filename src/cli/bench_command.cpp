@@ -32,6 +32,9 @@ void add_bench_command(CLI::App& app) {
                                    "(0: grow every bed whole)")->check(CLI::NonNegativeNumber)->capture_default_str();
   b->add_option("--relax", o->relax, "Settling steps of a stacked bed")->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  b->add_option("--stack-quantile", o->stack_quantile,
+                "Tile grains above this quantile of height go loose on top of a stacked bed (the rough crust)")
+      ->check(CLI::Range(0.5, 1.0))->capture_default_str();
   b->add_option("--skin", o->skin, "Verlet-list skin [m] (default: the scene's)")->check(CLI::PositiveNumber);
   b->add_option("--pair-kernel", o->pair_kernel,
                 "Pair kernel: auto (IMPACTDEM_PAIR_KERNEL, else the widest this CPU has), scalar, base, avx2, avx512")

@@ -125,14 +125,16 @@ BenchBed grown_bed(const BenchOptions& o, std::int64_t n, int threads) {
 }
 
 // A settled tile, ready to stack: its grains split into the bed and the
-// fliers (grains still bouncing above the surface when settling ended:
-// centre above the 99.5th percentile of z plus 2 R_max).
+// loose grains on top (centre above the `quantile` of z: the crust that
+// would keep the next copy high above most of the surface, and grains still
+// bouncing when settling ended). The next copy lands on the bed below after
+// a fall of (gap); the loose grains are put on top of the stack.
 struct TileSplit {
   std::vector<Index> bed, fliers;
   double zmin = 0.0, bed_top = 0.0, flier_bottom = 0.0, flier_top = 0.0, rmax = 0.0;
 };
 
-TileSplit split_tile(const BedState& s) {
+TileSplit split_tile(const BedState& s, double quantile) {
   TileSplit t;
   std::vector<double> z(s.x.size());
   for (Index i = 0; i < s.size(); ++i) {
@@ -140,9 +142,9 @@ TileSplit split_tile(const BedState& s) {
     t.rmax = std::max(t.rmax, s.radius[i]);
   }
   std::vector<double> sorted = z;
-  const std::size_t q = sorted.size() * 995 / 1000;
+  const std::size_t q = std::min(sorted.size() - 1, static_cast<std::size_t>(quantile * static_cast<double>(sorted.size())));
   std::nth_element(sorted.begin(), sorted.begin() + q, sorted.end());
-  const double cut = sorted[q] + 2.0 * t.rmax;
+  const double cut = sorted[q];
   t.zmin = *std::min_element(z.begin(), z.end());
   t.bed_top = t.zmin;
   t.flier_bottom = 1e300;
@@ -238,7 +240,7 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const std::int64_t copies = o.grains / o.tile;
   BenchBed tile = grown_bed(o, o.tile, threads);
   const std::string key = "bench stacked bed (fliers on top): tile scene " + std::to_string(tile.bed.scene_hash) + ", " +
-                          std::to_string(copies) + " copies, " + std::to_string(o.relax) + " relaxation steps";
+                          std::to_string(copies) + " copies, " + std::to_string(o.relax) + " relaxation steps, loose above quantile " + number(o.stack_quantile);
   const fs::path cached = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".ckpt");
   const fs::path sidecar = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".json");
   BenchBed r;
@@ -258,7 +260,7 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const auto t0 = Clock::now();
   const Scene scene = bench_scene(o, o.tile);
   PeriodicBox box = tile.bed.box;
-  const TileSplit split = split_tile(tile.bed.state);
+  const TileSplit split = split_tile(tile.bed.state, o.stack_quantile);
   const double dz = stack_offset(tile.bed.state, split, box);
   box.height = static_cast<double>(copies) * box.height;
   if (o.progress)
@@ -273,6 +275,7 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   r.bed.counters = e.counters();
   r.bed.scheduled_steps = e.counters().step;
   r.bed.state = e.state();
+  r.bed.history = e.history();
   write_checkpoint(cached, r.bed);
   r.prepare_seconds = tile.prepare_seconds + seconds_since(t0);
   OutputDir(o.out_dir).write_json(sidecar.filename().string(),
