@@ -22,21 +22,39 @@ constexpr std::uint32_t kByteOrder = 0x01020304u;
 //   field(string) u64 length, then the bytes
 //   list(v, each) u64 count, then each element through `each`
 //   flag(bool)    one byte, 0 or 1
+// Byte sinks of the Writer: the payload is encoded twice — once into a
+// HashSink (its size and FNV-1a for the header), once into the file — so a
+// checkpoint is never held in memory whole (docs/performance.md, memory).
+struct HashSink {
+  std::uint64_t size = 0;
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis (output/fnv1a.hpp)
+  void put(const char* p, std::size_t n) {
+    hash = fnv1a(p, n, hash);
+    size += n;
+  }
+};
+struct StreamSink {
+  std::ostream& out;
+  void put(const char* p, std::size_t n) { out.write(p, static_cast<std::streamsize>(n)); }
+};
+
+template <class Sink>
 class Writer {
  public:
+  explicit Writer(Sink& sink) : sink_(sink) {}
   template <class T>
   void field(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    sink_.put(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
   void field(const std::vector<T>& v) {
     field<std::uint64_t>(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    sink_.put(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void field(const std::string& s) {
     field<std::uint64_t>(s.size());
-    out_.append(s);
+    sink_.put(s.data(), s.size());
   }
   template <class E, class F>
   void list(const std::vector<E>& v, F each) {
@@ -44,10 +62,10 @@ class Writer {
     for (const E& e : v) each(*this, e);
   }
   void flag(bool b) { field<std::uint8_t>(b); }
-  std::string& bytes() { return out_; }
+  void raw(const char* p, std::size_t n) { sink_.put(p, n); }
 
  private:
-  std::string out_;
+  Sink& sink_;
 };
 
 class Reader {
@@ -107,7 +125,7 @@ class Reader {
 
 // The payload's field list, in file order (format kCheckpointFormat): the
 // box, the counters, the per-particle arrays, the contact history, the run
-// record. Io is Writer (C = const Checkpoint) or Reader (C = Checkpoint).
+// record. Io is a Writer (C = const CheckpointView) or the Reader (C = Checkpoint).
 template <class Io, class C>
 void visit_payload(Io& io, C& c) {
   io.field(c.box.lx);
@@ -162,21 +180,37 @@ std::uint64_t scene_hash(const std::string& resolved_toml) {
   return fnv1a(resolved_toml.data(), resolved_toml.size());
 }
 
-std::string encode_checkpoint(const Checkpoint& c) {
-  Writer p;  // payload
-  visit_payload(p, c);
+namespace {
 
-  Writer h;  // header
-  h.bytes().append(kMagic, kMagicSize);
-  h.field(kCheckpointFormat);
-  h.field(kByteOrder);
-  h.field(c.build);
-  h.field(c.scene_hash);
-  h.field(c.scene_path);
-  h.field<std::uint64_t>(p.bytes().size());
-  h.field(fnv1a(p.bytes().data(), p.bytes().size()));
-  h.bytes() += p.bytes();
-  return std::move(h.bytes());
+// Header (with the payload's size and checksum from a first, hashing pass),
+// then the payload.
+void encode(std::ostream& out, const CheckpointView& c) {
+  HashSink payload;
+  Writer<HashSink> hashing(payload);
+  visit_payload(hashing, c);
+  StreamSink sink{out};
+  Writer<StreamSink> w(sink);
+  w.raw(kMagic, kMagicSize);
+  w.field(kCheckpointFormat);
+  w.field(kByteOrder);
+  w.field(c.build);
+  w.field(c.scene_hash);
+  w.field(c.scene_path);
+  w.field<std::uint64_t>(payload.size);
+  w.field(payload.hash);
+  visit_payload(w, c);
+}
+
+}  // namespace
+
+CheckpointView Checkpoint::view() const {
+  return {build, scene_hash, scene_path, box, scheduled_steps, counters, state, history, record};
+}
+
+std::string encode_checkpoint(const Checkpoint& c) {
+  std::ostringstream out;
+  encode(out, c.view());
+  return out.str();
 }
 
 Checkpoint decode_checkpoint(const std::string& b, const std::string& where) {
@@ -211,16 +245,21 @@ Checkpoint decode_checkpoint(const std::string& b, const std::string& where) {
   return c;
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
-  write_file_atomic(path, encode_checkpoint(c));
+void write_checkpoint(const std::filesystem::path& path, const CheckpointView& c) {
+  write_file_atomic(path, [&](std::ostream& out) { encode(out, c); });
 }
 
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) { write_checkpoint(path, c.view()); }
+
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw CheckpointError(path.string() + ": no checkpoint to resume from (cannot open the file)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return decode_checkpoint(s.str(), path.string());
+  // one copy of the file in memory, read in place
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw CheckpointError(path.string() + ": cannot read the checkpoint");
+  return decode_checkpoint(bytes, path.string());
 }
 
 void check_compatible(const Checkpoint& c, const std::filesystem::path& path, std::uint64_t hash,

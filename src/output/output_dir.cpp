@@ -9,6 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <ostream>
+#include <streambuf>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -93,14 +96,51 @@ bool write_all(int fd, const char* data, std::size_t size, bool fail_half_way) {
   return true;
 }
 
+// A std::ostream onto a file descriptor through a 64 KiB buffer, each flush a
+// write_all; the first error is kept (errno) and later output is dropped.
+class FdStreamBuf : public std::streambuf {
+ public:
+  FdStreamBuf(int fd, bool fail_first_write) : fd_(fd), fail_(fail_first_write), buf_(1 << 16) {
+    setp(buf_.data(), buf_.data() + buf_.size());
+  }
+  bool ok() const { return ok_; }
+  int error() const { return err_; }
+
+ protected:
+  int overflow(int ch) override {
+    if (!flush_buffer()) return traits_type::eof();
+    if (ch != traits_type::eof()) {
+      *pptr() = static_cast<char>(ch);
+      pbump(1);
+    }
+    return traits_type::not_eof(ch);
+  }
+  int sync() override { return flush_buffer() ? 0 : -1; }
+
+ private:
+  bool flush_buffer() {
+    const auto n = static_cast<std::size_t>(pptr() - pbase());
+    if (ok_ && n > 0 && !write_all(fd_, pbase(), n, fail_)) ok_ = false, err_ = errno;
+    fail_ = false;
+    setp(buf_.data(), buf_.data() + buf_.size());
+    return ok_;
+  }
+  int fd_;
+  bool fail_;
+  std::vector<char> buf_;
+  bool ok_ = true;
+  int err_ = 0;
+};
+
 }  // namespace
 
 // Durable atomic replace: a temporary of a name unique to this host, process
-// and call (.NAME.tmp.HOST.PID.K) in the target directory, written in full and
-// fsync'ed, renamed over NAME, then the directory fsync'ed so that the rename
-// itself survives a crash. On any error the temporary is removed and NAME is
-// left as it was (docs/reliability.md).
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+// and call (.NAME.tmp.HOST.PID.K) in the target directory, written in full
+// (streamed by `produce`: nothing need be held in memory) and fsync'ed,
+// renamed over NAME, then the directory fsync'ed so that the rename itself
+// survives a crash. On any error (or an exception from `produce`) the
+// temporary is removed and NAME is left as it was (docs/reliability.md).
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& produce) {
   static std::atomic<unsigned long> counter{0};
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   static const std::string host = host_name();
@@ -108,8 +148,18 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
                           std::to_string(counter.fetch_add(1)));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) write_error(path, "cannot create a temporary file in " + dir.string(), errno);
-  const bool written = write_all(fd, content.data(), content.size(), injected_write_failure()) && ::fsync(fd) == 0;
-  const int err = errno;
+  FdStreamBuf buf(fd, injected_write_failure());
+  try {
+    std::ostream out(&buf);
+    produce(out);
+    out.flush();
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  const bool written = buf.ok() && ::fsync(fd) == 0;
+  const int err = buf.ok() ? errno : buf.error();
   if (::close(fd) != 0 && written) {
     const int close_err = errno;
     ::unlink(tmp.c_str());
@@ -117,7 +167,7 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
   }
   if (!written) {
     ::unlink(tmp.c_str());
-    write_error(path, "writing " + std::to_string(content.size()) + " bytes", err);
+    write_error(path, "writing the file", err);
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int rename_err = errno;
@@ -131,6 +181,10 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
     write_error(path, "syncing the directory " + dir.string(), dir_err);
   }
   ::close(dfd);
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  write_file_atomic(path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) const {

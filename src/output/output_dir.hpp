@@ -4,6 +4,8 @@
 // its input before the directory is created, so bad input leaves nothing.
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +32,8 @@ class OutputDir {
 // Errors (a full disk, an unwritable directory) throw std::runtime_error
 // naming `path`; the temporary is removed and the old `path` is untouched.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+// The same, the content streamed by `write` (large files: nothing held in memory).
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 // Removes the temporaries (.NAME.tmp.HOST.PID.K) left in `dir` and its
 // immediate subdirectories by processes of this host that are gone (a kill -9

@@ -102,13 +102,20 @@ std::optional<RunFailure> check_bed_guards(const BedObservables& o, std::int64_t
   return std::nullopt;
 }
 
+// The engine configuration of the scene with the pair kernel the command line chose.
+EngineConfig engine_config_for(const Scene& scene, int threads, const std::string& pair_kernel) {
+  EngineConfig c = engine_config(scene, threads);
+  c.pair_kernel = pair_kernel;
+  return c;
+}
+
 // One bed run: its engine, its record (series rows, snapshots, energy
 // reference: what a checkpoint carries) and the files it writes.
 class BedRun {
  public:
   BedRun(const Scene& scene, const RunOptions& opt, const BedRunHooks& hooks)
       : scene_(scene), opt_(opt), hooks_(hooks), bed_(*scene.bed),
-        threads_(resolve_threads(opt.threads)), config_(engine_config(scene, threads_)), dt_(config_.dt),
+        threads_(resolve_threads(opt.threads)), config_(engine_config_for(scene, threads_, opt.pair_kernel)), dt_(config_.dt),
         phases_(bed_phases(bed_, scene.growth.steps, scene.settle.steps)), total_(phases_.back().end),
         hash_(scene_hash(scene.resolved_toml)), ck_path_(opt.out_dir / "checkpoint.bin"),
         sample_every_(scene.output.interval > 0.0
@@ -159,24 +166,18 @@ void BedRun::write_series() {
 }
 
 void BedRun::checkpoint() {
-  Checkpoint c;
-  c.build = build_identity();
-  c.scene_hash = hash_;
-  c.scene_path = scene_.path;
-  c.box = engine_->field().box;
-  c.scheduled_steps = total_;
-  c.counters = engine_->counters();
-  c.state = engine_->state();
-  c.history = engine_->history();
-  c.record = record_;
-  write_checkpoint(ck_path_, c);
+  // streamed from the engine's own arrays: no copy of the state
+  const std::string build = build_identity();
+  const ContactHistory history = engine_->history();
+  write_checkpoint(ck_path_, CheckpointView{build, hash_, scene_.path, engine_->field().box, total_,
+                                            engine_->counters(), engine_->state(), history, record_});
   write_series();
 }
 
 void BedRun::snapshot(std::int64_t step) {
   const std::string name = vtk_name(step);
-  out_->write(name, vtp_document(engine_->state(), contact_counts(engine_->state(), engine_->list()),
-                                 static_cast<double>(step) * dt_));
+  write_vtp(out_->file(name), engine_->state(), contact_counts(engine_->state(), engine_->list()),
+            static_cast<double>(step) * dt_);
   if (record_.snapshots.empty() || record_.snapshots.back().step < step)
     record_.snapshots.push_back({step, static_cast<double>(step) * dt_, name});
   out_->write("bed.pvd", pvd_document(record_.snapshots));
@@ -299,6 +300,7 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   out_->write_json("summary.json", summary_json(a, facts));
   nlohmann::json prov = make_provenance(scene_, threads_, clock_, opt_.command_line);
   prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
+  prov["pair_kernel"] = engine_->pair_kernel().name;
   out_->write_json("provenance.json", prov);
   std::cout << one_line_report(a) << "\n";
   if (failure_) {

@@ -191,7 +191,7 @@ class ImpactRecorder {
   void snapshot(std::int64_t k, const BedEngine& engine) {
     char name[64];
     std::snprintf(name, sizeof name, "vtk/impact_%07lld.vtp", static_cast<long long>(k));
-    out_.write(name, vtp_document(engine.state(), contact_counts(engine.state(), engine.list()), k * dt_));
+    write_vtp(out_.file(name), engine.state(), contact_counts(engine.state(), engine.list()), k * dt_);
     snapshots_.push_back({k, k * dt_, name});
     out_.write("impact.pvd", pvd_document(snapshots_));
     BedState one;
@@ -403,7 +403,8 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   fs::create_directories(out.file("vtk"));
   if (!settled.dt_note.empty() && opt.progress) std::cerr << "impactdem: " << settled.dt_note << "\n";
 
-  const EngineConfig config = engine_config(scene, threads);
+  EngineConfig config = engine_config(scene, threads);
+  config.pair_kernel = opt.pair_kernel;
   Checkpoint& ck = settled.checkpoint;
   BedEngine engine(std::move(ck.state), config);
   engine.resume(ck.history, ck.counters);
@@ -430,6 +431,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
                  impact_summary({scene, bed_dir, settled.summary, start, h_s, dt, final_depth, wall, outcome, rest}));
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["bed_dir"] = fs::absolute(bed_dir).string();
+  prov["pair_kernel"] = engine.pair_kernel().name;
   out.write_json("provenance.json", prov);
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
