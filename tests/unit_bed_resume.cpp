@@ -19,10 +19,14 @@
 #include "output/checkpoint.hpp"
 #include "scene/scene.hpp"
 
+#include "test_support.hpp"
+
 using namespace impactdem;
 namespace fs = std::filesystem;
 
 namespace {
+
+using impactdem::test::slurp;
 
 const char* kScene = R"(
 [bed]
@@ -45,13 +49,6 @@ fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("impactdem-bed-resume-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(d);
   return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 int run(const Scene& scene, const fs::path& dir, int threads, bool resume, std::int64_t kill_after = -1) {

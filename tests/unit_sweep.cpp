@@ -18,10 +18,14 @@
 #include "scene/scene_error.hpp"
 #include "study/sweep_spec.hpp"
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 using namespace impactdem;
 
 namespace {
+
+using impactdem::test::slurp;
 
 // 1100 grains at the paper's box filling (φ ≈ 0.6) in a 1.5 × 1.5 × 3.5 cm
 // box; a 5 mm projectile. Under a second per run on one core.
@@ -53,13 +57,6 @@ projectile_density = [3000.0, 6394.0]
 speed = [0.5]
 grain_density = [200.0]
 )";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int sh(const std::string& cmd, std::string* out = nullptr) {
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");

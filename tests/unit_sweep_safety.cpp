@@ -18,9 +18,13 @@
 #include <sstream>
 #include <thread>
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
+
+using impactdem::test::slurp;
 
 // The tiny bed of unit_sweep (1100 grains, < 1 s a run on one core), three cases.
 const char* kScene = R"([bed]
@@ -54,13 +58,6 @@ grain_density = [200.0]
 )";
 
 const std::vector<std::string> kCases = {"rho0200-m0.20g-u0.50", "rho0200-m0.29g-u0.50", "rho0200-m0.42g-u0.50"};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int sh(const std::string& cmd, std::string* out = nullptr) {
   FILE* p = popen((cmd + " 2>&1").c_str(), "r");

@@ -19,20 +19,17 @@
 #include "validation/contact_cases.hpp"
 #include "validation/contact_suite.hpp"
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 using namespace impactdem;
 
 namespace {
 
+using impactdem::test::slurp;
+
 const fs::path kReference = fs::path(IMPACTDEM_SOURCE_DIR) / "tests" / "reference";
 bool writing() { return std::getenv("IMPACTDEM_WRITE_REFERENCE") != nullptr; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path work(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("impactdem-reference-" + std::to_string(::getpid()) + "-" + name);
