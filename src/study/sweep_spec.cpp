@@ -94,9 +94,10 @@ std::vector<std::uint64_t> grid_seeds(const toml::table& t, TomlSection& gs, std
 
 }  // namespace
 
-// ~130 lines, kept whole for now: the reading of [sweep] and of each [[grid]]
-// with its checks, in file order. The next split is along those two.
-SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
+namespace {
+
+// The sweep file as a TOML table, with only [sweep] and [[grid]] at the top.
+toml::table parse_sweep_file(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::ifstream in(file);
   if (!in) throw SceneError(name + ": cannot open the sweep file");
@@ -114,16 +115,19 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
     if (key.str() != "sweep" && key.str() != "grid")
       throw SceneError(name + ":" + std::to_string(node.source().begin.line) + ": unknown section '" +
                        std::string(key.str()) + "' (expected [sweep] and [[grid]])");
+  return root;
+}
+
+// [sweep]: the base scene (relative to the sweep file) and its --set overrides.
+void read_sweep_section(const toml::table& root, SweepSpec& spec) {
+  const std::string name = spec.file.string();
   const toml::table* sweep = root["sweep"].as_table();
   if (!sweep) throw SceneError(name + ": [sweep]: required section is missing");
-  SweepSpec spec;
-  spec.file = file;
-  spec.seeds_override = seeds_override;
   TomlSection s(*sweep, "[sweep]", name);
   std::string scene;
   s.require("scene", scene);
   spec.scene = std::filesystem::path(scene).is_absolute() ? std::filesystem::path(scene)
-                                                           : file.parent_path() / scene;
+                                                           : spec.file.parent_path() / scene;
   if (const toml::node* n = sweep->get("set")) {
     const toml::array* a = n->as_array();
     if (!a) s.fail("set", "expected an array of \"section.key=value\" strings");
@@ -134,6 +138,101 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
   }
   for (auto&& [key, node] : *sweep)
     if (key.str() != "scene" && key.str() != "set") s.fail(key.str(), "unknown key");
+}
+
+// One [[grid]]'s axes, checked: projectile density [kg/m³], speed [m/s],
+// grain density [kg/m³], Δt [s] (default: the scene's) and the bed seeds.
+struct GridAxes {
+  std::vector<double> projectile_density, speed, grain_density, dt;
+  std::vector<std::uint64_t> seeds;  // the scene's seed alone unless seed_axis
+  bool seed_axis = false;
+};
+
+// A non-empty array of finite numbers (integers accepted).
+std::vector<double> grid_numbers(const toml::table& t, TomlSection& gs, const char* key) {
+  std::vector<double> v;
+  const toml::node* n = t.get(key);
+  if (!n) gs.fail(key, "required value is missing");
+  const toml::array* a = n->as_array();
+  if (!a || a->empty()) gs.fail(key, "expected a non-empty array of numbers");
+  for (const auto& e : *a) {
+    if (auto d = e.value_exact<double>()) v.push_back(*d);
+    else if (auto i = e.value_exact<std::int64_t>()) v.push_back(static_cast<double>(*i));
+    else gs.fail(key, "expected a non-empty array of numbers");
+    if (!std::isfinite(v.back())) gs.fail(key, "every value must be a finite number");  // inf, nan
+  }
+  return v;
+}
+
+GridAxes read_grid_axes(const toml::table& t, TomlSection& gs, const Scene& base, int seeds_override) {
+  GridAxes g;
+  g.projectile_density = grid_numbers(t, gs, "projectile_density");
+  g.speed = grid_numbers(t, gs, "speed");
+  g.grain_density = grid_numbers(t, gs, "grain_density");
+  for (double v : g.projectile_density)
+    if (!(v > 0.0)) gs.fail("projectile_density", "every value must be > 0");
+  for (double v : g.speed)
+    if (!(v >= 0.0)) gs.fail("speed", "every value must be ≥ 0");
+  for (double v : g.grain_density)
+    if (!(v > 0.0)) gs.fail("grain_density", "every value must be > 0");
+  g.dt = t.get("dt") ? grid_numbers(t, gs, "dt") : std::vector<double>{base.integrator.dt};
+  for (double v : g.dt)
+    if (!(v > 0.0)) gs.fail("dt", "every value must be > 0 (seconds)");
+  for (auto&& [key, node] : t)
+    if (key.str() != "projectile_density" && key.str() != "speed" && key.str() != "grain_density" &&
+        key.str() != "dt" && key.str() != "seed" && key.str() != "seeds")
+      gs.fail(key.str(), "unknown key (expected projectile_density, speed, grain_density, dt, seed, seeds)");
+  g.seeds = grid_seeds(t, gs, base.bed->seed, seeds_override);
+  g.seed_axis = !g.seeds.empty();
+  if (!g.seed_axis) g.seeds = {base.bed->seed};
+  return g;
+}
+
+// One case of the grid product: its ids and its --set overrides of the base scene.
+SweepCase make_case(const SweepSpec& spec, const GridAxes& g, double rho_g, std::uint64_t seed, double rho_p,
+                    double u, double dt, double projectile_volume, double base_dt) {
+  SweepCase c;
+  c.grain_density = rho_g;
+  c.projectile_density = rho_p;
+  c.projectile_mass = rho_p * projectile_volume;  // m = ρ_p V [kg]
+  c.speed = u;
+  c.seed = seed;
+  c.seed_axis = g.seed_axis;
+  c.bed_id = g.seed_axis ? bed_id_for(rho_g, seed) : bed_id_for(rho_g);
+  c.dt = dt;
+  c.id = c.bed_id + "-m" + fmt("%.2f", c.projectile_mass * 1e3) + "g-u" + fmt("%.2f", u);
+  if (dt != base_dt) c.id += "-dt" + fmt("%g", dt * 1e6) + "us";
+  c.overrides = spec.set;
+  c.overrides.push_back("bed.density=" + fmt("%.17g", rho_g));
+  if (g.seed_axis) c.overrides.push_back("bed.seed=" + std::to_string(seed));
+  c.overrides.push_back("projectile.density=" + fmt("%.17g", rho_p));
+  c.overrides.push_back("projectile.speed=" + fmt("%.17g", u));
+  if (dt != base_dt) c.overrides.push_back("integrator.dt=" + fmt("%.17g", dt));
+  return c;
+}
+
+// Every case's scene must load (bad overrides fail now, not mid-sweep).
+// An unstable Δt is refused here too, with the limit and a safe value.
+void check_cases_load(const SweepSpec& spec) {
+  for (const auto& c : spec.cases) {
+    const Scene sc = load_scene(spec.scene.string(), c.overrides);
+    try {
+      (void)bed::check_bed_time_step(*sc.bed, sc.contact, sc.integrator.dt, sc.integrator.allow_unstable_dt);
+    } catch (const std::exception& e) {
+      throw SceneError(spec.file.string() + ": case " + c.id + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
+  const std::string name = file.string();
+  const toml::table root = parse_sweep_file(file);
+  SweepSpec spec;
+  spec.file = file;
+  spec.seeds_override = seeds_override;
+  read_sweep_section(root, spec);
   const toml::array* grids = root["grid"].as_array();
   if (!grids || !grids->is_array_of_tables() || grids->empty())
     throw SceneError(name + ": [[grid]]: at least one grid is required");
@@ -145,83 +244,24 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
   const double volume = sphere_volume_from_diameter(diameter);
 
   std::set<std::string> seen;
-  for (std::size_t g = 0; g < grids->size(); ++g) {
-    const toml::table& t = *grids->get(g)->as_table();
-    TomlSection gs(t, "[[grid]] #" + std::to_string(g), name);
-    auto numbers = [&](const char* key) {
-      std::vector<double> v;
-      const toml::node* n = t.get(key);
-      if (!n) gs.fail(key, "required value is missing");
-      const toml::array* a = n->as_array();
-      if (!a || a->empty()) gs.fail(key, "expected a non-empty array of numbers");
-      for (const auto& e : *a) {
-        if (auto d = e.value_exact<double>()) v.push_back(*d);
-        else if (auto i = e.value_exact<std::int64_t>()) v.push_back(static_cast<double>(*i));
-        else gs.fail(key, "expected a non-empty array of numbers");
-        if (!std::isfinite(v.back())) gs.fail(key, "every value must be a finite number");  // inf, nan
-      }
-      return v;
-    };
-    const auto pd = numbers("projectile_density");
-    const auto speeds = numbers("speed");
-    const auto gd = numbers("grain_density");
-    for (double v : pd)
-      if (!(v > 0.0)) gs.fail("projectile_density", "every value must be > 0");
-    for (double v : speeds)
-      if (!(v >= 0.0)) gs.fail("speed", "every value must be ≥ 0");
-    for (double v : gd)
-      if (!(v > 0.0)) gs.fail("grain_density", "every value must be > 0");
-    std::vector<double> dts{base.integrator.dt};
-    if (t.get("dt")) dts = numbers("dt");
-    for (double v : dts)
-      if (!(v > 0.0)) gs.fail("dt", "every value must be > 0 (seconds)");
-    for (auto&& [key, node] : t)
-      if (key.str() != "projectile_density" && key.str() != "speed" && key.str() != "grain_density" &&
-          key.str() != "dt" && key.str() != "seed" && key.str() != "seeds")
-        gs.fail(key.str(), "unknown key (expected projectile_density, speed, grain_density, dt, seed, seeds)");
-    const std::vector<std::uint64_t> seed_list = grid_seeds(t, gs, base.bed->seed, seeds_override);
-    const bool axis = !seed_list.empty();
-    const std::vector<std::uint64_t> bed_seeds = axis ? seed_list : std::vector<std::uint64_t>{base.bed->seed};
-    for (double rho_g : gd)
-      for (std::uint64_t seed : bed_seeds)
-        for (double rho_p : pd)
-          for (double u : speeds)
-            for (double dt : dts) {
-              SweepCase c;
-              c.grain_density = rho_g;
-              c.projectile_density = rho_p;
-              c.projectile_mass = rho_p * volume;
-              c.speed = u;
-              c.seed = seed;
-              c.seed_axis = axis;
-              c.bed_id = axis ? bed_id_for(rho_g, seed) : bed_id_for(rho_g);
-              c.dt = dt;
-              c.id = c.bed_id + "-m" + fmt("%.2f", c.projectile_mass * 1e3) + "g-u" + fmt("%.2f", u);
-              if (dt != base.integrator.dt) c.id += "-dt" + fmt("%g", dt * 1e6) + "us";
-              if (!seen.insert(c.id).second) continue;
-              c.overrides = spec.set;
-              c.overrides.push_back("bed.density=" + fmt("%.17g", rho_g));
-              if (axis) c.overrides.push_back("bed.seed=" + std::to_string(seed));
-              c.overrides.push_back("projectile.density=" + fmt("%.17g", rho_p));
-              c.overrides.push_back("projectile.speed=" + fmt("%.17g", u));
-              if (dt != base.integrator.dt) c.overrides.push_back("integrator.dt=" + fmt("%.17g", dt));
-              spec.cases.push_back(c);
+  for (std::size_t k = 0; k < grids->size(); ++k) {
+    const toml::table& t = *grids->get(k)->as_table();
+    TomlSection gs(t, "[[grid]] #" + std::to_string(k), name);
+    const GridAxes g = read_grid_axes(t, gs, base, seeds_override);
+    for (double rho_g : g.grain_density)
+      for (std::uint64_t seed : g.seeds)
+        for (double rho_p : g.projectile_density)
+          for (double u : g.speed)
+            for (double dt : g.dt) {
+              SweepCase c = make_case(spec, g, rho_g, seed, rho_p, u, dt, volume, base.integrator.dt);
+              if (seen.insert(c.id).second) spec.cases.push_back(std::move(c));
             }
   }
   std::sort(spec.cases.begin(), spec.cases.end(), [](const SweepCase& a, const SweepCase& b) {
     return std::tie(a.grain_density, a.seed, a.projectile_mass, a.speed, b.dt) <
            std::tie(b.grain_density, b.seed, b.projectile_mass, b.speed, a.dt);  // Δt descending
   });
-  // Every case's scene must load (bad overrides fail now, not mid-sweep).
-  // An unstable Δt is refused here too, with the limit and a safe value.
-  for (const auto& c : spec.cases) {
-    const Scene sc = load_scene(spec.scene.string(), c.overrides);
-    try {
-      (void)bed::check_bed_time_step(*sc.bed, sc.contact, sc.integrator.dt, sc.integrator.allow_unstable_dt);
-    } catch (const std::exception& e) {
-      throw SceneError(name + ": case " + c.id + ": " + e.what());
-    }
-  }
+  check_cases_load(spec);
   return spec;
 }
 
