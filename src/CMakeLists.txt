@@ -11,7 +11,7 @@ set(IMPACTDEM_LIBS_output nlohmann_json::nlohmann_json)
 set(IMPACTDEM_LIBS_bed nlohmann_json::nlohmann_json)
 set(IMPACTDEM_LIBS_fewbody SUNDIALS::arkode SUNDIALS::nvecserial)
 set(IMPACTDEM_LIBS_runs OpenMP::OpenMP_CXX)
-set(IMPACTDEM_LIBS_validation "")
+set(IMPACTDEM_LIBS_validation GSL::gsl)
 set(IMPACTDEM_LIBS_study GSL::gsl)
 set(IMPACTDEM_LIBS_cli CLI11::CLI11)
 

@@ -1,6 +1,8 @@
 // The fixed-step schemes against theory (docs/integrators.md): stability
 // limits on x'' = −ω²x, restitution at T/200, and the convergence order on
 // the elastic contact (the reduced orders docs/integrators.md §5 derives).
+#include <gsl/gsl_fit.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,15 +118,10 @@ TEST(SchemeAccuracy, ElasticOrderAsDerived) {
       lx.push_back(std::log(dt));
       ly.push_back(std::log(err));
     }
-    const double n = static_cast<double>(lx.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < lx.size(); ++i) {
-      sx += lx[i];
-      sy += ly[i];
-      sxx += lx[i] * lx[i];
-      sxy += lx[i] * ly[i];
-    }
-    const double order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    double order = 0.0;
+    // convergence order: the least-squares slope of log error against log Δt (GSL)
+    double intercept = 0.0, c00 = 0.0, c01 = 0.0, c11 = 0.0, sumsq = 0.0;
+    gsl_fit_linear(lx.data(), 1, ly.data(), 1, lx.size(), &intercept, &order, &c00, &c01, &c11, &sumsq);
     std::cout << to_string(m) << " elastic order " << order << " (error at the finest Δt " << std::exp(ly.back())
               << ")\n";
     EXPECT_NEAR(order, expected_elastic_order(m), 0.3) << to_string(m);

@@ -2,6 +2,8 @@
 // (docs/integrators.md §3). The report is integrator_report.cpp's.
 #include "validation/integrator_study.hpp"
 
+#include <gsl/gsl_fit.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -112,15 +114,9 @@ SchemeSummary::Order fit_order(const std::vector<StudyRun>& runs, const StudyCas
   }
   SchemeSummary::Order o{c.name, nan, static_cast<int>(lx.size()), hi, lo};
   if (lx.size() < 3) return o;
-  const double n = static_cast<double>(lx.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < lx.size(); ++i) {
-    sx += lx[i];
-    sy += ly[i];
-    sxx += lx[i] * lx[i];
-    sxy += lx[i] * ly[i];
-  }
-  o.order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  // convergence order: the least-squares slope of log error against log Δt (GSL)
+  double intercept = 0.0, c00 = 0.0, c01 = 0.0, c11 = 0.0, sumsq = 0.0;
+  gsl_fit_linear(lx.data(), 1, ly.data(), 1, lx.size(), &intercept, &o.order, &c00, &c01, &c11, &sumsq);
   return o;
 }
 
