@@ -25,30 +25,9 @@ using namespace impactdem;
 
 namespace {
 
+using impactdem::test::kTinyImpactScene;
 using impactdem::test::slurp;
 
-// 1100 grains at the paper's box filling (φ ≈ 0.6) in a 1.5 × 1.5 × 3.5 cm
-// box; a 5 mm projectile. Under a second per run on one core.
-const char* kScene = R"([bed]
-count = 1100
-radius = 1e-3
-density = 200.0
-size = [0.015, 0.015, 0.035]
-seed = 11
-[growth]
-steps = 1000
-[settle]
-steps = 4000
-[projectile]
-diameter = 0.005
-density = 6394.0
-speed = 0.5
-[impact]
-steps = 3000
-splash_time = 0.005
-[output]
-interval = 1e-4
-)";
 
 const char* kSweep = R"([sweep]
 scene = "bed.toml"
@@ -76,7 +55,7 @@ class Sweep : public ::testing::Test {
             std::to_string(::getpid()));  // per process: checkouts side by side may run the same test at once
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "bed.toml") << kScene;
+    std::ofstream(dir_ / "bed.toml") << kTinyImpactScene;
     std::ofstream(dir_ / "sweep.toml") << kSweep;
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -241,7 +220,7 @@ TEST_F(Sweep, TimeStepAxisNamesItsCasesAndRefusesAnUnstableStep) {
 TEST_F(Sweep, ReproduceRunsThreeSweepsAsOnePoolAndReports) {
   const fs::path in = dir_ / "inputs";
   fs::create_directories(in);
-  std::ofstream(in / "bed.toml") << kScene;
+  std::ofstream(in / "bed.toml") << kTinyImpactScene;
   std::ofstream(in / "quick-mass-speed.toml")
       << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0, 4500.0, 6394.0]\n"
          "speed = [0.5]\ngrain_density = [200.0]\n";

@@ -26,28 +26,8 @@ namespace {
 
 using impactdem::test::slurp;
 
-// The tiny bed of unit_sweep (1100 grains, < 1 s a run on one core), three cases.
-const char* kScene = R"([bed]
-count = 1100
-radius = 1e-3
-density = 200.0
-size = [0.015, 0.015, 0.035]
-seed = 11
-[growth]
-steps = 1000
-[settle]
-steps = 4000
-[projectile]
-diameter = 0.005
-density = 6394.0
-speed = 0.5
-[impact]
-steps = 3000
-splash_time = 0.005
-[output]
-interval = 1e-4
-vtk_every = 1000
-)";
+// The tiny impact scene of unit_sweep, with VTK snapshots.
+const std::string kScene = std::string(impactdem::test::kTinyImpactScene) + "vtk_every = 1000\n";
 
 const char* kSweep = R"([sweep]
 scene = "bed.toml"
