@@ -1,5 +1,6 @@
 #include "study/report_sections.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -39,12 +40,39 @@ std::string series_columns(const ImpactRecord& r) {
 
 bool same(double a, double b) { return record_key(a) == record_key(b); }
 
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
 std::string rules_of(const CaseGroup& g) {
   std::map<std::string, int> n;
   for (const auto* r : g.runs) ++n[r->rest_rule.empty() ? "end of phase" : r->rest_rule];
   std::string s;
   for (const auto& [rule, k] : n) s += (s.empty() ? "" : ", ") + rule + " ×" + std::to_string(k);
   return s;
+}
+
+// The depth-linear drag model fitted to D(u₀) of the reference mass: a
+// sentence for report.md, and the gnuplot curve (", f(x) …") to add to the
+// D(u₀) panel; empty when there is no fit.
+std::string write_drag_fit(ReportPage& page, const StudyFits& fits, const ImpactRecord& ref) {
+  for (const auto& d : fits.depth_linear_drag) {
+    if (!same(d.mass, ref.projectile_mass) || !same(d.grain_density, ref.grain_density) || !same(d.dt, ref.dt))
+      continue;
+    page.md << "Depth-linear drag model m z̈ = m g − k z, i.e. D = [m g + √(m²g² + k m u₀²)]/k, fitted to these D(u₀) "
+            << "(GSL nonlinear least squares, " << (d.fit.weighted ? "weights 1/se²" : "unweighted") << "): k = "
+            << plus_minus(d.fit.k, d.fit.k_stderr, "%.4g") << " N/m, RMS residual "
+            << report_number(d.fit.rms * 100, "%.3f") << " cm over " << d.fit.n << " speeds (largest |residual| "
+            << report_number(max_abs(d.fit.residuals) * 100, "%.3f") << " cm" << (d.fit.weighted ? ", χ²_red " + report_number(d.fit.chi2_reduced, "%.3g") : std::string())
+            << ").\n\n";
+    const std::string m = report_number(d.mass, "%.8g"), k = report_number(d.fit.k, "%.8g");
+    const std::string mg = "(" + m + "*" + report_number(d.g, "%.8g") + ")";
+    return ", 100*(" + mg + " + sqrt(" + mg + "**2 + " + k + "*" + m + "*x**2))/" + k +
+           " with lines lw 2 dt 2 title \"m z'' = m g - k z, k = " + report_number(d.fit.k, "%.3g") + " N/m\"";
+  }
+  return "";
 }
 
 }  // namespace
@@ -80,12 +108,13 @@ void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactReco
     ++k;
   }
   page.md << "\n";
+  const std::string model = write_drag_fit(page, fits, ref);
   page.dir.write("fig5_depth_vs_speed.dat", depth);
   page.image("fig5_7_speeds", "z(t), v(t) for every u0 and D(u0) with error bars",
              "set multiplot layout 1,3\nset grid\nset key bottom right\nset xlabel 't [s]'\nset ylabel 'depth z [cm]'\n" +
                  zplot + "\nset key top right\nset ylabel 'v_z [m/s]'\n" + vplot +
-                 "\nset xlabel 'u_0 [m/s]'\nset ylabel 'final depth D [cm]'\nset xrange [-0.1:*]\n"
-                 "plot 'fig5_depth_vs_speed.dat' using 1:2:3 with yerrorbars pt 7 ps 1.3 title 'mean ± se'\n"
+                 "\nset key bottom right\nset xlabel 'u_0 [m/s]'\nset ylabel 'final depth D [cm]'\nset xrange [-0.1:*]\n"
+                 "plot 'fig5_depth_vs_speed.dat' using 1:2:3 with yerrorbars pt 7 ps 1.3 title 'mean ± se'" + model + "\n"
                  "unset multiplot",
              1500, 450);
 }

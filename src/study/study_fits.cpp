@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace impactdem {
 namespace {
@@ -62,6 +63,25 @@ void fit_depth_series(StudyFits& out) {
   }
 }
 
+// D(u₀) per (grain density, mass, Δt) over ≥ 2 speeds: the depth-linear drag model.
+void fit_drag_series(StudyFits& out, double g) {
+  std::map<std::tuple<double, double, double>, std::vector<const CaseGroup*>> by_rho_mass;
+  for (const auto& c : out.cases)
+    by_rho_mass[{record_key(c.grain_density), record_key(c.projectile_mass), record_key(c.dt)}].push_back(&c);
+  for (const auto& [k, group] : by_rho_mass) {
+    if (group.size() < 2) continue;
+    DragFit d{group.front()->grain_density, group.front()->projectile_mass, group.front()->dt, g, {}, {}};
+    for (const auto* c : group) add_point(d.points, c->speed, *c);
+    try {
+      d.fit = fit_depth_linear_drag(d.mass, g, d.points.x, d.points.depth,
+                                    d.points.all_have_se() ? d.points.se : std::vector<double>{});
+    } catch (const std::exception&) {  // D ≤ 0 (a projectile that never entered): no fit
+      continue;
+    }
+    out.depth_linear_drag.push_back(d);
+  }
+}
+
 }  // namespace
 
 bool FitPoints::all_have_se() const {
@@ -78,6 +98,7 @@ StudyFits fit_study(const std::vector<ImpactRecord>& runs, double g) {
   StudyFits out;
   out.cases = group_cases(runs);
   fit_depth_series(out);
+  fit_drag_series(out, g);
   std::map<const ImpactRecord*, const KatsuragiDurianFit*> kd_of;
   for (const auto& r : runs) {
     if (r.t.size() < 5) continue;
@@ -166,6 +187,15 @@ nlohmann::json fits_to_json(const StudyFits& f) {
                                               {"dt", g.dt}, {"k", ensemble_to_json(k.k)},
                                               {"d1", ensemble_to_json(k.d1)}});
   }
+  j["depth_linear_drag"] = nlohmann::json::array();
+  for (const auto& d : f.depth_linear_drag)
+    j["depth_linear_drag"].push_back(
+        {{"model", "D = [m g + sqrt(m^2 g^2 + k m u0^2)]/k (m z'' = m g - k z)"},
+         {"grain_density", d.grain_density}, {"mass", d.mass}, {"dt", d.dt}, {"g", d.g}, {"speed", d.points.x}, {"depth", d.points.depth},
+         {"k", num(d.fit.k)}, {"k_stderr", num(d.fit.k_stderr)}, {"rms", num(d.fit.rms)},
+         {"chi2_reduced", num(d.fit.chi2_reduced)}, {"weighted", d.fit.weighted}, {"n", d.fit.n},
+         {"residuals", d.fit.residuals}, {"depth_se", points_json(d.points)["depth_se"]},
+         {"n_per_point", d.points.n}});
   return j;
 }
 

@@ -6,6 +6,8 @@
 //   depth_vs_inverse_density per (mass, speed):          D = A + B/ρ
 //   katsuragi_durian         per run: k and d₁ of m z̈ = m g − k z − m ż²/d₁
 //   katsuragi_durian_ensemble per case: k and d₁ as mean ± sd over the seeds
+//   depth_linear_drag        per (grain density, mass): k of D(u₀) = [mg + √(m²g² + k m u₀²)]/k
+//                            (study/drag_fit.hpp) over the speeds
 // The D fits are on the ensemble means: unweighted (the top-level fields, as
 // before ensembles, and "unweighted") and weighted by 1/se² ("weighted",
 // null where a point has N < 2 and so no standard error).
@@ -14,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "study/drag_fit.hpp"
 #include "study/ensemble.hpp"
 #include "study/fits.hpp"
 #include "study/impact_record.hpp"
@@ -51,12 +54,20 @@ struct CaseKd {
   EnsembleStats k, d1;  // over the converged fits of the group's runs
 };
 
+struct DragFit {
+  double grain_density, mass, dt;
+  double g;                // [m/s²] the fit's gravity
+  DepthLinearDragFit fit;  // weighted by 1/se² where every speed has N ≥ 2
+  FitPoints points;        // x = speed u₀
+};
+
 struct StudyFits {
   std::vector<CaseGroup> cases;
   std::vector<MassFit> depth_vs_mass;
   std::vector<DensityFit> depth_vs_inverse_density;
   std::vector<RunKdFit> katsuragi_durian;
   std::vector<CaseKd> katsuragi_durian_ensemble;
+  std::vector<DragFit> depth_linear_drag;
 };
 
 // Every run given takes part (the caller leaves the Δt study's other Δt out).
