@@ -1,4 +1,4 @@
-// impactdem run SCENE.toml -o DIR [--set section.key=value]... [--threads N] [--resume]
+// impactdem run SCENE.toml -o DIR [--set section.key=value]... [--threads N] [--resume [--resume-any-build]]
 #include <iostream>
 
 #include "runs/bed_run.hpp"
@@ -16,6 +16,7 @@ void add_run_command(CLI::App& app, const std::string& command_line) {
     std::vector<std::string> sets;
     int threads = 0;
     bool resume = false;
+    bool resume_any_build = false;
     bool quiet = false;
     std::string pair_kernel = "auto";
   };
@@ -25,7 +26,13 @@ void add_run_command(CLI::App& app, const std::string& command_line) {
   run->add_option("-o,--output", args->out, "Output directory")->required();
   run->add_option("--set", args->sets, "Override a scene value: section.key=value (TOML syntax)");
   run->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  run->add_flag("--resume", args->resume, "Resume from the output directory's last checkpoint");
+  run->add_flag("--resume", args->resume,
+                "Resume from the output directory's last checkpoint (an impact: DIR/checkpoint.bin if there is "
+                "one, else the impact starts afresh; its bed: DIR/bed)");
+  run->add_flag("--resume-any-build", args->resume_any_build,
+                "With --resume: accept a checkpoint of a build with other physics-relevant options "
+                "(docs/reliability.md), with a warning")
+      ->needs("--resume");
   run->add_flag("-q,--quiet", args->quiet, "No progress lines");
   run->add_option("--pair-kernel", args->pair_kernel,
                   "Bed pair kernel: auto (IMPACTDEM_PAIR_KERNEL, else the widest this CPU has), scalar, base, "
@@ -40,6 +47,7 @@ void add_run_command(CLI::App& app, const std::string& command_line) {
     opt.out_dir = args->out;
     opt.threads = args->threads;
     opt.resume = args->resume;
+    opt.resume_any_build = args->resume_any_build;
     opt.progress = !args->quiet;
     opt.pair_kernel = args->pair_kernel;
     opt.command_line = command_line;

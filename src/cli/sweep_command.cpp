@@ -1,4 +1,4 @@
-// impactdem sweep SWEEP.toml -o DIR [--jobs N] [--threads T] [--list] [--case ID] [--seeds N]
+// impactdem sweep SWEEP.toml -o DIR [--jobs N] [--threads T] [--list] [--case ID] [--seeds N] [--resume-any-build]
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -12,7 +12,7 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
     std::string file, out, case_id, bed_id;
     int jobs = 1, threads = 0, seeds = 0;
     long lock_timeout = 24 * 3600;
-    bool list = false, quiet = false;
+    bool list = false, quiet = false, resume_any_build = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand("sweep", "Mass × speed grids and grain-density series, one settled bed per density");
@@ -26,6 +26,9 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
   c->add_option("--seeds", a->seeds, "Every grid with N derived bed seeds (s + k, k < N) instead of its own")
       ->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", a->quiet, "No progress lines");
+  c->add_flag("--resume-any-build", a->resume_any_build,
+              "Resume killed beds and cases also from checkpoints of a build with other physics-relevant options "
+              "(docs/reliability.md); with a warning");
   c->add_option("--lock-timeout", a->lock_timeout,
                 "Seconds to wait for a bed or case another process holds before giving up (default: a day)")
       ->check(CLI::NonNegativeNumber);
@@ -44,6 +47,7 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
     o.progress = !a->quiet;
     o.command_line = command_line;
     o.lock_timeout = std::chrono::seconds(a->lock_timeout);
+    o.resume_any_build = a->resume_any_build;
     int rc = 0;
     if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
     else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);

@@ -1,35 +1,40 @@
 #pragma once
-// Bed checkpoints: everything a run needs to continue bit for bit — the
+// Checkpoints: everything a run needs to continue bit for bit — the
 // particle state in its current order, the neighbour-list reference
 // positions x_ref (the list is rebuilt from them: the same list, the same
 // sums), the contact history by ids, the step counters and the run record
-// (series rows so far, snapshot index, guard reference) — in one binary
-// file written atomically (temp file + rename), so a run killed at any
-// moment leaves the previous checkpoint intact.
+// (series rows so far, snapshot index, guard reference), and for an impact
+// the impact phase's own section (runs/impact_checkpoint.hpp) — in one
+// binary file written atomically (temp file + rename), so a run killed at
+// any moment leaves the previous checkpoint intact.
 //
 // Layout (docs/bed.md): magic "IMPACTDEM-BED-CHECKPOINT\n", u32 format
-// version, u32 byte-order tag, the build identity (version, commit,
-// compiler, flags), the scene hash (FNV-1a 64 of the resolved scene TOML),
-// the scene path, payload size and FNV-1a 64 checksum, then the payload.
-// Resume refuses a checkpoint of another format, build or scene with a
-// message that names what differs.
+// version, u32 byte-order tag, the kind ("bed" or "impact"), the build
+// identity, the physics-relevant build options (output/build_identity.hpp),
+// the scene hash (FNV-1a 64 of the resolved scene TOML), the scene path,
+// payload size and FNV-1a 64 checksum, then the payload.
+// Resume refuses a checkpoint of another format, kind or scene, and one of
+// other physics-relevant build options unless told otherwise; another build
+// with the same options resumes with a warning (docs/reliability.md).
 #include <cstdint>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/bed_engine.hpp"
+#include "output/build_identity.hpp"
+#include "output/checkpoint_codec.hpp"
 #include "output/vtk_writer.hpp"
 
 namespace impactdem::bed {
 
-class CheckpointError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+// 2: the header gained the kind and the physics-relevant build options, the
+// payload the phase section (impact checkpoints).
+inline constexpr std::uint32_t kCheckpointFormat = 2;
+inline const std::string kBedKind = "bed";
+inline const std::string kImpactKind = "impact";
 
 // What the run loop (bed_run.cpp) needs beyond the engine to resume.
 struct RunRecord {
@@ -44,7 +49,9 @@ struct RunRecord {
 // A checkpoint's fields by reference: what a running engine writes without
 // copying its state (write_checkpoint streams it to the file).
 struct CheckpointView {
+  const std::string& kind;
   const std::string& build;
+  const std::string& physics;  // physics_build_options() of the writer
   std::uint64_t scene_hash;
   const std::string& scene_path;
   const PeriodicBox& box;
@@ -53,10 +60,13 @@ struct CheckpointView {
   const BedState& state;
   const ContactHistory& history;
   const RunRecord& record;
+  const std::string& phase;  // the impact section's bytes (runs/impact_checkpoint.hpp); empty for a bed
 };
 
 struct Checkpoint {
-  std::string build;                     // build_identity() of the writer
+  std::string kind = kBedKind;
+  std::string build = build_identity();             // of the writer
+  std::string physics = physics_build_options();    // of the writer
   std::uint64_t scene_hash = 0;
   std::string scene_path;
   PeriodicBox box;                       // the bed's box (periods, lid height)
@@ -65,11 +75,10 @@ struct Checkpoint {
   BedState state;
   ContactHistory history;
   RunRecord record;
+  std::string phase;                     // as in CheckpointView
   CheckpointView view() const;
 };
 
-// "impactdem <version> (<commit>; <compiler>; <flags>)"
-std::string build_identity();
 std::uint64_t scene_hash(const std::string& resolved_toml);
 
 std::string encode_checkpoint(const Checkpoint& c);
@@ -79,8 +88,29 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& where)
 void write_checkpoint(const std::filesystem::path& path, const CheckpointView& c);
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c);
 Checkpoint read_checkpoint(const std::filesystem::path& path);
-// Throws CheckpointError unless `c` was written by this build for this scene.
-void check_compatible(const Checkpoint& c, const std::filesystem::path& path, std::uint64_t scene_hash,
-                      const std::string& scene_path);
+
+// What a resume expects of a checkpoint.
+struct ResumeRequest {
+  std::string kind;            // kBedKind or kImpactKind
+  std::uint64_t scene_hash = 0;
+  std::string scene_path;
+  bool any_build = false;      // --resume-any-build: accept other physics-relevant build options too
+};
+
+// Which build wrote the checkpoint, against this one.
+struct BuildMatch {
+  bool same_build = true;      // the same build identity
+  bool same_physics = true;    // the same physics-relevant build options
+  std::string checkpoint_build, this_build, checkpoint_physics, this_physics;
+};
+
+// Throws CheckpointError unless `c` is of the requested kind and scene, and
+// was written with this build's physics-relevant options (or any_build).
+// Another build identity alone is no refusal: the returned match says so.
+BuildMatch check_compatible(const Checkpoint& c, const std::filesystem::path& path, const ResumeRequest& want);
+// The warning on stderr for a resume by another build (empty: same build).
+std::string other_build_warning(const BuildMatch& m, const std::filesystem::path& path);
+// provenance.json's "resumed_with_other_build": null for the same build.
+nlohmann::json other_build_note(const BuildMatch& m);
 
 }  // namespace impactdem::bed

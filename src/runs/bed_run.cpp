@@ -155,6 +155,7 @@ class BedRun {
   std::unique_ptr<BedEngine> engine_;
   RunRecord record_;
   std::optional<RunFailure> failure_;
+  BuildMatch build_match_;  // of the checkpoint resumed (default: this build)
   Progress progress_;
   RunClock clock_;
 };
@@ -167,10 +168,11 @@ void BedRun::write_series() {
 
 void BedRun::checkpoint() {
   // streamed from the engine's own arrays: no copy of the state
-  const std::string build = build_identity();
+  static const std::string build = build_identity(), physics = physics_build_options(), no_phase;
   const ContactHistory history = engine_->history();
-  write_checkpoint(ck_path_, CheckpointView{build, hash_, scene_.path, engine_->field().box, total_,
-                                            engine_->counters(), engine_->state(), history, record_});
+  write_checkpoint(ck_path_, CheckpointView{kBedKind, build, physics, hash_, scene_.path, engine_->field().box,
+                                            total_, engine_->counters(), engine_->state(), history, record_,
+                                            no_phase});
   write_series();
 }
 
@@ -248,7 +250,8 @@ int BedRun::run() {
   std::optional<Checkpoint> ck;
   if (opt_.resume) {
     ck = read_checkpoint(ck_path_);
-    check_compatible(*ck, ck_path_, hash_, scene_.path);
+    build_match_ = check_compatible(*ck, ck_path_, {kBedKind, hash_, scene_.path, opt_.resume_any_build});
+    std::cerr << other_build_warning(build_match_, ck_path_);
   }
   clock_ = RunClock{};
   const auto session_start = Clock::now();
@@ -300,6 +303,7 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   out_->write_json("summary.json", summary_json(a, facts));
   nlohmann::json prov = make_provenance(scene_, threads_, clock_, opt_.command_line);
   prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
+  prov["resumed_with_other_build"] = other_build_note(build_match_);
   prov["pair_kernel"] = engine_->pair_kernel().name;
   out_->write_json("provenance.json", prov);
   std::cout << one_line_report(a) << "\n";

@@ -24,7 +24,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -40,6 +42,7 @@
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
 #include "runs/bed_run.hpp"
+#include "runs/impact_checkpoint.hpp"
 #include "output/exit_codes.hpp"
 #include "physics/run_guards.hpp"
 #include "physics/sphere.hpp"
@@ -53,10 +56,10 @@ namespace {
 
 // ---- The bed check --------------------------------------------------------
 
-// A settled bed read back from its directory, checked against the scene.
+// A settled bed read back from its directory, checked against the scene
+// (its final state, checkpoint.bin, is read only by a fresh impact).
 struct SettledBed {
   nlohmann::json summary;  // the bed run's summary.json
-  Checkpoint checkpoint;   // its final state
   std::string dt_note;     // check_bed_time_step's note on this scene's Δt (empty: none)
 };
 
@@ -103,7 +106,6 @@ SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
   check_same_bed(scene, bed_scene, bed_dir);
   bed.dt_note =
       check_bed_time_step(*scene.bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
-  bed.checkpoint = read_checkpoint(bed_dir / "checkpoint.bin");
   return bed;
 }
 
@@ -163,37 +165,43 @@ PlacedProjectile place_projectile(const ProjectileSettings& ps, const BedSetting
 
 // What an impact writes while it runs: series.csv (kept in memory, with the
 // depth of every sample), the VTK snapshots of grains and projectile, and
-// the splash side view.
+// the splash side view. The series and the snapshot lists live in the
+// run's ImpactProgress, so an impact checkpoint carries them as they are.
 class ImpactRecorder {
  public:
-  ImpactRecorder(OutputDir& out, const Projectile& p, double h_s, double dt, double bed_width_y)
-      : out_(out), p_(p), h_s_(h_s), dt_(dt), width_y_(bed_width_y) {}
+  ImpactRecorder(OutputDir& out, ImpactProgress& record, double dt, double bed_width_y)
+      : out_(out), r_(record), p_(record.projectile), dt_(dt), width_y_(bed_width_y) {
+    if (r_.series.empty())
+      r_.series =
+          "t,projectile_x,projectile_y,projectile_z,depth,center_depth,projectile_vx,projectile_vy,"
+          "projectile_vz,projectile_speed,projectile_ke,grain_ke,projectile_contacts,grain_contacts\n";
+  }
 
   // z = h_s − (z_p − R_p): free surface to the projectile's lowest point [m].
-  double depth() const { return h_s_ - (p_.x.z() - p_.radius); }
+  double depth() const { return r_.surface_height - (p_.x.z() - p_.radius); }
 
   // One row of series.csv at step k; returns the sample's observables.
   BedObservables sample(std::int64_t k, const BedEngine& engine, const Vec3& gravity, int threads) {
     const BedObservables o = observe(engine.state(), engine.list(), engine.field(), gravity, threads);
     const double ke_p = 0.5 * p_.mass * p_.v.squaredNorm() + 0.5 * p_.inertia * p_.w.squaredNorm();
-    series_ += csv_row({static_cast<double>(k) * dt_, p_.x.x(), p_.x.y(), p_.x.z(), depth(), h_s_ - p_.x.z(),
-                        p_.v.x(), p_.v.y(), p_.v.z(), p_.v.norm(), ke_p, o.kinetic(),
-                        static_cast<double>(p_.contact_count()), static_cast<double>(o.contacts)});
+    r_.series += csv_row({static_cast<double>(k) * dt_, p_.x.x(), p_.x.y(), p_.x.z(), depth(),
+                          r_.surface_height - p_.x.z(), p_.v.x(), p_.v.y(), p_.v.z(), p_.v.norm(), ke_p,
+                          o.kinetic(), static_cast<double>(p_.contact_count()), static_cast<double>(o.contacts)});
     return o;
   }
 
   // A depth as series.csv writes it (so summary.json and series.csv agree to the digit).
   static double as_in_series(double depth) { return as_written(depth, kSeriesFormat); }
 
-  void write_series() { out_.write("series.csv", series_); }
+  void write_series() { out_.write("series.csv", r_.series); }
 
   // Grains and projectile at step k, each a .vtp file listed in its .pvd.
   void snapshot(std::int64_t k, const BedEngine& engine) {
     char name[64];
     std::snprintf(name, sizeof name, "vtk/impact_%07lld.vtp", static_cast<long long>(k));
     write_vtp(out_.file(name), engine.state(), contact_counts(engine.state(), engine.list()), k * dt_);
-    snapshots_.push_back({k, k * dt_, name});
-    out_.write("impact.pvd", pvd_document(snapshots_));
+    r_.grain_snapshots.push_back({k, k * dt_, name});
+    out_.write("impact.pvd", pvd_document(r_.grain_snapshots));
     BedState one;
     one.resize(1);
     one.id[0] = 0;
@@ -203,8 +211,8 @@ class ImpactRecorder {
     one.radius[0] = p_.radius;
     std::snprintf(name, sizeof name, "vtk/projectile_%07lld.vtp", static_cast<long long>(k));
     out_.write(name, vtp_document(one, {p_.contact_count()}, k * dt_));
-    p_snapshots_.push_back({k, k * dt_, name});
-    out_.write("projectile.pvd", pvd_document(p_snapshots_));
+    r_.projectile_snapshots.push_back({k, k * dt_, name});
+    out_.write("projectile.pvd", pvd_document(r_.projectile_snapshots));
   }
 
   // splash.csv, the side view: grains with y ≥ y_p (the y < y_p half cut
@@ -223,22 +231,20 @@ class ImpactRecorder {
  private:
   static constexpr const char* kSeriesFormat = "%.10g";
   OutputDir& out_;
+  ImpactProgress& r_;
   const Projectile& p_;
-  double h_s_, dt_, width_y_;
-  std::string series_ =
-      "t,projectile_x,projectile_y,projectile_z,depth,center_depth,projectile_vx,projectile_vy,"
-      "projectile_vz,projectile_speed,projectile_ke,grain_ke,projectile_contacts,grain_contacts\n";
-  std::vector<VtkEntry> snapshots_, p_snapshots_;
+  double dt_, width_y_;
 };
 
 // ---- The phase loop -------------------------------------------------------
 
-// When the loop stops to look (in steps).
+// When the loop stops to look (in impact steps).
 struct ImpactSchedule {
-  std::int64_t total = 0;         // [impact] steps
-  std::int64_t sample_every = 1;  // series rows (and rest checks)
-  std::int64_t vtk_every = 0;     // snapshots (0: none)
-  std::int64_t splash_step = 0;   // splash.csv
+  std::int64_t total = 0;             // [impact] steps
+  std::int64_t sample_every = 1;      // series rows (and rest checks)
+  std::int64_t vtk_every = 0;         // snapshots (0: none)
+  std::int64_t splash_step = 0;       // splash.csv
+  std::int64_t checkpoint_every = 0;  // impact checkpoints (0: none)
   bool stop_at_rest = true;
 };
 
@@ -249,62 +255,168 @@ ImpactSchedule impact_schedule(const Scene& scene, double dt) {
       scene.output.interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.interval / dt)) : 1;
   s.vtk_every = scene.output.vtk_every;
   s.splash_step = std::llround(scene.impact.splash_time / dt);
+  s.checkpoint_every = scene.output.checkpoint_every;
   s.stop_at_rest = scene.impact.stop_at_rest;
   return s;
 }
 
-struct ImpactOutcome {
-  std::int64_t steps = 0;      // impact steps taken
-  double max_depth = -1e300;   // over the samples after the first [m]
-  std::optional<RunFailure> failure;
+std::int64_t next_multiple(std::int64_t k, std::int64_t every) { return (k / every + 1) * every; }
+
+// What the loop works on; `checkpoint` writes the impact checkpoint of the
+// current step (the record and the engine as they are).
+struct ImpactLoop {
+  BedEngine& engine;
+  ImpactProgress& record;
+  ImpactRecorder& rec;
+  RestDetector& rest;
+  const ImpactSchedule& when;
+  const Scene& scene;
+  int threads;
+  bool show_progress;
+  std::function<void()> checkpoint;
+  std::int64_t kill_after_step = -1;  // ImpactRunHooks
 };
 
-// Steps the engine through the impact, sampling, snapshotting and feeding
-// the rest detector; stops at the end, at rest (if asked) or on a failure
-// (the overlap guard of physics/run_guards.hpp, or an EngineError).
-ImpactOutcome run_impact_phase(BedEngine& engine, const Projectile& p, ImpactRecorder& rec, RestDetector& rest,
-                               const ImpactSchedule& when, const Scene& scene, int threads, bool show_progress) {
+struct ImpactOutcome {
+  std::optional<RunFailure> failure;
+  bool killed = false;  // by the test hook
+};
+
+// The first impact step a stop lands on after k: a sample, the splash, a
+// checkpoint, the kill hook. Where the engine stops does not change its
+// bits (split and fused steps are the same arithmetic, docs/bed.md), so
+// checkpoints can be switched on without changing the results.
+std::int64_t next_stop(std::int64_t k, const ImpactLoop& l) {
+  const ImpactSchedule& when = l.when;
+  std::int64_t next = std::min(when.total, next_multiple(k, when.sample_every));
+  if (when.splash_step > k) next = std::min(next, when.splash_step);
+  if (when.checkpoint_every > 0) next = std::min(next, next_multiple(k, when.checkpoint_every));
+  if (l.kill_after_step > k) next = std::min(next, l.kill_after_step);
+  return next;
+}
+
+// Steps the engine through the impact from record.impact_step (0, or where
+// a resumed checkpoint left it), sampling, snapshotting, checkpointing and
+// feeding the rest detector; stops at the end, at rest (if asked) or on a
+// failure (the overlap guard of physics/run_guards.hpp, or an EngineError).
+ImpactOutcome run_impact_phase(ImpactLoop& l) {
+  BedEngine& engine = l.engine;
+  ImpactProgress& r = l.record;
+  const Projectile& p = r.projectile;
+  const ImpactSchedule& when = l.when;
   const double dt = engine.config().dt;
-  const double grain_radius = scene.bed->radius;
+  const double grain_radius = l.scene.bed->radius;
   ImpactOutcome out;
-  Progress progress(when.total, scene.bed->count + 1, show_progress);
+  Progress progress(when.total, l.scene.bed->count + 1, l.show_progress);
   auto sample = [&](std::int64_t k) {
-    const BedObservables o = rec.sample(k, engine, scene.gravity, threads);
+    const BedObservables o = l.rec.sample(k, engine, l.scene.gravity, l.threads);
     if (o.max_overlap > kMaxOverlapFraction * grain_radius)
       out.failure = RunFailure{"a grain–grain overlap exceeds half a radius", k * dt};
   };
-  std::int64_t& k = out.steps;
-  sample(0);
-  if (when.vtk_every > 0) rec.snapshot(0, engine);
+  std::int64_t& k = r.impact_step;
+  if (k == 0) {  // (a resumed phase has its first row and snapshot in its record)
+    sample(0);
+    if (when.vtk_every > 0) l.rec.snapshot(0, engine);
+  }
   try {
     while (k < when.total) {
-      std::int64_t next = std::min(when.total, (k / when.sample_every + 1) * when.sample_every);
-      if (when.splash_step > k) next = std::min(next, when.splash_step);
+      const std::int64_t next = next_stop(k, l);
       engine.advance(next - k);
       k = next;
-      if (k == when.splash_step) rec.splash(engine.state());
+      if (k == when.splash_step) l.rec.splash(engine.state());
       if (k % when.sample_every == 0 || k == when.total) {
         sample(k);
-        out.max_depth = std::max(out.max_depth, rec.depth());
+        r.max_depth = std::max(r.max_depth, l.rec.depth());
         // v̄ of the grains around the projectile (rule (a) of rest_rule.hpp)
         const auto around = shell_velocity(engine.state(), engine.field().box, p.x,
-                                           (1.0 + scene.impact.rest.shell) * p.radius);
-        rest.add({k * dt, rec.depth(), p.v.norm(), (p.v - around.value_or(Vec3::Zero())).norm()});
+                                           (1.0 + l.scene.impact.rest.shell) * p.radius);
+        l.rest.add({k * dt, l.rec.depth(), p.v.norm(), (p.v - around.value_or(Vec3::Zero())).norm()});
       }
-      if (when.vtk_every > 0 && k % when.vtk_every == 0) rec.snapshot(k, engine);
+      if (when.vtk_every > 0 && k % when.vtk_every == 0) l.rec.snapshot(k, engine);
       if (out.failure) break;
-      if (k % (200 * when.sample_every) == 0) rec.write_series();  // a killed run keeps its series
+      if (k % (200 * when.sample_every) == 0) l.rec.write_series();  // a killed run keeps its series
       char status[96];
-      std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * rec.depth(), p.v.norm());
+      std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * l.rec.depth(), p.v.norm());
       progress.update(k, k * dt, status);
-      if (rest.verdict() && when.stop_at_rest) break;
+      if (l.rest.verdict() && when.stop_at_rest) break;
+      if (when.checkpoint_every > 0 && k % when.checkpoint_every == 0 && k < when.total) l.checkpoint();
+      if (k == l.kill_after_step) {
+        out.killed = true;
+        return out;
+      }
     }
   } catch (const EngineError& e) {
     out.failure = RunFailure{e.what(), k * dt};
   }
-  if (when.splash_step > k) rec.splash(engine.state());  // the run ended before the splash time: the last state
-  rec.write_series();
+  if (when.splash_step > k) l.rec.splash(engine.state());  // the run ended before the splash time: the last state
+  l.rec.write_series();
   return out;
+}
+
+// ---- Start and resume ----------------------------------------------------
+
+BedPhase impact_phase(const Scene& scene, std::int64_t first_engine_step) {
+  return {"impact", first_engine_step, first_engine_step + scene.impact.steps, true, false, false};
+}
+
+// A fresh impact: the settled bed's final state, the projectile placed above
+// it, and the phase's start (list and forces, Δt = 0 for the springs).
+std::unique_ptr<BedEngine> start_impact(const Scene& scene, const SettledBed& settled, Checkpoint bed,
+                                        const EngineConfig& config, ImpactProgress& r) {
+  auto engine = std::make_unique<BedEngine>(std::move(bed.state), config);
+  engine->resume(bed.history, bed.counters);
+  enter_phase(*engine, impact_phase(scene, bed.counters.step), *scene.bed);
+  r.surface_height = settled.summary.value("surface_height", 0.0);
+  const PlacedProjectile start = place_projectile(*scene.projectile, *scene.bed, *engine, r.surface_height);
+  r.projectile = start.body;
+  r.start_position = start.body.x;
+  r.start_gap = start.start_gap;
+  engine->set_projectile(&r.projectile);  // (r outlives the engine: run_impact_from_bed owns both)
+  engine->start_phase();
+  return engine;
+}
+
+// A resumed impact: the grains in the checkpoint's order, the list rebuilt
+// from their x_ref (BedEngine::resume: the interrupted run's list), and the
+// projectile with its candidate list as stored — attached after the resume
+// so that its candidates are not rebuilt: the interrupted run rebuilds them
+// only with the grains' list, and its x_ref enters the next rebuild's test.
+std::unique_ptr<BedEngine> resume_impact(ImpactCheckpoint& c, const EngineConfig& config, const Scene& scene,
+                                         ImpactProgress& r, const fs::path& where) {
+  auto engine = std::make_unique<BedEngine>(std::move(c.grains.state), config);
+  engine->resume(c.grains.history, c.grains.counters);
+  enter_phase(*engine, impact_phase(scene, c.grains.counters.step - c.impact.impact_step), *scene.bed);
+  r = std::move(c.impact);
+  reattach_projectile(r.projectile, engine->state(), where);
+  engine->set_projectile(&r.projectile);
+  return engine;
+}
+
+// The impact checkpoint to resume, checked against this scene and build, or
+// none: without --resume (a sweep: a fresh case), and when DIR has no impact
+// checkpoint (killed before its first one, or checkpoint_every = 0) — then
+// the impact starts afresh, as a sweep's bed does (docs/impact.md).
+std::optional<ImpactCheckpoint> open_impact_checkpoint(const Scene& scene, const RunOptions& opt,
+                                                       const fs::path& path, BuildMatch& match) {
+  if (!opt.resume) return std::nullopt;
+  if (!fs::exists(path)) {
+    if (opt.progress)
+      std::cerr << "impactdem: no impact checkpoint in " << opt.out_dir.string() << ": the impact starts afresh\n";
+    return std::nullopt;
+  }
+  ImpactCheckpoint c = read_impact_checkpoint(path);
+  match = check_compatible(c.grains, path,
+                           {kImpactKind, scene_hash(scene.resolved_toml), scene.path, opt.resume_any_build});
+  std::cerr << other_build_warning(match, path);
+  return c;
+}
+
+// A finished impact's checkpoint only served a restart: removed once the
+// summary and provenance are written (a kill before that resumes from it).
+void remove_finished_checkpoint(const fs::path& path) {
+  std::error_code ec;
+  fs::remove(path, ec);
+  if (ec) std::cerr << "impactdem: warning: cannot remove " << path.string() << ": " << ec.message() << "\n";
 }
 
 // ---- The summary ----------------------------------------------------------
@@ -313,8 +425,10 @@ struct ImpactFacts {
   const Scene& scene;
   const fs::path& bed_dir;
   const nlohmann::json& bed_summary;
-  const PlacedProjectile& start;
-  double h_s, dt, final_depth, wall_seconds;
+  const ImpactProgress& record;
+  double dt, final_depth;
+  double wall_seconds;          // this session's (a resumed run: since the resume)
+  std::int64_t session_steps;   // impact steps this session
   const ImpactOutcome& outcome;
   const RestDetector& rest;
 };
@@ -323,8 +437,8 @@ struct ImpactFacts {
 nlohmann::json impact_summary(const ImpactFacts& f) {
   const BedSettings& b = *f.scene.bed;
   const ProjectileSettings& ps = *f.scene.projectile;
-  const Projectile& p0 = f.start.body;
-  const std::int64_t k = f.outcome.steps;
+  const ImpactProgress& r = f.record;
+  const std::int64_t k = r.impact_step;
   const std::optional<RestVerdict>& at_rest = f.rest.verdict();
   nlohmann::json s;
   s["kind"] = "impact";
@@ -334,15 +448,16 @@ nlohmann::json impact_summary(const ImpactFacts& f) {
   s["grain_density"] = b.density;
   s["grains"] = b.count;
   s["dt"] = f.dt;
-  s["projectile"] = {{"diameter", ps.diameter}, {"density", ps.density}, {"mass", p0.mass}, {"speed", ps.speed},
-                     {"start_position", {p0.x.x(), p0.x.y(), p0.x.z()}},
-                     {"start_gap_above_surface", f.start.start_gap}};
-  s["surface_height"] = f.h_s;
+  s["projectile"] = {{"diameter", ps.diameter}, {"density", ps.density}, {"mass", r.projectile.mass},
+                     {"speed", ps.speed},
+                     {"start_position", {r.start_position.x(), r.start_position.y(), r.start_position.z()}},
+                     {"start_gap_above_surface", r.start_gap}};
+  s["surface_height"] = r.surface_height;
   s["bed_at_rest"] = f.bed_summary.value("at_rest", false);
   s["surface_height_method"] = f.bed_summary.value("surface_height_method", "");
   s["depth_definition"] = "z = h_s − (z_projectile − R): free surface to the projectile's lowest point";
   s["final_depth"] = f.final_depth;
-  s["max_depth"] = f.outcome.max_depth;
+  s["max_depth"] = r.max_depth;
   s["at_rest"] = at_rest.has_value();
   s["time_to_rest"] = at_rest ? nlohmann::json(at_rest->time) : nlohmann::json(nullptr);
   s["rest_rule"] = at_rest ? nlohmann::json(at_rest->rule) : nlohmann::json(nullptr);
@@ -353,7 +468,7 @@ nlohmann::json impact_summary(const ImpactFacts& f) {
   s["simulated_time"] = k * f.dt;
   s["wall_seconds"] = f.wall_seconds;
   s["particle_steps_per_second"] =
-      f.wall_seconds > 0 ? static_cast<double>(k) * (b.count + 1) / f.wall_seconds : 0.0;
+      f.wall_seconds > 0 ? static_cast<double>(f.session_steps) * (b.count + 1) / f.wall_seconds : 0.0;
   return s;
 }
 
@@ -389,9 +504,15 @@ int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
   return run_impact_from_bed(scene, bed_options.out_dir, options);
 }
 
-int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOptions& opt) {
-  SettledBed settled = open_settled_bed(scene, bed_dir);
-  const BedSettings& b = *scene.bed;
+int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOptions& opt,
+                        const ImpactRunHooks& hooks) {
+  // Everything that can refuse does so before the directory is touched.
+  const SettledBed settled = open_settled_bed(scene, bed_dir);
+  const fs::path ck_path = opt.out_dir / kImpactCheckpointFile;
+  BuildMatch build_match;
+  std::optional<ImpactCheckpoint> resumed = open_impact_checkpoint(scene, opt, ck_path, build_match);
+  std::optional<Checkpoint> bed_state;  // a fresh impact starts from the settled bed's final state
+  if (!resumed) bed_state = read_checkpoint(bed_dir / "checkpoint.bin");
   if (!settled.summary.value("at_rest", false) && opt.progress)
     std::cerr << "impactdem: warning: the bed in " << bed_dir.string()
               << " did not reach rest in settling (see its bed_report.md); the impact runs on it anyway\n";
@@ -405,34 +526,43 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
 
   EngineConfig config = engine_config(scene, threads);
   config.pair_kernel = opt.pair_kernel;
-  Checkpoint& ck = settled.checkpoint;
-  BedEngine engine(std::move(ck.state), config);
-  engine.resume(ck.history, ck.counters);
-  BedPhase phase{"impact", ck.counters.step, ck.counters.step + scene.impact.steps, true, false, false};
-  enter_phase(engine, phase, b);
-
-  const double h_s = settled.summary.value("surface_height", 0.0);
-  PlacedProjectile start = place_projectile(*scene.projectile, b, engine, h_s);
-  Projectile p = start.body;
-  engine.set_projectile(&p);
-  engine.start_phase();
+  ImpactProgress record;
+  std::unique_ptr<BedEngine> engine = resumed ? resume_impact(*resumed, config, scene, record, ck_path)
+                                              : start_impact(scene, settled, std::move(*bed_state), config, record);
+  const std::int64_t first_step = record.impact_step;
+  if (resumed && opt.progress)
+    std::cerr << "impactdem: resuming the impact in " << opt.out_dir.string() << " at impact step " << first_step
+              << "/" << scene.impact.steps << "\n";
 
   const double dt = config.dt;
-  ImpactRecorder recorder(out, p, h_s, dt, b.size.y());
-  RestDetector rest(scene.impact.rest, p.radius);
-  const ImpactOutcome outcome =
-      run_impact_phase(engine, p, recorder, rest, impact_schedule(scene, dt), scene, threads, opt.progress);
+  ImpactRecorder recorder(out, record, dt, scene.bed->size.y());
+  RestDetector rest(scene.impact.rest, record.projectile.radius);
+  rest.restore(record.rest);
+  const ImpactSchedule when = impact_schedule(scene, dt);
+  const ImpactCheckpointTag tag{scene_hash(scene.resolved_toml), scene.path,
+                                engine->counters().step - record.impact_step + scene.impact.steps};
+  ImpactLoop loop{*engine, record, recorder, rest, when, scene, threads, opt.progress,
+                  [&] {
+                    record.rest = rest.memory();
+                    write_impact_checkpoint(ck_path, *engine, tag, record);
+                  },
+                  hooks.kill_after_step};
+  const ImpactOutcome outcome = run_impact_phase(loop);
+  if (outcome.killed) return kExitKilled;
 
   // Final depth: at the start of the window that fired (the rule's verdict), else the last depth.
   const std::optional<RestVerdict>& at_rest = rest.verdict();
   const double final_depth = at_rest ? ImpactRecorder::as_in_series(at_rest->depth) : recorder.depth();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  out.write_json("summary.json",
-                 impact_summary({scene, bed_dir, settled.summary, start, h_s, dt, final_depth, wall, outcome, rest}));
+  out.write_json("summary.json", impact_summary({scene, bed_dir, settled.summary, record, dt, final_depth, wall,
+                                                 record.impact_step - first_step, outcome, rest}));
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["bed_dir"] = fs::absolute(bed_dir).string();
-  prov["pair_kernel"] = engine.pair_kernel().name;
+  prov["pair_kernel"] = engine->pair_kernel().name;
+  prov["resumed_from_step"] = resumed ? nlohmann::json(first_step) : nlohmann::json(nullptr);
+  prov["resumed_with_other_build"] = other_build_note(build_match);
   out.write_json("provenance.json", prov);
+  if (!outcome.failure) remove_finished_checkpoint(ck_path);
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
                  at_rest ? at_rest->rule.c_str() : "NOT at rest", wall);

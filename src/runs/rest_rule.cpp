@@ -13,41 +13,41 @@ RestDetector::RestDetector(const RestSettings& settings, double length_floor)
 std::optional<RestVerdict> RestDetector::speed_rule(const RestSample& s) {
   const bool quiet = s.speed < settings_.speed && s.relative_speed < settings_.relative_speed;
   if (!quiet) {
-    quiet_since_.reset();
+    m_.quiet_since.reset();
     return std::nullopt;
   }
-  if (!quiet_since_) quiet_since_ = s;
+  if (!m_.quiet_since) m_.quiet_since = s;
   // 1e-12 s: sample times are k·Δt in binary64, a window of n samples must count as full
-  if (s.t - quiet_since_->t >= settings_.window - 1e-12)
-    return RestVerdict{quiet_since_->t, quiet_since_->depth, "relative_speed"};
+  if (s.t - m_.quiet_since->t >= settings_.window - 1e-12)
+    return RestVerdict{m_.quiet_since->t, m_.quiet_since->depth, "relative_speed"};
   return std::nullopt;
 }
 
 // (b): once the retained samples span depth_window, their depth range
 // against depth_fraction · max(z, R_p); the rest time is the window's start.
 std::optional<RestVerdict> RestDetector::depth_rule(const RestSample& s) {
-  recent_.push_back(s);
+  m_.recent.push_back(s);
   const double start = s.t - settings_.depth_window + 1e-12;
   // keep exactly one sample at or before the window's start
-  while (recent_.size() >= 2 && recent_[1].t <= start) recent_.pop_front();
-  if (settings_.depth_fraction <= 0.0 || recent_.front().t > start) return std::nullopt;
-  const auto [lo, hi] = std::minmax_element(recent_.begin(), recent_.end(),
+  while (m_.recent.size() >= 2 && m_.recent[1].t <= start) m_.recent.pop_front();
+  if (settings_.depth_fraction <= 0.0 || m_.recent.front().t > start) return std::nullopt;
+  const auto [lo, hi] = std::minmax_element(m_.recent.begin(), m_.recent.end(),
                                             [](const RestSample& a, const RestSample& b) { return a.depth < b.depth; });
   const double range = hi->depth - lo->depth;
   if (range < settings_.depth_fraction * std::max(s.depth, floor_))
-    return RestVerdict{recent_.front().t, recent_.front().depth, "depth_change"};
+    return RestVerdict{m_.recent.front().t, m_.recent.front().depth, "depth_change"};
   return std::nullopt;
 }
 
 std::optional<RestVerdict> RestDetector::add(const RestSample& s) {
-  if (verdict_) return verdict_;
+  if (m_.verdict) return m_.verdict;
   auto a = speed_rule(s);
   auto b = depth_rule(s);
   // Both at once: the one whose window started first (ties: the speed rule).
-  if (a && b) verdict_ = b->time < a->time ? b : a;
-  else if (a) verdict_ = a;
-  else if (b) verdict_ = b;
-  return verdict_;
+  if (a && b) m_.verdict = b->time < a->time ? b : a;
+  else if (a) m_.verdict = a;
+  else if (b) m_.verdict = b;
+  return m_.verdict;
 }
 
 std::optional<RestVerdict> find_rest(const RestSettings& settings, double length_floor,

@@ -36,6 +36,15 @@ struct RestVerdict {
   std::string rule;             // "relative_speed" or "depth_change"
 };
 
+// What the detector remembers between samples: all an impact checkpoint
+// needs to carry for the rule to decide after a resume as it would have
+// (runs/impact_checkpoint.hpp).
+struct RestMemory {
+  std::optional<RestSample> quiet_since;  // first sample of the current quiet stretch of (a)
+  std::deque<RestSample> recent;          // the samples of the last depth_window (b)
+  std::optional<RestVerdict> verdict;
+};
+
 // Feeds samples in time order; returns the verdict from the sample at which a
 // rule first holds (and the same verdict for every later sample).
 class RestDetector {
@@ -43,7 +52,9 @@ class RestDetector {
   // length_floor: the projectile radius R_p (rule (b) at depth ≈ 0).
   RestDetector(const RestSettings& settings, double length_floor);
   std::optional<RestVerdict> add(const RestSample& s);
-  const std::optional<RestVerdict>& verdict() const { return verdict_; }
+  const std::optional<RestVerdict>& verdict() const { return m_.verdict; }
+  const RestMemory& memory() const { return m_; }
+  void restore(RestMemory m) { m_ = std::move(m); }
 
  private:
   std::optional<RestVerdict> speed_rule(const RestSample& s);
@@ -51,9 +62,7 @@ class RestDetector {
 
   RestSettings settings_;
   double floor_;
-  std::optional<RestSample> quiet_since_;  // first sample of the current quiet stretch of (a)
-  std::deque<RestSample> recent_;          // the samples of the last depth_window (b)
-  std::optional<RestVerdict> verdict_;
+  RestMemory m_;
 };
 
 // The verdict over a whole history (a replay of series.csv, tests).

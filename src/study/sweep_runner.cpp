@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "output/json_file.hpp"
 #include "output/output_dir.hpp"
@@ -114,6 +115,7 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
       tasks.erase(it);
       std::vector<std::string> args{"sweep", t.spec->file.string(), "-o", o.out_dir.string(), t.kind, t.id,
                                     "--threads", std::to_string(default_threads(o)), "--quiet", "--lock-timeout", std::to_string(o.lock_timeout.count())};
+      if (o.resume_any_build) args.push_back("--resume-any-build");
       if (t.spec->seeds_override > 0) {  // the child must read the same cases
         args.push_back("--seeds");
         args.push_back(std::to_string(t.spec->seeds_override));
@@ -170,6 +172,7 @@ fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const Swee
   ro.out_dir = bed_dir;
   ro.threads = default_threads(o);
   ro.resume = fs::exists(bed_dir / "checkpoint.bin");
+  ro.resume_any_build = o.resume_any_build;
   ro.progress = o.progress;
   ro.command_line = o.command_line;
   if (o.progress)
@@ -202,10 +205,15 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   RunOptions ro;
   ro.out_dir = case_dir;
   ro.threads = default_threads(o);
-  ro.resume = fs::exists(case_dir) && !fs::is_empty(case_dir);
+  // A case killed part-way resumes from its impact checkpoint; one killed
+  // before its first (or with checkpoint_every = 0) starts afresh, as a bed
+  // does (ensure_bed).
+  ro.resume = fs::exists(case_dir / kImpactCheckpointFile);
+  ro.resume_any_build = o.resume_any_build;
   ro.progress = o.progress;
   ro.command_line = o.command_line;
-  ledger_note(o.out_dir, "start", c.id);
+  if (o.progress && ro.resume) std::fprintf(stderr, "sweep: resuming case %s in %s\n", c.id.c_str(), case_dir.c_str());
+  ledger_note(o.out_dir, ro.resume ? "resume" : "start", c.id);
   const int rc = run_impact_from_bed(scene, bed_dir, ro);
   ledger_note(o.out_dir, rc == 0 ? "end" : "failed", c.id);
   return rc;

@@ -29,6 +29,7 @@ struct SweepOptions {
   // How long to wait for a bed or case lock held by another process
   // (sweep_lock.hpp) before giving up with an error naming the holder.
   std::chrono::seconds lock_timeout{24 * 3600};
+  bool resume_any_build = false;  // RunOptions::resume_any_build for every bed and case resumed
 };
 
 // All cases, `jobs` at a time: beds first, each case as soon as its bed is
