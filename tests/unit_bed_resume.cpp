@@ -1,13 +1,16 @@
 // Checkpoint and resume (issue 3 §5): a run killed at any moment resumes
 // from its last checkpoint and ends with files identical to an
 // uninterrupted run — also across thread counts — and a checkpoint of
-// another scene, build or a damaged file is refused with a clear message.
+// another scene, format, physics-relevant build options or a damaged file is
+// refused with a clear message; one of another build identity resumes with a
+// warning (docs/reliability.md).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -181,16 +184,34 @@ TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {
   } catch (const bed::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("another scene"), std::string::npos) << e.what();
   }
-  // another build
+  // other physics-relevant build options (as if built with -ffast-math):
+  // refused unless resume_any_build (docs/reliability.md)
   {
     bed::Checkpoint c = bed::read_checkpoint(d / "checkpoint.bin");
-    c.build = "impactdem 0.0.1 (somebody else)";
+    std::string fast = physics_build_options();
+    ASSERT_NE(fast.find("fast_math=0"), std::string::npos) << fast;
+    fast.replace(fast.find("fast_math=0"), 11, "fast_math=1");
+    c.physics = fast;
     bed::write_checkpoint(d / "checkpoint.bin", c);
     try {
       run(scene, d, 2, true);
-      FAIL() << "a checkpoint of another build was accepted";
+      FAIL() << "a checkpoint of other physics-relevant build options was accepted";
     } catch (const bed::CheckpointError& e) {
-      EXPECT_NE(std::string(e.what()).find("another build"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("--resume-any-build"), std::string::npos) << e.what();
+    }
+  }
+  // another format (the u32 after the magic): refused
+  {
+    std::string bytes = slurp(d / "checkpoint.bin");
+    const std::uint32_t other = bed::kCheckpointFormat + 1;
+    std::memcpy(bytes.data() + std::string("IMPACTDEM-BED-CHECKPOINT\n").size(), &other, sizeof other);
+    std::ofstream(d / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;
+    try {
+      run(scene, d, 2, true);
+      FAIL() << "a checkpoint of another format was accepted";
+    } catch (const bed::CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find("checkpoint format " + std::to_string(other)), std::string::npos)
+          << e.what();
     }
   }
   // damaged: one byte flipped, then truncated
@@ -206,4 +227,34 @@ TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {
   fs::remove_all(d);
   // no checkpoint at all
   EXPECT_THROW(run(scene, fresh_dir("none"), 2, true), bed::CheckpointError);
+}
+
+// A checkpoint of another build identity with the same physics-relevant
+// options (a rebuild) resumes, with a warning on stderr and provenance's
+// note; same code here, so the files are still those of an uninterrupted
+// run — the note only says that this is not promised.
+TEST(BedResume, AnotherBuildResumesWithAWarningAndANote) {
+  const Scene scene = load_scene_from_string(kScene, "resume.toml");
+  const fs::path full = fresh_dir("build-full"), d = fresh_dir("build");
+  ASSERT_EQ(run(scene, full, 1, false), 0);
+  ASSERT_EQ(run(scene, d, 1, false, 400), kExitKilled);
+  bed::Checkpoint c = bed::read_checkpoint(d / "checkpoint.bin");
+  const std::string other = "impactdem 0.0.1 (somebody else; GNU 99.0.0;  -O3 -DNDEBUG)";
+  c.build = other;
+  bed::write_checkpoint(d / "checkpoint.bin", c);
+  ::testing::internal::CaptureStderr();
+  const int rc = run(scene, d, 1, true);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(rc, 0) << err;
+  EXPECT_NE(err.find("written by another build"), std::string::npos) << err;
+  EXPECT_NE(err.find(other), std::string::npos) << err;
+  const auto note = nlohmann::json::parse(slurp(d / "provenance.json"))["resumed_with_other_build"];
+  ASSERT_TRUE(note.is_object()) << note;
+  EXPECT_EQ(note["checkpoint_build"], other);
+  EXPECT_EQ(note["this_build"], build_identity());
+  EXPECT_NE(note["note"].get<std::string>().find("not promised"), std::string::npos);
+  expect_same_outputs(full, d);
+  EXPECT_TRUE(nlohmann::json::parse(slurp(full / "provenance.json"))["resumed_with_other_build"].is_null());
+  fs::remove_all(full);
+  fs::remove_all(d);
 }

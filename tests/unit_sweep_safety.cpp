@@ -18,6 +18,8 @@
 #include <sstream>
 #include <thread>
 
+#include "output/checkpoint.hpp"
+#include "runs/impact_checkpoint.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -244,4 +246,66 @@ TEST_F(SweepSafety, GnuParallelBesideJobs2RunsEveryCaseOnce) {
   EXPECT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << slurp(dir_ / "a.log");
   EXPECT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0) << slurp(dir_ / "b.log");
   expect_every_case_once_as_in(out, ref);
+}
+
+// A sweep killed (SIGKILL) during an impact case resumes that case from its
+// impact checkpoint: the kill is proven to have landed mid-impact (the
+// process died of the signal; the case's checkpoint is short of the end; no
+// summary), the rerun's ledger says "resume", the case's provenance names the
+// checkpoint's step, and its results are those of an uninterrupted sweep.
+// At 5 m/s the projectile is in the grains well before the kill point
+// (tests/unit_impact_resume.cpp).
+TEST_F(SweepSafety, ImpactKilledMidCaseResumesFromItsCheckpoint) {
+  std::ofstream(dir_ / "bed.toml") << kScene << "checkpoint_every = 333\n";
+  std::ofstream(dir_ / "fast.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [6394.0]\n"
+                                       "speed = [5.0]\ngrain_density = [200.0]\n";
+  const std::string id = "rho0200-m0.42g-u5.00";
+  auto sweep_of = [&](const fs::path& out) {
+    return std::string(IMPACTDEM_EXE) + " sweep " + (dir_ / "fast.toml").string() + " -o " + out.string() +
+           " --threads 1";
+  };
+  const fs::path ref = dir_ / "ref", out = dir_ / "s", run = out / "runs" / id;
+  ASSERT_EQ(sh(sweep_of(ref) + " --quiet"), 0);
+  ASSERT_EQ(sh(sweep_of(out) + " --quiet --bed rho0200"), 0);  // the bed first: the kill lands in the case
+  auto step = [&]() -> std::int64_t {
+    try {
+      return impactdem::read_impact_checkpoint(run / impactdem::kImpactCheckpointFile).impact.impact_step;
+    } catch (const impactdem::bed::CheckpointError&) {
+      return -1;
+    }
+  };
+  const pid_t pid = start(sweep_of(out) + " --quiet --case " + id + " >/dev/null 2>&1");
+  int status = 0;
+  pid_t ended = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (step() < 1200 && (ended = ::waitpid(pid, &status, WNOHANG)) == 0 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  if (ended == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the case was not killed";
+  const std::int64_t at = step();
+  ASSERT_GE(at, 1200);
+  ASSERT_LT(at, 3000) << "the case had finished before the kill";
+  ASSERT_FALSE(fs::exists(run / "summary.json"));
+  std::string log;
+  ASSERT_EQ(sh(sweep_of(out), &log), 0) << log;  // the same sweep command again
+  EXPECT_NE(log.find("resuming case " + id), std::string::npos) << log;
+  const auto n = ledger(out);
+  EXPECT_EQ(n.count("start " + id) ? n.at("start " + id) : 0, 1) << slurp(out / "ledger.txt");
+  EXPECT_EQ(n.count("resume " + id) ? n.at("resume " + id) : 0, 1) << slurp(out / "ledger.txt");
+  EXPECT_EQ(n.count("end " + id) ? n.at("end " + id) : 0, 1) << slurp(out / "ledger.txt");
+  EXPECT_EQ(nlohmann::json::parse(slurp(run / "provenance.json"))["resumed_from_step"], at);
+  EXPECT_FALSE(fs::exists(run / impactdem::kImpactCheckpointFile)) << "a finished case keeps its checkpoint";
+  const fs::path a = ref / "runs" / id;
+  EXPECT_EQ(slurp(a / "series.csv"), slurp(run / "series.csv"));
+  EXPECT_EQ(slurp(a / "splash.csv"), slurp(run / "splash.csv"));
+  EXPECT_EQ(slurp(a / "impact.pvd"), slurp(run / "impact.pvd"));
+  auto ja = nlohmann::json::parse(slurp(a / "summary.json")), jb = nlohmann::json::parse(slurp(run / "summary.json"));
+  for (auto* j : {&ja, &jb})
+    for (const char* k : {"wall_seconds", "particle_steps_per_second", "bed_dir"}) j->erase(k);
+  EXPECT_EQ(ja, jb);
 }

@@ -1,8 +1,10 @@
-// Fuzz target: the checkpoint decoder (decode_checkpoint). Input byte 0
-// chooses what the rest is: even — a whole file (header and all); odd — a
-// payload, wrapped here in a valid header with its true checksum, so that
-// the fuzzer reaches the payload parser past the checksum. A damaged
-// checkpoint must end in a CheckpointError.
+// Fuzz target: the checkpoint decoder (decode_checkpoint) and, for an
+// impact checkpoint, its phase section (decode_impact_progress). Input byte
+// 0 chooses what the rest is: even — a whole file (header and all); odd — a
+// payload, wrapped here in a valid header with its true checksum (kind
+// "bed" for 1 mod 4, "impact" for 3 mod 4), so that the fuzzer reaches the
+// payload parser past the checksum. A damaged checkpoint must end in a
+// CheckpointError.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +12,7 @@
 
 #include "output/checkpoint.hpp"
 #include "output/fnv1a.hpp"
+#include "runs/impact_checkpoint.hpp"
 
 namespace {
 template <class T>
@@ -32,7 +35,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     bytes = "IMPACTDEM-BED-CHECKPOINT\n";
     put<std::uint32_t>(bytes, impactdem::bed::kCheckpointFormat);
     put<std::uint32_t>(bytes, 0x01020304u);
+    put_str(bytes, data[0] % 4 == 1 ? impactdem::bed::kBedKind : impactdem::bed::kImpactKind);
     put_str(bytes, "fuzz build");
+    put_str(bytes, "fuzz options");
     put<std::uint64_t>(bytes, 0);
     put_str(bytes, "fuzz.toml");
     put<std::uint64_t>(bytes, rest.size());
@@ -40,7 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     bytes += rest;
   }
   try {
-    impactdem::bed::decode_checkpoint(bytes, "fuzz.bin");
+    const impactdem::bed::Checkpoint c = impactdem::bed::decode_checkpoint(bytes, "fuzz.bin");
+    if (c.kind == impactdem::bed::kImpactKind) impactdem::decode_impact_progress(c.phase, "fuzz.bin");
   } catch (const impactdem::bed::CheckpointError&) {
   }
   return 0;
