@@ -11,8 +11,11 @@ namespace {
 // What the compiler predefines for this translation unit, which gets the
 // flags every other file gets (CMAKE_CXX_FLAGS and add_compile_options; only
 // the two pair-kernel files add ISA flags, docs/performance.md). GCC defines
-// each macro when the option of the same name is in effect (-ffast-math
-// turns on all but rounding_math).
+// each macro when the option of the same name is in effect; -ffast-math
+// turns them all on. (-frounding-math is not here: in the default
+// round-to-nearest mode, which this code never changes, it only forbids
+// optimisations and changes no result. -fno-trapping-math and
+// -fno-math-errno change no value either.)
 #ifdef __FAST_MATH__
 constexpr bool kFastMath = true;
 #else
@@ -37,11 +40,6 @@ constexpr bool kReciprocalMath = false;
 constexpr bool kNoSignedZeros = true;
 #else
 constexpr bool kNoSignedZeros = false;
-#endif
-#ifdef __ROUNDING_MATH__
-constexpr bool kRoundingMath = true;
-#else
-constexpr bool kRoundingMath = false;
 #endif
 
 // Does this build fuse a·b + c into one rounding (FMA contraction, which
@@ -70,7 +68,6 @@ std::string physics_build_options() {
   word("associative_math", kAssociativeMath);
   word("reciprocal_math", kReciprocalMath);
   word("no_signed_zeros", kNoSignedZeros);
-  word("rounding_math", kRoundingMath);
   // FLT_EVAL_METHOD 0: every double operation rounds to double (SSE2);
   // 2 would be x87 extended precision, rounded later and differently.
   words += "flt_eval_method=" + std::to_string(FLT_EVAL_METHOD);

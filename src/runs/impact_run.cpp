@@ -411,6 +411,21 @@ std::optional<ImpactCheckpoint> open_impact_checkpoint(const Scene& scene, const
   return c;
 }
 
+// What the user should know about the bed before the impact runs on it.
+void warn_about_bed(const SettledBed& settled, const fs::path& bed_dir) {
+  if (!settled.summary.value("at_rest", false))
+    std::cerr << "impactdem: warning: the bed in " << bed_dir.string()
+              << " did not reach rest in settling (see its bed_report.md); the impact runs on it anyway\n";
+  if (!settled.dt_note.empty()) std::cerr << "impactdem: " << settled.dt_note << "\n";
+}
+
+// provenance.json's resume facts, as a bed run records them: the impact step
+// resumed from (null: a fresh run) and the note on another build.
+void add_resume_facts(nlohmann::json& prov, std::optional<std::int64_t> resumed_from, const BuildMatch& build) {
+  prov["resumed_from_step"] = resumed_from ? nlohmann::json(*resumed_from) : nlohmann::json(nullptr);
+  prov["resumed_with_other_build"] = other_build_note(build);
+}
+
 // A finished impact's checkpoint only served a restart: removed once the
 // summary and provenance are written (a kill before that resumes from it).
 void remove_finished_checkpoint(const fs::path& path) {
@@ -513,16 +528,13 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   std::optional<ImpactCheckpoint> resumed = open_impact_checkpoint(scene, opt, ck_path, build_match);
   std::optional<Checkpoint> bed_state;  // a fresh impact starts from the settled bed's final state
   if (!resumed) bed_state = read_checkpoint(bed_dir / "checkpoint.bin");
-  if (!settled.summary.value("at_rest", false) && opt.progress)
-    std::cerr << "impactdem: warning: the bed in " << bed_dir.string()
-              << " did not reach rest in settling (see its bed_report.md); the impact runs on it anyway\n";
+  if (opt.progress) warn_about_bed(settled, bed_dir);
 
   const int threads = resolve_threads(opt.threads);
   const auto wall_start = std::chrono::steady_clock::now();
   RunClock clock;
   OutputDir out(opt.out_dir);
   fs::create_directories(out.file("vtk"));
-  if (!settled.dt_note.empty() && opt.progress) std::cerr << "impactdem: " << settled.dt_note << "\n";
 
   EngineConfig config = engine_config(scene, threads);
   config.pair_kernel = opt.pair_kernel;
@@ -559,8 +571,7 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["bed_dir"] = fs::absolute(bed_dir).string();
   prov["pair_kernel"] = engine->pair_kernel().name;
-  prov["resumed_from_step"] = resumed ? nlohmann::json(first_step) : nlohmann::json(nullptr);
-  prov["resumed_with_other_build"] = other_build_note(build_match);
+  add_resume_facts(prov, resumed ? std::optional(first_step) : std::nullopt, build_match);
   out.write_json("provenance.json", prov);
   if (!outcome.failure) remove_finished_checkpoint(ck_path);
   if (opt.progress)
