@@ -214,18 +214,21 @@ TEST_F(ImpactResume, TheRestRuleRemembersAcrossTheResume) {
 }
 
 // A sweep's case directory with no impact checkpoint (killed before its
-// first one) starts afresh under --resume instead of failing.
+// first one) starts afresh under --resume instead of failing. And the
+// checkpoints themselves change nothing: the run without them has the
+// files of the run with them (docs/impact.md).
 TEST_F(ImpactResume, NoImpactCheckpointStartsAfresh) {
   const Scene scene = load_scene_from_string(kScene, "impact.toml", {"output.checkpoint_every=0"});
-  const fs::path full = fresh_dir("nock-full"), d = fresh_dir("nock");
+  const fs::path full = fresh_dir("nock-full"), d = fresh_dir("nock"), with = fresh_dir("nock-with");
   ASSERT_EQ(impact(scene, *bed_, full, 1, false), 0);
   ASSERT_EQ(impact(scene, *bed_, d, 1, false, 1500), kExitKilled);
   ASSERT_FALSE(fs::exists(d / kImpactCheckpointFile));
   ASSERT_EQ(impact(scene, *bed_, d, 1, true), 0);
   expect_same_outputs(full, d);
   EXPECT_TRUE(json_of(d / "provenance.json")["resumed_from_step"].is_null());
-  fs::remove_all(full);
-  fs::remove_all(d);
+  ASSERT_EQ(impact(load_scene_from_string(kScene, "impact.toml"), *bed_, with, 1, false), 0);
+  expect_same_outputs(full, with);
+  for (const auto& p : {full, d, with}) fs::remove_all(p);
 }
 
 // A real kill: `impactdem run` (bed and impact) SIGKILLed from outside once
