@@ -292,11 +292,25 @@ TEST_F(SweepSafety, ImpactKilledMidCaseResumesFromItsCheckpoint) {
   ASSERT_LT(at, 3000) << "the case had finished before the kill";
   ASSERT_FALSE(fs::exists(run / "summary.json"));
   std::string log;
+  // A checkpoint the case may not resume (here: of other physics-relevant
+  // build options) fails the case with the refusal and the file to remove.
+  {
+    const fs::path ck = run / impactdem::kImpactCheckpointFile;
+    const std::string kept = slurp(ck);
+    impactdem::bed::Checkpoint c = impactdem::bed::read_checkpoint(ck);
+    c.physics = "fast_math=1";
+    impactdem::bed::write_checkpoint(ck, c);
+    EXPECT_NE(sh(sweep_of(out), &log), 0) << log;
+    EXPECT_NE(log.find("physics-relevant"), std::string::npos) << log;
+    EXPECT_NE(log.find("remove " + ck.string()), std::string::npos) << log;
+    std::ofstream(ck, std::ios::binary | std::ios::trunc) << kept;
+  }
   ASSERT_EQ(sh(sweep_of(out), &log), 0) << log;  // the same sweep command again
   EXPECT_NE(log.find("resuming case " + id), std::string::npos) << log;
   const auto n = ledger(out);
   EXPECT_EQ(n.count("start " + id) ? n.at("start " + id) : 0, 1) << slurp(out / "ledger.txt");
-  EXPECT_EQ(n.count("resume " + id) ? n.at("resume " + id) : 0, 1) << slurp(out / "ledger.txt");
+  EXPECT_EQ(n.count("resume " + id) ? n.at("resume " + id) : 0, 2) << slurp(out / "ledger.txt");  // refused, then done
+  EXPECT_EQ(n.count("failed " + id) ? n.at("failed " + id) : 0, 1) << slurp(out / "ledger.txt");
   EXPECT_EQ(n.count("end " + id) ? n.at("end " + id) : 0, 1) << slurp(out / "ledger.txt");
   EXPECT_EQ(nlohmann::json::parse(slurp(run / "provenance.json"))["resumed_from_step"], at);
   EXPECT_FALSE(fs::exists(run / impactdem::kImpactCheckpointFile)) << "a finished case keeps its checkpoint";

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/checkpoint.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "output/json_file.hpp"
@@ -214,7 +215,14 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   ro.command_line = o.command_line;
   if (o.progress && ro.resume) std::fprintf(stderr, "sweep: resuming case %s in %s\n", c.id.c_str(), case_dir.c_str());
   ledger_note(o.out_dir, ro.resume ? "resume" : "start", c.id);
-  const int rc = run_impact_from_bed(scene, bed_dir, ro);
+  int rc = 0;
+  try {
+    rc = run_impact_from_bed(scene, bed_dir, ro);
+  } catch (const bed::CheckpointError& e) {  // (its "rerun without --resume" has no sweep equivalent)
+    ledger_note(o.out_dir, "failed", c.id);
+    throw std::runtime_error(std::string(e.what()) + "\nsweep: remove " + (case_dir / kImpactCheckpointFile).string() +
+                             " to run case " + c.id + " afresh");
+  }
   ledger_note(o.out_dir, rc == 0 ? "end" : "failed", c.id);
   return rc;
 }
