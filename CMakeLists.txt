@@ -44,14 +44,6 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-# Version string recorded in provenance and checkpoints.
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE IMPACTDEM_GIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT IMPACTDEM_GIT)
-  set(IMPACTDEM_GIT "unknown")
-endif()
-
 add_subdirectory(src)
 
 include(CTest)

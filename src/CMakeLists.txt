@@ -66,7 +66,17 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel.cpp
 # Build identity (provenance.json, checkpoints, bench.json): output/ owns it.
 target_compile_definitions(impactdem_output PUBLIC
   IMPACTDEM_VERSION="${PROJECT_VERSION}"
-  IMPACTDEM_GIT="${IMPACTDEM_GIT}"
   IMPACTDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACTDEM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
   IMPACTDEM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+
+# The commit, at every build (cmake/git_describe.cmake): a generated source
+# of the output layer, rewritten only when `git describe` changes.
+set(IMPACTDEM_GIT_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/git_describe.cpp)
+add_custom_target(git_describe
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${IMPACTDEM_GIT_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_describe.cmake
+  BYPRODUCTS ${IMPACTDEM_GIT_SOURCE}
+  COMMENT "Reading the commit (git describe)" VERBATIM)
+target_sources(impactdem_output PRIVATE ${IMPACTDEM_GIT_SOURCE})
+add_dependencies(impactdem_output git_describe)

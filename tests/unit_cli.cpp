@@ -95,6 +95,22 @@ TEST_F(Cli, RunWritesTrajectorySummaryProvenance) {
     EXPECT_TRUE(prov.contains(key)) << key;
 }
 
+// provenance.json names the commit the binary was built from, read at build
+// time (cmake/git_describe.cmake) — not at configure time, which left every
+// later commit's runs labelled with the commit of the first cmake call.
+TEST_F(Cli, ProvenanceNamesTheCommitOfTheBuild) {
+  const Result git = sh("cd " + std::string(IMPACTDEM_SOURCE_DIR) + " && git describe --always --dirty --tags");
+  if (git.code != 0) GTEST_SKIP() << "not a git checkout";
+  std::string describe = git.output;
+  while (!describe.empty() && (describe.back() == '\n' || describe.back() == '\r')) describe.pop_back();
+  ASSERT_FALSE(describe.empty());
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run(write_scene(kDrop), out).code, 0);
+  const auto prov = nlohmann::json::parse(slurp(out / "provenance.json"));
+  EXPECT_EQ(prov.value("git_commit", ""), describe)
+      << "the binary is older than the tree (rebuild), or the commit is read at configure time";
+}
+
 TEST_F(Cli, RerunsAreByteIdentical) {
   const fs::path scene = write_scene(kDrop);
   ASSERT_EQ(run(scene, dir_ / "a").code, 0);

@@ -56,7 +56,7 @@ const char* mul_add_mode() {
 }  // namespace
 
 std::string build_identity() {
-  return std::string("impactdem ") + IMPACTDEM_VERSION + " (" + IMPACTDEM_GIT + "; " + IMPACTDEM_COMPILER +
+  return std::string("impactdem ") + IMPACTDEM_VERSION + " (" + git_describe() + "; " + IMPACTDEM_COMPILER +
          "; " + IMPACTDEM_CXX_FLAGS + ")";
 }
 

@@ -7,6 +7,11 @@
 
 namespace impactdem {
 
+// `git describe --always --dirty --tags` of the source tree when this binary
+// was built ("unknown" outside a git checkout); generated at every build by
+// cmake/git_describe.cmake.
+const char* git_describe();
+
 // "impactdem <version> (<git describe>; <compiler>; <flags>)": any rebuild
 // changes it (a new commit, another compiler, other flags).
 std::string build_identity();

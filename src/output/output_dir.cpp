@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "output/build_identity.hpp"
+
 namespace impactdem {
 
 namespace {
@@ -208,7 +210,7 @@ nlohmann::json make_provenance(const Scene& scene, int threads, const RunClock& 
                                const std::string& command_line) {
   nlohmann::json j;
   j["impactdem_version"] = IMPACTDEM_VERSION;
-  j["git_commit"] = IMPACTDEM_GIT;
+  j["git_commit"] = git_describe();
   j["compiler"] = IMPACTDEM_COMPILER;
   j["compiler_flags"] = IMPACTDEM_CXX_FLAGS;
   j["scene_file"] = scene.path;

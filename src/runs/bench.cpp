@@ -23,6 +23,7 @@
 #include "output/progress.hpp"
 #include "runs/bed_run.hpp"
 #include "scene/scene.hpp"
+#include "output/build_identity.hpp"
 
 namespace impactdem::bed {
 
@@ -373,7 +374,7 @@ int run_bench(const BenchOptions& o, const std::string& command_line) {
   j["pair_kernel"] = e.pair_kernel().name;
   j["pair_kernel_isa"] = kernel_isa(e.pair_kernel().name);
   j["host_cpu"] = host_cpu();
-  j["git_commit"] = IMPACTDEM_GIT;
+  j["git_commit"] = git_describe();
   j["scene"] = o.scene.string();
   j["warmup_steps"] = o.warmup;
   j["time_step"] = e.config().dt;
