@@ -21,7 +21,8 @@ foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
 endforeach()
 
 # CLI end-to-end tests drive the built executable.
-foreach(t unit_cli unit_sweep unit_cli_integrators unit_durable_output unit_sweep_safety)
+foreach(t unit_cli unit_sweep unit_cli_integrators unit_durable_output unit_sweep_safety unit_bed_match
+    unit_run_guards)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
     add_dependencies(${t} impactdem)

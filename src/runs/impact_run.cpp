@@ -39,6 +39,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
+#include "runs/bed_match.hpp"
 #include "runs/bed_run.hpp"
 #include "output/exit_codes.hpp"
 #include "physics/run_guards.hpp"
@@ -60,35 +61,9 @@ struct SettledBed {
   std::string dt_note;     // check_bed_time_step's note on this scene's Δt (empty: none)
 };
 
-// Every key that fixes the grains and the contact law must agree between the
-// scene and the bed's own scene (Δt may differ: the Δt study).
-void check_same_bed(const Scene& scene, const Scene& bed_scene, const fs::path& bed_dir) {
-  const BedSettings &b = *scene.bed, &bb = *bed_scene.bed;
-  const std::pair<const char*, std::pair<double, double>> keys[] = {
-      {"bed.count", {double(b.count), double(bb.count)}},
-      {"bed.radius", {b.radius, bb.radius}},
-      {"bed.density", {b.density, bb.density}},
-      {"bed.seed", {double(b.seed), double(bb.seed)}},
-      {"bed.size[0]", {b.size.x(), bb.size.x()}},
-      {"bed.size[1]", {b.size.y(), bb.size.y()}},
-      {"contact.kn", {scene.contact.kn, bed_scene.contact.kn}},
-      {"contact.ks", {scene.contact.ks, bed_scene.contact.ks}},
-      {"contact.gamma_n", {scene.contact.gamma_n, bed_scene.contact.gamma_n}},
-      {"contact.mu", {scene.contact.mu, bed_scene.contact.mu}},
-  };
-  for (const auto& [key, v] : keys)
-    if (std::abs(v.first - v.second) > 1e-12 * std::max(std::abs(v.first), std::abs(v.second))) {
-      std::ostringstream m;
-      m.precision(17);
-      m << scene.path << ": the bed in " << bed_dir.string() << " was prepared with " << key << " = " << v.second
-        << ", this scene has " << v.first << "; prepare a bed for this scene (or point --bed at one)";
-      throw SceneError(m.str());
-    }
-}
-
 // Refuses (throws) before anything is written: a scene that is no impact, a
-// directory without a finished bed, a bed of other grains or contact law, an
-// unstable Δt.
+// directory without a finished bed, a bed of another scene (runs/bed_match.hpp),
+// an unstable Δt.
 SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
   if (!scene.bed || !scene.projectile || scene.impact.steps <= 0)
     throw SceneError(scene.path + ": an impact needs [bed], [projectile] and [impact] steps > 0");
@@ -97,10 +72,7 @@ SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
                              "report a finished settling and checkpoint.bin must exist)");
   SettledBed bed;
   bed.summary = read_json_file(bed_dir / "summary.json");
-  const auto bed_prov = read_json_file(bed_dir / "provenance.json");
-  const Scene bed_scene =
-      load_scene_from_string(bed_prov.value("scene_resolved", ""), (bed_dir / "provenance.json").string());
-  check_same_bed(scene, bed_scene, bed_dir);
+  check_bed_matches(scene, bed_dir, BedDt::may_differ);  // Δt may differ: the Δt study
   bed.dt_note =
       check_bed_time_step(*scene.bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
   bed.checkpoint = read_checkpoint(bed_dir / "checkpoint.bin");
@@ -385,6 +357,9 @@ int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
     bed_options.resume = fs::exists(bed_options.out_dir / "checkpoint.bin");
     const int rc = prepare_bed(scene, bed_options);
     if (rc != 0) return rc;
+  } else {
+    // a finished bed is reused only if this very scene (Δt included) made it
+    check_bed_matches(scene, bed_options.out_dir, BedDt::compared);
   }
   return run_impact_from_bed(scene, bed_options.out_dir, options);
 }

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runs/bed_match.hpp"
 #include "runs/impact_run.hpp"
 #include "output/json_file.hpp"
 #include "output/output_dir.hpp"
@@ -154,6 +155,23 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
 
 bool case_finished(const fs::path& case_dir) { return completed(case_dir); }
 
+namespace {
+
+// The scene a sweep prepares bed `bed_id` from: the sweep's scene with its
+// --set overrides and the bed's density (and seed).
+Scene sweep_bed_scene(const SweepSpec& spec, const std::string& bed_id) {
+  return load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
+}
+
+// A finished bed is reused only if that scene, Δt included, made it
+// (runs/bed_match.hpp): a sweep rerun into its directory after an edit of the
+// scene is refused with the key and both values, never run on the old bed.
+void check_ready_bed(const SweepSpec& spec, const std::string& bed_id, const fs::path& bed_dir) {
+  check_bed_matches(sweep_bed_scene(spec, bed_id), bed_dir, BedDt::compared);
+}
+
+}  // namespace
+
 // The bed under its lock (sweep_lock.hpp): whoever holds it prepares the bed,
 // the others wait and then find it ready. A bed killed part-way resumes from
 // its checkpoint when it has one; without one (killed before its first
@@ -162,10 +180,10 @@ bool case_finished(const fs::path& case_dir) { return completed(case_dir); }
 fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& o) {
   const fs::path bed_dir = o.out_dir / "beds" / bed_id;
   fs::create_directories(bed_dir.parent_path());
-  if (bed_ready(bed_dir)) return bed_dir;
+  if (bed_ready(bed_dir)) return check_ready_bed(spec, bed_id, bed_dir), bed_dir;
   const SweepLock lock(o.out_dir / "beds" / (bed_id + ".lock"), "bed " + bed_id, o.lock_timeout);
-  if (bed_ready(bed_dir)) return bed_dir;  // prepared by the holder we waited for
-  const Scene scene = load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
+  if (bed_ready(bed_dir)) return check_ready_bed(spec, bed_id, bed_dir), bed_dir;  // prepared by the holder we waited for
+  const Scene scene = sweep_bed_scene(spec, bed_id);
   RunOptions ro;
   ro.out_dir = bed_dir;
   ro.threads = default_threads(o);
@@ -229,8 +247,11 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
                             {"speed", c.speed}, {"dt", c.dt}, {"seed", c.seed}, {"overrides", c.overrides}});
     // several sweeps may share one directory (reproduce): one file each
     OutputDir(o.out_dir).write_json("sweep-" + spec->file.stem().string() + ".json", j);
-    for (const auto& b : spec->bed_ids())
-      if (!bed_ready(o.out_dir / "beds" / b) && seen.insert("bed " + b).second) beds.push_back({spec, "--bed", b, b});
+    for (const auto& b : spec->bed_ids()) {
+      const fs::path bed_dir = o.out_dir / "beds" / b;
+      if (bed_ready(bed_dir)) check_ready_bed(*spec, b, bed_dir);  // before any case runs
+      else if (seen.insert("bed " + b).second) beds.push_back({spec, "--bed", b, b});
+    }
     for (const auto& c : spec->cases) {
       if (!seen.insert(c.id).second) continue;  // a case common to two sweeps runs once
       ++all;
