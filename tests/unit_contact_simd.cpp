@@ -48,6 +48,7 @@ struct Scene {
 struct Outputs {
   std::array<std::vector<double>, 3> spring, force, moment;
   std::vector<std::uint8_t> touching;
+  double deepest = -1.0;  // the kernel's return: largest ξ_n of a touching slot
 };
 
 Scene random_scene(std::mt19937_64& rng) {
@@ -116,7 +117,7 @@ Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactPara
     v.force[d] = o.force[d].data();
     v.moment[d] = o.moment[d].data();
   }
-  evaluate_slots(kernel, v, 0, kSlots, p, dt);
+  o.deepest = evaluate_slots(kernel, v, 0, kSlots, p, dt);
   return o;
 }
 
@@ -124,8 +125,9 @@ Vec3 at(const std::array<std::vector<double>, 3>& a, int c) { return Vec3(a[0][c
 bool same(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
 
 // The few-body evaluator on slot c (what a Verlet or projectile contact computes).
-void check_against_eigen(const Scene& sc, const Outputs& out, int c, const ContactParams& p, double dt,
-                         Coverage& cov) {
+// Returns ξ_n of the slot if it touches, else 0 (for the kernels' deepest overlap).
+double check_against_eigen(const Scene& sc, const Outputs& out, int c, const ContactParams& p, double dt,
+                           Coverage& cov) {
   const std::int32_t i = sc.owner[c], j = sc.partner[c];
   const Vec3 dx = sc.box.separation(sc.x[i], sc.x[j]);
   if (std::abs(sc.x[i].x() - sc.x[j].x()) > 0.5 * sc.box.lx || std::abs(sc.x[i].y() - sc.x[j].y()) > 0.5 * sc.box.ly)
@@ -135,7 +137,7 @@ void check_against_eigen(const Scene& sc, const Outputs& out, int c, const Conta
     ++(i == j ? cov.padding : cov.apart);
     EXPECT_EQ(out.touching[c], 0) << c;
     for (const auto* a : {&out.spring, &out.force, &out.moment}) EXPECT_EQ(at(*a, c), Vec3::Zero()) << c;
-    return;
+    return 0.0;
   }
   ++cov.contacts;
   (k.overlap_rate > 0.0 ? cov.loading : cov.unloading)++;
@@ -148,6 +150,7 @@ void check_against_eigen(const Scene& sc, const Outputs& out, int c, const Conta
   EXPECT_TRUE(same(Vec3(-sc.radius[i] * at(out.moment, c)), f.torque_i)) << c;
   EXPECT_TRUE(same(Vec3(-sc.radius[j] * at(out.moment, c)), f.torque_j)) << c;
   EXPECT_TRUE(same(at(out.spring, c), spring)) << c;
+  return k.overlap;
 }
 
 // Bitwise equality of every output.
@@ -158,6 +161,7 @@ void expect_same_outputs(const Outputs& a, const Outputs& b, const std::string& 
     EXPECT_EQ(std::memcmp(a.spring[d].data(), b.spring[d].data(), sizeof(double) * kSlots), 0) << what;
   }
   EXPECT_EQ(a.touching, b.touching) << what;
+  EXPECT_EQ(a.deepest, b.deepest) << what;  // the per-step overlap guard's input
 }
 
 void compare_kernels(const ContactParams& p, Coverage& cov) {
@@ -167,7 +171,9 @@ void compare_kernels(const ContactParams& p, Coverage& cov) {
   for (int round = 0; round < 200; ++round) {
     const Scene sc = random_scene(rng);
     const Outputs reference = run_kernel("scalar", sc, p, dt);
-    for (int c = 0; c < kSlots; ++c) check_against_eigen(sc, reference, c, p, dt, cov);
+    double deepest = 0.0;
+    for (int c = 0; c < kSlots; ++c) deepest = std::max(deepest, check_against_eigen(sc, reference, c, p, dt, cov));
+    EXPECT_EQ(reference.deepest, deepest) << "the largest overlap of the touching slots";
     for (const PairKernelInfo& k : kernels) expect_same_outputs(reference, run_kernel(k.name, sc, p, dt), k.name);
   }
 }

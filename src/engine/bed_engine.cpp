@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 
 #include "engine/verlet_step.hpp"
+#include "physics/run_guards.hpp"
 
 namespace impactdem::bed {
 
@@ -47,10 +50,32 @@ void BedEngine::rebuild(bool wrap_and_sort) {
   force_rebuild_ = false;
 }
 
-void BedEngine::pair_pass(double dt_spring) {
-  evaluate_pairs(state_, list_, config_.field, dt_spring, kernel_.run, pair_forces_, config_.threads);
+BedEngine::PassOverlaps BedEngine::pair_pass(double dt_spring) {
+  PassOverlaps o;
+  o.grains = evaluate_pairs(state_, list_, config_.field, dt_spring, kernel_.run, pair_forces_, config_.threads);
   // serially, before the grains' sums: a fixed order for the reactions
-  if (projectile_) add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
+  if (projectile_) o.projectile = add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
+  return o;
+}
+
+void BedEngine::check_overlaps(std::int64_t step, const DriftResult& drift, const PassOverlaps& pass) const {
+  // ξ_floor = R − z (floor at z = 0), ξ_lid = z + R − H; the limit is the
+  // sample guard's: kMaxOverlapFraction × the grain radius R (bed_run.cpp)
+  const double limit = kMaxOverlapFraction * config_.max_radius;
+  const ForceField& f = config_.field;
+  const std::pair<const char*, double> overlaps[] = {
+      {"grain-grain", pass.grains},
+      {"grain-floor", f.floor_on ? -drift.lowest : 0.0},
+      {"grain-lid", f.lid_on ? drift.highest - f.box.height : 0.0},
+      {"projectile-grain", pass.projectile},
+  };
+  for (const auto& [kind, xi] : overlaps) {
+    if (xi <= limit) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "step %lld: a %s overlap of %.3g m exceeds %.2g of the grain radius (%.3g m)",
+                  static_cast<long long>(step), kind, xi, kMaxOverlapFraction, config_.max_radius);
+    throw EngineError(buf);
+  }
 }
 
 void BedEngine::start_phase() {
@@ -92,7 +117,7 @@ void BedEngine::advance(std::int64_t steps) {
     if (!drift.finite)
       throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
     if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
-    pair_pass(dt);
+    check_overlaps(s, drift, pair_pass(dt));
     const ParticleForceSum sum(state_, list_, pair_forces_, field, dt);
     if (k + 1 == steps) {
       sum_and_kick(state_, sum, nt);

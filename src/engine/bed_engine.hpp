@@ -14,6 +14,14 @@
 //
 // Step 4 and step 1 of the next step run in one pass unless a sample falls
 // between.
+//
+// Guards at every step (docs/bed.md "Run guards"): after step 1 the
+// positions must be finite, and after step 3 no overlap — grain–grain,
+// grain–floor, grain–lid, projectile–grain — may exceed kMaxOverlapFraction
+// (physics/run_guards.hpp) of the grain radius; otherwise advance() throws
+// EngineError naming the step. The extremes come from the passes that
+// already touch the data (a max per W slots in the pair kernel, a min and a
+// max per grain in the drift), so the guard costs a few compares per step.
 // Everything is a pure function of the state and the list, so results are
 // bitwise independent of the thread count.
 #include <cstdint>
@@ -65,6 +73,8 @@ struct EngineCounters {
   std::int64_t sorts = 0;     // spatial sorts so far
 };
 
+struct DriftResult;  // engine/verlet_step.hpp
+
 class BedEngine {
  public:
   BedEngine(BedState state, const EngineConfig& config);
@@ -101,8 +111,15 @@ class BedEngine {
   std::size_t bytes() const { return state_.bytes() + grid_.bytes() + list_.bytes() + pair_forces_.bytes(); }
 
  private:
+  // The deepest overlaps of a pair pass [m].
+  struct PassOverlaps {
+    double grains = 0.0;      // grain–grain
+    double projectile = 0.0;  // projectile–grain
+  };
   void rebuild(bool wrap_and_sort);
-  void pair_pass(double dt_spring);
+  PassOverlaps pair_pass(double dt_spring);
+  // Throws EngineError when an overlap of step `step` is past the guard.
+  void check_overlaps(std::int64_t step, const DriftResult& drift, const PassOverlaps& pass) const;
 
   BedState state_;
   EngineConfig config_;

@@ -39,8 +39,8 @@ void reset_forces(BedState& s, const ForceField& field, int threads) {
   }
 }
 
-void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
-                    PairKernel kernel, PairForces& out, int threads) {
+double evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
+                      PairKernel kernel, PairForces& out, int threads) {
   const Index slots = list.padded_slots();
   out.resize(slots);
   PairSlots v;
@@ -59,7 +59,8 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
     v.moment[d] = out.moment[d].data();
   }
   const Index n = s.size();
-#pragma omp parallel num_threads(threads)
+  double deepest = 0.0;  // max is exact: the same for any thread count
+#pragma omp parallel num_threads(threads) reduction(max : deepest)
   {
     // the slots owned by this thread's particles (thread_share.hpp), cut
     // at whole blocks: the ranges tile [0, slots)
@@ -67,8 +68,9 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
     const auto block_start = [&](Index i) { return list.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock; };
     const std::int64_t begin = mine.begin == 0 ? 0 : block_start(mine.begin);
     const std::int64_t end = mine.end == n ? slots : block_start(mine.end);
-    if (end > begin) kernel(v, begin, end, field.contact, dt_spring);
+    if (end > begin) deepest = kernel(v, begin, end, field.contact, dt_spring);
   }
+  return deepest;
 }
 
 void add_pair_forces(const ParticleForceSum& forces, Index n, int threads) {

@@ -55,8 +55,9 @@ void reset_forces(BedState& s, const ForceField& field, int threads);
 // Pass 1: evaluates every slot of `list` into `out` (resized to the list),
 // advancing the springs by Δt = dt_spring (0 at the start of a phase).
 // `kernel`: one of engine/pair_kernel.hpp's (all give the same bits).
-void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
-                    PairKernel kernel, PairForces& out, int threads);
+// Returns the largest grain–grain overlap ξ_n of the pass [m] (0: none).
+double evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
+                      PairKernel kernel, PairForces& out, int threads);
 
 // Pass 2 for one particle: its walls and its slots' results added to F_i,
 // τ_i (written into `s`; each add(i) touches particle i only, so threads may

@@ -7,12 +7,12 @@
 
 namespace impactdem::bed {
 
-void pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+double pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                         double dt) {
-  evaluate_slot_range<double>(s, begin, end, p, dt);
+  return evaluate_slot_range<double>(s, begin, end, p, dt);
 }
-void pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
-  evaluate_slot_range<stdx::native_simd<double>>(s, begin, end, p, dt);
+double pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
+  return evaluate_slot_range<stdx::native_simd<double>>(s, begin, end, p, dt);
 }
 
 std::vector<PairKernelInfo> available_pair_kernels() {
@@ -45,9 +45,9 @@ PairKernelInfo resolve_pair_kernel(const std::string& choice) {
   return available_pair_kernels().back();
 }
 
-void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
+double evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
                     const ContactParams& p, double dt) {
-  find_pair_kernel(kernel).run(s, begin, end, p, dt);
+  return find_pair_kernel(kernel).run(s, begin, end, p, dt);
 }
 
 }  // namespace impactdem::bed

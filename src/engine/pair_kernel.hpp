@@ -45,7 +45,8 @@ struct PairSlots {
 };
 
 // Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock.
-using PairKernel = void (*)(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+// Returns the largest overlap ξ_n of a touching slot [m] (0 if none).
+using PairKernel = double (*)(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                             double dt);
 
 struct PairKernelInfo {
@@ -63,17 +64,17 @@ PairKernelInfo find_pair_kernel(const std::string& name);
 PairKernelInfo resolve_pair_kernel(const std::string& choice);
 // "auto, scalar, base, ..." — for messages.
 std::string pair_kernel_names();
-// Runs one named kernel; throws if it is not available.
-void evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
+// Runs one named kernel (returns its largest overlap); throws if it is not available.
+double evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
                     const ContactParams& p, double dt);
 
 // The instantiations, one per translation unit (pair_kernel_*.cpp).
-void pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+double pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                         double dt);
-void pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
+double pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
 #if defined(IMPACTDEM_X86_KERNELS)
-void pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
-void pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+double pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
+double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                         double dt);
 #endif
 

@@ -9,8 +9,8 @@ namespace impactdem::bed {
 #error "pair_kernel_avx2.cpp needs -mavx2"
 #endif
 using Lanes4 = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
-void pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
-  evaluate_slot_range<Lanes4>(s, begin, end, p, dt);
+double pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
+  return evaluate_slot_range<Lanes4>(s, begin, end, p, dt);
 }
 #endif
 

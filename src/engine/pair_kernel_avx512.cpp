@@ -29,9 +29,9 @@ struct Gather8 {
   }
 };
 
-void pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
+double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                         double dt) {
-  evaluate_slot_range<Lanes8, Gather8>(s, begin, end, p, dt);
+  return evaluate_slot_range<Lanes8, Gather8>(s, begin, end, p, dt);
 }
 #endif
 

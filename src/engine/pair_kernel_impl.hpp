@@ -57,9 +57,11 @@ template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
 // Slots [begin, end): x_ij = x_i − x_j of the nearest images, the
 // kinematics, the evaluator; a slot touches when ξ_n > 0 and |x_ij| > 0 (a
 // padding self-pair has |x_ij| = 0). Outside contact every output is 0 and
-// the spring is deleted (docs/model.md "Tangential force").
+// the spring is deleted (docs/model.md "Tangential force"). Returns the
+// largest ξ_n of a touching slot (0 if none) for the engine's per-step
+// overlap guard: one max per W slots, on values already in registers.
 template <class T, class G = SlotGather<T>>
-IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t begin, std::int64_t end,
+IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64_t begin, std::int64_t end,
                                                 const ContactParams& p, double dt) {
   using IO = LaneIO<T>;
   const auto load3 = [](double* const (&a)[3], std::int64_t c) {
@@ -70,6 +72,7 @@ IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t
     IO::store(v.y, a[1] + c);
     IO::store(v.z, a[2] + c);
   };
+  T deepest(0.0);
   for (std::int64_t c = begin; c < end; c += IO::lanes) {
     const std::int32_t* i = s.owner + c;
     const std::int32_t* j = s.partner + c;
@@ -85,7 +88,9 @@ IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t
     store3(select(in, f.force_i, zero3<T>()), s.force, c);
     store3(select(in, f.n_cross_fs, zero3<T>()), s.moment, c);
     IO::store_flags(in, s.touching + c);
+    deepest = lane_max(deepest, select(in, k.overlap, T(0.0)));
   }
+  return lane_hmax(deepest);
 }
 
 }  // namespace impactdem::bed

@@ -56,10 +56,11 @@ void build_projectile_candidates(Projectile& p, const BedState& s, const Periodi
   p.x_ref = p.x;
 }
 
-void add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, double dt) {
+double add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, double dt) {
   const ContactParams& law = field.contact;
   p.f = field.gravity_on ? Vec3(p.mass * field.gravity) : Vec3::Zero();
   p.t = Vec3::Zero();
+  double deepest = 0.0;
   if (field.floor_on)
     add_wall_contact(law, floor_wall(), p.x, p.radius, p.v, p.w, dt, p.floor_spring, p.floor_touch, p.f, p.t);
   for (std::size_t c = 0; c < p.candidate_id.size(); ++c) {
@@ -77,6 +78,7 @@ void add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, 
         s.f[j] -= cf.force_i;
         s.t[j] += cf.torque_j;
         p.touching[c] = 1;
+        deepest = std::max(deepest, k.overlap);
         continue;
       }
     }
@@ -85,6 +87,7 @@ void add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, 
       p.touching[c] = 0;
     }
   }
+  return deepest;
 }
 
 void kick_projectile(Projectile& p, double dt) {

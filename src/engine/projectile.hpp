@@ -41,8 +41,9 @@ struct Projectile {
 void build_projectile_candidates(Projectile& p, const BedState& s, const PeriodicBox& box, double cutoff);
 
 // Sets p.f, p.t (gravity, floor, grains) and adds each grain's reaction to
-// s.f, s.t. dt_spring as in compute_forces.
-void add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, double dt_spring);
+// s.f, s.t. dt_spring as in compute_forces. Returns the largest
+// projectile–grain overlap ξ_n [m] (0: none), for the per-step guard.
+double add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, double dt_spring);
 
 // v += Δt/2 F/m, ω += Δt/2 τ/I
 void kick_projectile(Projectile& p, double dt);

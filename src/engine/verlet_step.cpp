@@ -23,10 +23,19 @@ inline double drift_one(BedState& s, const ForceField& field, double dt, double 
   return (s.x[i] - s.x_ref[i]).squaredNorm();
 }
 
-DriftResult finish(double max_d2, int bad) {
+// The grain's bottom and top (z ∓ R) into the pass's extremes.
+inline void reach(const BedState& s, Index i, double& lowest, double& highest) {
+  const double z = s.x[i].z(), r = s.radius[i];
+  lowest = std::min(lowest, z - r);
+  highest = std::max(highest, z + r);
+}
+
+DriftResult finish(double max_d2, int bad, double lowest, double highest) {
   DriftResult r;
   r.max_displacement2 = max_d2;
   r.finite = !bad && std::isfinite(max_d2);
+  r.lowest = lowest;
+  r.highest = highest;
   return r;
 }
 
@@ -34,9 +43,9 @@ DriftResult finish(double max_d2, int bad) {
 
 DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads) {
   const Index n = s.size();
-  double max_d2 = 0.0;
+  double max_d2 = 0.0, lowest = 1e300, highest = -1e300;
   int bad = 0;
-#pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
+#pragma omp parallel num_threads(threads) reduction(max : max_d2, highest) reduction(min : lowest) reduction(| : bad)
   {
     const IndexRange mine = thread_share(n);
     for (Index i = mine.begin; i < mine.end; ++i) {
@@ -45,9 +54,10 @@ DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, doub
       // max is exact, so the reduction does not depend on the thread count
       max_d2 = std::max(max_d2, d2);
       bad |= !(d2 < 1e300);
+      reach(s, i, lowest, highest);
     }
   }
-  return finish(max_d2, bad);
+  return finish(max_d2, bad, lowest, highest);
 }
 
 void sum_and_kick(BedState& s, const ParticleForceSum& forces, int threads) {
@@ -65,9 +75,9 @@ void sum_and_kick(BedState& s, const ParticleForceSum& forces, int threads) {
 DriftResult sum_kick_kick_drift(BedState& s, const ParticleForceSum& forces, const ForceField& field, double dt,
                                 double new_radius, int threads) {
   const Index n = s.size();
-  double max_d2 = 0.0;
+  double max_d2 = 0.0, lowest = 1e300, highest = -1e300;
   int bad = 0;
-#pragma omp parallel num_threads(threads) reduction(max : max_d2) reduction(| : bad)
+#pragma omp parallel num_threads(threads) reduction(max : max_d2, highest) reduction(min : lowest) reduction(| : bad)
   {
     const IndexRange mine = thread_share(n);
     for (Index i = mine.begin; i < mine.end; ++i) {
@@ -77,9 +87,10 @@ DriftResult sum_kick_kick_drift(BedState& s, const ParticleForceSum& forces, con
       const double d2 = drift_one(s, field, dt, new_radius, i);
       max_d2 = std::max(max_d2, d2);
       bad |= !(d2 < 1e300);
+      reach(s, i, lowest, highest);
     }
   }
-  return finish(max_d2, bad);
+  return finish(max_d2, bad, lowest, highest);
 }
 
 }  // namespace impactdem::bed

@@ -21,7 +21,7 @@
 
 namespace impactdem {
 
-// LaneOps<T>: the mask type (the result of comparing two T) and the three
+// LaneOps<T>: the mask type (the result of comparing two T) and the
 // operations that are not plain arithmetic.
 template <class T> struct LaneOps;
 template <> struct LaneOps<double> {
@@ -29,6 +29,8 @@ template <> struct LaneOps<double> {
   IMPACTDEM_LANES_INLINE static double select(bool m, double a, double b) { return m ? a : b; }
   IMPACTDEM_LANES_INLINE static double sqrt(double x) { return std::sqrt(x); }
   IMPACTDEM_LANES_INLINE static double abs(double x) { return std::fabs(x); }
+  IMPACTDEM_LANES_INLINE static double max(double a, double b) { return a < b ? b : a; }
+  IMPACTDEM_LANES_INLINE static double hmax(double x) { return x; }
 };
 template <class T> using Mask = typename LaneOps<T>::Mask;
 
@@ -37,6 +39,10 @@ template <class T>
 IMPACTDEM_LANES_INLINE T select(const Mask<T>& m, const T& a, const T& b) { return LaneOps<T>::select(m, a, b); }
 template <class T> IMPACTDEM_LANES_INLINE T lane_sqrt(const T& x) { return LaneOps<T>::sqrt(x); }
 template <class T> IMPACTDEM_LANES_INLINE T lane_abs(const T& x) { return LaneOps<T>::abs(x); }
+// max(a, b) lane by lane, and the largest lane of x (exact: any order gives
+// the same result, so a reduction by max is bitwise thread-count independent).
+template <class T> IMPACTDEM_LANES_INLINE T lane_max(const T& a, const T& b) { return LaneOps<T>::max(a, b); }
+template <class T> IMPACTDEM_LANES_INLINE double lane_hmax(const T& x) { return LaneOps<T>::hmax(x); }
 
 // A 3-vector of T. Every operation is written out so that the order of the
 // roundings is the same for every T: a·b = (a_x b_x + a_y b_y) + a_z b_z.

@@ -26,6 +26,7 @@
 #include "physics/stability.hpp"
 #include "output/exit_codes.hpp"
 #include "runs/impact_run.hpp"
+#include "runs/stop_note.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {
@@ -155,6 +156,7 @@ class BedRun {
   std::unique_ptr<BedEngine> engine_;
   RunRecord record_;
   std::optional<RunFailure> failure_;
+  std::optional<std::int64_t> last_checkpoint_;  // step of the last checkpoint written or resumed from
   Progress progress_;
   RunClock clock_;
 };
@@ -171,6 +173,7 @@ void BedRun::checkpoint() {
   const ContactHistory history = engine_->history();
   write_checkpoint(ck_path_, CheckpointView{build, hash_, scene_.path, engine_->field().box, total_,
                                             engine_->counters(), engine_->state(), history, record_});
+  last_checkpoint_ = engine_->counters().step;
   write_series();
 }
 
@@ -233,6 +236,7 @@ void BedRun::start_engine(std::optional<Checkpoint>& ck) {
     engine_ = std::make_unique<BedEngine>(std::move(ck->state), config_);
     engine_->resume(ck->history, ck->counters);
     record_ = std::move(ck->record);
+    last_checkpoint_ = ck->counters.step;
     if (opt_.progress)
       std::cerr << "impactdem: resuming " << out_->path().string() << " at step " << ck->counters.step << "/"
                 << total_ << "\n";
@@ -305,7 +309,7 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   std::cout << one_line_report(a) << "\n";
   if (failure_) {
     std::cerr << "impactdem: run stopped: " << failure_->message
-              << "\nimpactdem: the last good state is the last checkpoint in " << ck_path_.string() << "\n";
+              << "\nimpactdem: " << resume_note(ck_every_, last_checkpoint_, ck_path_) << "\n";
     return kExitRunStopped;
   }
   if (!a.at_rest)
