@@ -58,15 +58,33 @@ BedEngine::PassOverlaps BedEngine::pair_pass(double dt_spring) {
   return o;
 }
 
+double BedEngine::deepest_wall_overlap(bool floor) const {
+  const Index n = state_.size();
+  const double h = config_.field.box.height;
+  double deepest = 0.0;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : deepest)
+  for (Index i = 0; i < n; ++i) {
+    const double z = state_.x[i].z(), r = state_.radius[i];
+    deepest = std::max(deepest, floor ? r - z : z + r - h);
+  }
+  return deepest;
+}
+
 void BedEngine::check_overlaps(std::int64_t step, const DriftResult& drift, const PassOverlaps& pass) const {
-  // ξ_floor = R − z (floor at z = 0), ξ_lid = z + R − H; the limit is the
-  // sample guard's: kMaxOverlapFraction × the grain radius R (bed_run.cpp)
+  // ξ_floor = R_i − z_i (floor at z = 0), ξ_lid = z_i + R_i − H; the limit
+  // is the sample guard's: kMaxOverlapFraction × the grain radius R
+  // (bed_run.cpp). The drift's extremes bound them (R_i ≤ R): ξ_floor ≤
+  // R − z_min, ξ_lid ≤ z_max + R − H; only when a bound passes the limit is
+  // the exact value scanned — in settling and impact never (the lowest grain
+  // rests at z ≈ R), in growth while grains still sit below R/2.
   const double limit = kMaxOverlapFraction * config_.max_radius;
   const ForceField& f = config_.field;
+  const double r = config_.max_radius, h = f.box.height;
+  const bool floor_may = f.floor_on && r - drift.lowest > limit, lid_may = f.lid_on && drift.highest + r - h > limit;
   const std::pair<const char*, double> overlaps[] = {
       {"grain-grain", pass.grains},
-      {"grain-floor", f.floor_on ? -drift.lowest : 0.0},
-      {"grain-lid", f.lid_on ? drift.highest - f.box.height : 0.0},
+      {"grain-floor", floor_may ? deepest_wall_overlap(true) : 0.0},
+      {"grain-lid", lid_may ? deepest_wall_overlap(false) : 0.0},
       {"projectile-grain", pass.projectile},
   };
   for (const auto& [kind, xi] : overlaps) {

@@ -21,7 +21,8 @@
 // (physics/run_guards.hpp) of the grain radius; otherwise advance() throws
 // EngineError naming the step. The extremes come from the passes that
 // already touch the data (a max per W slots in the pair kernel, a min and a
-// max per grain in the drift), so the guard costs a few compares per step.
+// max of z per grain in the drift), so the guard costs a few instructions
+// per grain-step (docs/performance.md, "Issue 13").
 // Everything is a pure function of the state and the list, so results are
 // bitwise independent of the thread count.
 #include <cstdint>
@@ -118,6 +119,8 @@ class BedEngine {
   };
   void rebuild(bool wrap_and_sort);
   PassOverlaps pair_pass(double dt_spring);
+  // The largest floor (or lid) overlap of any grain [m], by a pass over them.
+  double deepest_wall_overlap(bool floor) const;
   // Throws EngineError when an overlap of step `step` is past the guard.
   void check_overlaps(std::int64_t step, const DriftResult& drift, const PassOverlaps& pass) const;
 

@@ -23,11 +23,11 @@ inline double drift_one(BedState& s, const ForceField& field, double dt, double 
   return (s.x[i] - s.x_ref[i]).squaredNorm();
 }
 
-// The grain's bottom and top (z ∓ R) into the pass's extremes.
+// The grain's height into the pass's extremes.
 inline void reach(const BedState& s, Index i, double& lowest, double& highest) {
-  const double z = s.x[i].z(), r = s.radius[i];
-  lowest = std::min(lowest, z - r);
-  highest = std::max(highest, z + r);
+  const double z = s.x[i].z();
+  lowest = std::min(lowest, z);
+  highest = std::max(highest, z);
 }
 
 DriftResult finish(double max_d2, int bad, double lowest, double highest) {

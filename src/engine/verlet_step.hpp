@@ -20,11 +20,12 @@ namespace impactdem::bed {
 struct DriftResult {
   double max_displacement2 = 0.0;  // max |x − x_ref|² [m²]
   bool finite = true;              // no NaN/Inf in the positions
-  // The extremes of the grains after the drift, for the per-step wall
-  // overlap guard (bed_engine.cpp): floor overlap = −lowest, lid overlap =
-  // highest − H. (min/max are exact: thread-count independent.)
-  double lowest = 1e300;    // min (z − R) [m]
-  double highest = -1e300;  // max (z + R) [m]
+  // The lowest and highest centre after the drift, for the per-step wall
+  // overlap guard (bed_engine.cpp): they bound every floor overlap R − z and
+  // lid overlap z + R − H from above, at two instructions a grain on values
+  // already in registers. (min/max are exact: thread-count independent.)
+  double lowest = 1e300;    // min z [m]
+  double highest = -1e300;  // max z [m]
 };
 
 // Opening half kick and drift, then F, τ reset for the next force sum;
