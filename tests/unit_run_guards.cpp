@@ -1,12 +1,14 @@
 // Run guards (docs/bed.md "Run guards", docs/impact.md "Impact guards",
 // docs/arkode.md): the bed engine's overlap guard at every step, not only at
-// samples; what a stopped run says is left to resume from.
+// samples; what a stopped run says is left to resume from; the impact
+// phase's energy guard.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <regex>
 #include <string>
@@ -14,6 +16,7 @@
 #include "engine/bed_engine.hpp"
 #include "output/checkpoint.hpp"
 #include "physics/run_guards.hpp"
+#include "runs/impact_guards.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -28,16 +31,25 @@ namespace {
 constexpr double kR = 1e-3;                       // grain radius [m]
 constexpr double kMass = 8.377580409572781e-07;  // (4/3) π R³ · 200 kg/m³ [kg]
 
-// Two grains head-on at ±20 m/s in a periodic box without walls or gravity
-// (grain–grain), or one grain falling onto the floor at 40 m/s
-// (grain–floor). Either contact is far too soft for the speed: loading at
-// (1 + γ_n) k_n, the overlap would peak at u/ω ≈ 0.65 mm (head-on: u =
-// 40 m/s, ω = √(1.6 k_n/(m/2))) and 0.92 mm (floor: ω = √(1.6 k_n/m)), past
-// the guard's 0.5 R, a few steps after the touch, which comes 137 steps in —
-// between two samples of any run.
-BedEngine collision(bool floor) {
+enum class Kind { grains, floor, projectile };
+const char* name(Kind k) { return k == Kind::grains ? "grain-grain" : k == Kind::floor ? "grain-floor" : "projectile-grain"; }
+
+// A contact far too soft for its speed, in a periodic box without gravity:
+// two grains head-on at ±20 m/s (grain–grain), a grain onto the floor at
+// 40 m/s (grain–floor), or a 2 mm projectile at 40 m/s onto a grain at rest
+// (projectile–grain). Loading at (1 + γ_n) k_n, the overlap would peak at
+// u/ω ≈ 0.65 mm (head-on: u = 40 m/s, ω = √(1.6 k_n/(m/2))) or 0.92 mm
+// (floor, and the projectile, 255 times the grain's mass: ω ≈ √(1.6 k_n/m)),
+// past the guard's 0.5 R, a few steps after the touch, which comes 137
+// steps in — between two samples of any run.
+struct Collision {
+  std::unique_ptr<Projectile> projectile;  // (the engine keeps a pointer to it)
+  std::unique_ptr<BedEngine> engine;
+};
+
+Collision collision(Kind kind) {
   BedState s;
-  s.resize(floor ? 1 : 2);
+  s.resize(kind == Kind::grains ? 2 : 1);
   for (Index i = 0; i < s.size(); ++i) {
     s.id[i] = i;
     s.radius[i] = kR;
@@ -45,33 +57,45 @@ BedEngine collision(bool floor) {
     s.inertia[i] = 0.4 * kMass * kR * kR;
   }
   const double gap = 137 * 40.0 * 5e-6;  // closed at 40 m/s in 137 steps of 5 µs
-  if (floor) {
+  Collision c;
+  if (kind == Kind::floor) {
     s.x[0] = Vec3(0.01, 0.01, kR + gap);
     s.v[0] = Vec3(0, 0, -40.0);
-  } else {
+  } else if (kind == Kind::grains) {
     s.x[0] = Vec3(0.02, 0.01, 0.05);
     s.x[1] = Vec3(0.02 + 2 * kR + gap, 0.01, 0.05);
     s.v[0] = Vec3(20.0, 0, 0);
     s.v[1] = Vec3(-20.0, 0, 0);
+  } else {
+    s.x[0] = Vec3(0.02, 0.01, 0.05);
+    c.projectile = std::make_unique<Projectile>();
+    Projectile& p = *c.projectile;
+    p.radius = 2 * kR;
+    p.mass = 255 * kMass;
+    p.inertia = 0.4 * p.mass * p.radius * p.radius;
+    p.x = Vec3(0.02, 0.01, 0.05 + kR + p.radius + gap);
+    p.v = Vec3(0, 0, -40.0);
   }
   s.x_ref = s.x;
   EngineConfig cfg;
   cfg.field.box = {0.1, 0.1, 1.0};
-  cfg.field.floor_on = floor;
+  cfg.field.floor_on = kind == Kind::floor;
   cfg.field.lid_on = false;
   cfg.field.gravity_on = false;
   cfg.dt = 5e-6;
   cfg.max_radius = kR;
-  BedEngine e(s, cfg);
-  e.start_phase();
-  return e;
+  c.engine = std::make_unique<BedEngine>(s, cfg);
+  if (c.projectile) c.engine->set_projectile(c.projectile.get());
+  c.engine->start_phase();
+  return c;
 }
 
 // The deepest overlap of the state, from the geometry alone (not the engine's).
-double overlap_now(const BedEngine& e, bool floor) {
-  const BedState& s = e.state();
-  if (floor) return kR - s.x[0].z();
-  return 2 * kR - (s.x[0] - s.x[1]).norm();
+double overlap_now(const Collision& c, Kind kind) {
+  const BedState& s = c.engine->state();
+  if (kind == Kind::floor) return kR - s.x[0].z();
+  if (kind == Kind::grains) return 2 * kR - (s.x[0] - s.x[1]).norm();
+  return c.projectile->radius + kR - (c.projectile->x - s.x[0]).norm();
 }
 
 // The EngineError message of advance(steps), if it threw.
@@ -91,29 +115,27 @@ std::optional<std::string> advance_error(BedEngine& e, std::int64_t steps) {
 // advance() over 1000 steps — a stretch between two samples — names that
 // same step.
 TEST(StepGuards, OverlapIsCaughtAtTheStepItHappensBetweenSamples) {
-  for (const bool floor : {false, true}) {
-    SCOPED_TRACE(floor ? "grain-floor" : "grain-grain");
+  for (const Kind kind : {Kind::grains, Kind::floor, Kind::projectile}) {
+    SCOPED_TRACE(name(kind));
     const double limit = kMaxOverlapFraction * kR;
-    BedEngine one = collision(floor);
+    Collision one = collision(kind);
     std::int64_t caught = -1;
     for (std::int64_t step = 1; step <= 1000 && caught < 0; ++step) {
-      const auto err = advance_error(one, 1);
+      const auto err = advance_error(*one.engine, 1);
       if (!err) {
-        ASSERT_LE(overlap_now(one, floor), limit) << "step " << step << ": past the guard, not caught";
+        ASSERT_LE(overlap_now(one, kind), limit) << "step " << step << ": past the guard, not caught";
         continue;
       }
       caught = step;
-      EXPECT_GT(overlap_now(one, floor), limit) << "step " << step << ": caught, but not past the guard";
-      EXPECT_NE(err->find("step " + std::to_string(step) + ": a " + (floor ? "grain-floor" : "grain-grain") +
-                          " overlap of "),
-                std::string::npos)
+      EXPECT_GT(overlap_now(one, kind), limit) << "step " << step << ": caught, but not past the guard";
+      EXPECT_NE(err->find("step " + std::to_string(step) + ": a " + name(kind) + " overlap of "), std::string::npos)
           << *err;
       EXPECT_NE(err->find("exceeds 0.5 of the grain radius (0.001 m)"), std::string::npos) << *err;
     }
     ASSERT_GT(caught, 137) << "the guard fired before the touch";
     ASSERT_LT(caught, 150) << "the contact should pass 0.5 R a few steps after the touch";
-    BedEngine chunk = collision(floor);
-    const auto err = advance_error(chunk, 1000);
+    Collision chunk = collision(kind);
+    const auto err = advance_error(*chunk.engine, 1000);
     ASSERT_TRUE(err) << "1000 steps in one call: the overlap went unseen";
     EXPECT_EQ(err->rfind("step " + std::to_string(caught) + ": ", 0), 0u) << *err;
   }
@@ -194,5 +216,108 @@ TEST(StopMessages, SayWhatIsLeftToResumeFrom) {
                              "100000): nothing to resume from"),
             std::string::npos)
       << late.output;
+  fs::remove_all(dir);
+}
+
+// ---- The impact phase's energy guard (runs/impact_guards.hpp) ----
+
+// E adds every term of projectile and bed, each against its closed form:
+// a projectile spinning and falling, touching the floor and one grain.
+TEST(ImpactGuards, EnergyCountsEveryTermOfProjectileAndBed) {
+  BedObservables grains;
+  grains.kinetic_translational = 1e-3;
+  grains.kinetic_rotational = 2e-4;
+  grains.potential = 3e-3;
+  grains.elastic = 4e-5;
+  ForceField f;
+  f.box = {0.1, 0.1, 1.0};
+  const ContactParams& law = f.contact;
+  Projectile p;
+  p.radius = 2e-3;
+  p.mass = 2e-4;
+  p.inertia = 0.4 * p.mass * p.radius * p.radius;
+  p.x = Vec3(0.02, 0.01, 1.5e-3);  // 0.5 mm into the floor
+  p.v = Vec3(0, 0, -1.0);
+  p.w = Vec3(10.0, 0, 0);
+  p.floor_touch = 1;
+  p.floor_spring = Vec3(1e-5, 0, 0);
+  BedState s;
+  s.resize(1);
+  s.radius[0] = kR;
+  s.x[0] = p.x + Vec3(p.radius + kR - 2e-4, 0, 0);  // 0.2 mm into the projectile
+  p.candidate_id = {0};
+  p.candidate_index = {0};
+  p.spring = {Vec3(0, 2e-5, 0)};
+  p.touching = {1};
+  const Vec3 g(0, 0, -9.8);
+  const ImpactEnergy e = impact_energy(grains, p, s, f, g);
+  const double half_kn = 0.5 * (1.0 - law.gamma_n) * law.kn, half_ks = 0.5 * law.ks;
+  EXPECT_NEAR(e.kinetic, 1.2e-3 + 0.5 * 2e-4 * 1.0 + 0.5 * p.inertia * 100.0, 1e-15);
+  EXPECT_NEAR(e.potential, 3e-3 + 2e-4 * 9.8 * 1.5e-3, 1e-15);
+  EXPECT_NEAR(e.elastic, 4e-5 + half_kn * (5e-4 * 5e-4 + 2e-4 * 2e-4) + half_ks * (1e-5 * 1e-5 + 2e-5 * 2e-5), 1e-15);
+  EXPECT_EQ(e.bed_potential, 3e-3);
+  // the guard: up to the tolerance of the movable scale (E₀ less the bed's m g z) is allowed, past it not
+  const ImpactEnergyGuard guard(e);
+  const double scale = e.total() - 3e-3;
+  EXPECT_DOUBLE_EQ(guard.scale(), scale);
+  ImpactEnergy up = e;
+  up.kinetic += 0.99 * kImpactEnergyGrowthTolerance * scale;
+  EXPECT_FALSE(guard.check(7, 1e-3, up));
+  up.kinetic = e.kinetic + 1.01 * kImpactEnergyGrowthTolerance * scale;
+  const auto stop = guard.check(7, 1e-3, up);
+  ASSERT_TRUE(stop);
+  EXPECT_NE(stop->message.find("impact step 7: the energy of projectile + bed grew"), std::string::npos)
+      << stop->message;
+  up.kinetic = std::nan("");
+  EXPECT_TRUE(guard.check(7, 1e-3, up)) << "a NaN energy must stop the run";
+}
+
+namespace {
+
+// The tiny bed of unit_bed_match with its 4 mm projectile at 0.5 m/s.
+const char* kTinyImpact = R"([bed]
+count = 150
+radius = 1e-3
+density = 200.0
+size = [0.01, 0.01, 0.03]
+seed = 5
+[growth]
+steps = 300
+[settle]
+steps = 600
+[projectile]
+diameter = 0.004
+density = 6394.0
+speed = 0.5
+[impact]
+steps = 400
+[output]
+interval = 1e-4
+)";
+
+}  // namespace
+
+// One sweep, two impacts on the same settled bed: at 5 µs (stable) it
+// completes with no guard tripped; at 40 µs — 1.8 × Δt_crit (2.19·10⁻⁵ s,
+// the tangential spring), allowed on purpose — the energy grows and the
+// energy guard stops it with its message (a few steps in, before the grains
+// move more than the skin).
+TEST(ImpactGuards, UnstableImpactStopsWithTheEnergyMessageAndAStableOneDoesNot) {
+  const fs::path dir = fs::temp_directory_path() / ("impactdem_impact_guard_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "tiny.toml") << kTinyImpact;
+  std::ofstream(dir / "sweep.toml") << "[sweep]\nscene = \"tiny.toml\"\nset = [\"integrator.allow_unstable_dt=true\"]\n"
+                                       "[[grid]]\nprojectile_density = [6394.0]\nspeed = [0.5]\n"
+                                       "grain_density = [200.0]\ndt = [5e-6, 4e-5]\n";
+  const auto r = sh(std::string(IMPACTDEM_EXE) + " sweep " + (dir / "sweep.toml").string() + " -o " +
+                    (dir / "out").string() + " --threads 1 -q");
+  EXPECT_EQ(r.code, 1) << r.output;  // one case failed
+  const auto summary = [&](const std::string& id) { return slurp(dir / "out" / "runs" / id / "summary.json"); };
+  const std::string stable = summary("rho0200-m0.21g-u0.50"), unstable = summary("rho0200-m0.21g-u0.50-dt40us");
+  EXPECT_NE(stable.find("\"status\": \"completed\""), std::string::npos) << stable;
+  EXPECT_NE(unstable.find("\"status\": \"stopped\""), std::string::npos) << unstable;
+  EXPECT_NE(unstable.find("the energy of projectile + bed grew from"), std::string::npos) << unstable;
+  EXPECT_NE(r.output.find("impact stopped: impact step "), std::string::npos) << r.output;
   fs::remove_all(dir);
 }

@@ -41,6 +41,7 @@
 #include "output/vtk_writer.hpp"
 #include "runs/bed_match.hpp"
 #include "runs/bed_run.hpp"
+#include "runs/impact_guards.hpp"
 #include "output/exit_codes.hpp"
 #include "physics/run_guards.hpp"
 #include "physics/sphere.hpp"
@@ -233,19 +234,26 @@ struct ImpactOutcome {
 
 // Steps the engine through the impact, sampling, snapshotting and feeding
 // the rest detector; stops at the end, at rest (if asked) or on a failure
-// (the overlap guard of physics/run_guards.hpp, or an EngineError).
+// (the overlap guard of physics/run_guards.hpp, the energy guard of
+// runs/impact_guards.hpp, or an EngineError — the engine's per-step guards).
 ImpactOutcome run_impact_phase(BedEngine& engine, const Projectile& p, ImpactRecorder& rec, RestDetector& rest,
                                const ImpactSchedule& when, const Scene& scene, int threads, bool show_progress) {
   const double dt = engine.config().dt;
   const double grain_radius = scene.bed->radius;
   ImpactOutcome out;
   Progress progress(when.total, scene.bed->count + 1, show_progress);
+  std::optional<ImpactEnergyGuard> energy;  // E₀ of the first sample
   auto sample = [&](std::int64_t k) {
     const BedObservables o = rec.sample(k, engine, scene.gravity, threads);
+    const ImpactEnergy e = impact_energy(o, p, engine.state(), engine.field(), scene.gravity);
+    if (!energy) energy.emplace(e);
     if (o.max_overlap > kMaxOverlapFraction * grain_radius)
-      out.failure = RunFailure{"a grain–grain overlap exceeds half a radius", k * dt};
+      out.failure = RunFailure{"impact step " + std::to_string(k) + ": an overlap exceeds half a grain radius", k * dt};
+    else
+      out.failure = energy->check(k, k * dt, e);
   };
   std::int64_t& k = out.steps;
+  const std::int64_t first_step = engine.counters().step;  // the bed's last step
   sample(0);
   if (when.vtk_every > 0) rec.snapshot(0, engine);
   try {
@@ -272,7 +280,9 @@ ImpactOutcome run_impact_phase(BedEngine& engine, const Projectile& p, ImpactRec
       if (rest.verdict() && when.stop_at_rest) break;
     }
   } catch (const EngineError& e) {
-    out.failure = RunFailure{e.what(), k * dt};
+    // the engine counts the bed's steps too: name the impact step it was completing
+    const std::int64_t at = engine.counters().step + 1 - first_step;
+    out.failure = RunFailure{"impact step " + std::to_string(at) + ": engine " + e.what(), k * dt};
   }
   if (when.splash_step > k) rec.splash(engine.state());  // the run ended before the splash time: the last state
   rec.write_series();
