@@ -321,3 +321,65 @@ TEST(ImpactGuards, UnstableImpactStopsWithTheEnergyMessageAndAStableOneDoesNot) 
   EXPECT_NE(r.output.find("impact stopped: impact step "), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
+
+// ---- ARKODE's energy guard (fewbody/arkode_integrator.cpp) ----
+
+namespace {
+
+// validation/bounce_to_rest without normal damping: a grain bouncing on the
+// floor, dissipative on paper (μ > 0) but with nothing to dissipate — no
+// tangential motion, γ_n = 0 — so E is exactly conserved and any growth is
+// the integrator's. Heun–Euler 2(1) adds energy to an oscillation at every
+// step (|R(iωh)|² = 1 + (ωh)⁴/4); Dormand–Prince removes a little.
+const char* kUndampedBounce = R"([contact]
+kn = 1000.0
+ks = 1000.0
+gamma_n = 0.0
+mu = 0.1
+[gravity]
+g = [0.0, 0.0, -9.8]
+[integrator]
+method = "arkode"
+rtol = 0.1
+atol = 0.1
+[run]
+duration = 0.2
+[output]
+interval = 1e-4
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+[[particle]]
+position = [0.0, 0.0, 0.0012000000000000001]
+radius = 0.001
+density = 200.0
+)";
+
+}  // namespace
+
+// At a loose tolerance the low-order Heun–Euler pair lets the energy grow
+// (measured 6·10⁻⁵ of it) and the guard stops the run with its message; the
+// default Dormand–Prince at the same tolerance, and Heun–Euler at a tight
+// one, do not trip it.
+TEST(ArkodeGuards, EnergyGrowthStopsALooseLowOrderRunAndNotTheOthers) {
+  const fs::path dir = fs::temp_directory_path() / ("impactdem_arkode_guard_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bounce.toml") << kUndampedBounce;
+  const auto run = [&](const std::string& sets) {
+    return sh(std::string(IMPACTDEM_EXE) + " run " + (dir / "bounce.toml").string() + " -o " + (dir / "out").string() +
+              " -q " + sets);
+  };
+  const auto heun = run("--set 'integrator.scheme=\"ARKODE_HEUN_EULER_2_1_2\"'");
+  EXPECT_EQ(heun.code, 3) << heun.output;
+  EXPECT_NE(heun.output.find("energy grew in a dissipative scene"), std::string::npos) << heun.output;
+  EXPECT_NE(heun.output.find("rtol 0.1 and atol 0.1 are too loose for scheme ARKODE_HEUN_EULER_2_1_2"),
+            std::string::npos)
+      << heun.output;
+  const auto dopri = run("");
+  EXPECT_EQ(dopri.code, 0) << dopri.output;
+  const auto tight = run("--set 'integrator.scheme=\"ARKODE_HEUN_EULER_2_1_2\"' --set integrator.rtol=1e-4 "
+                         "--set integrator.atol=1e-4 --set run.duration=0.02");
+  EXPECT_EQ(tight.code, 0) << tight.output;
+  fs::remove_all(dir);
+}
