@@ -12,8 +12,8 @@ struct IntegrateOptions {
   double duration = 0.0;          // simulated time [s]
   double output_interval = 1e-5;  // between samples [s]; 0 = every step (Verlet) / every internal step (ARKODE)
   bool record_samples = true;     // false: only the first and last sample (validation sweeps)
-  bool energy_guard = true;       // fixed-step: stop a dissipative scene whose energy grows (off: the
-                                  // integrator study, which records what the scheme does)
+  bool energy_guard = true;       // stop a dissipative scene whose energy grows (fixed-step and ARKODE;
+                                  // off: the integrator study, which records what the scheme does)
 };
 
 // Fixed-step velocity Verlet (translation + rotation), Δt = settings.dt.
