@@ -3,8 +3,9 @@
 #   scripts/ci-sanitizers.sh fuzz   clang-14 + libFuzzer + ASan/UBSan (build-fuzz): each fuzz
 #                                   target for FUZZ_SECONDS (default 30) from its seed corpus.
 #                                   .ci/run runs this stage.
-#   scripts/ci-sanitizers.sh asan   GCC + ASan/UBSan, no recovery (build-asan): the unit tier.
-#                                   NOT yet in .ci/run: not yet run through on a clean clone.
+#   scripts/ci-sanitizers.sh asan   GCC + ASan/UBSan, no recovery (build-asan): the unit tier
+#                                   less its multi-minute end-to-end runs (below).
+#                                   .ci/run runs this stage.
 #   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
 #                                   determinism tests, on the scalar pair kernel (the SIMD
 #                                   kernels are wrong under clang-14: docs/reliability.md).
@@ -32,11 +33,17 @@ asan)
   for f in tests/unit_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
   for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
   cmake --build build-asan -j "$jobs" --target "${targets[@]}"
-  # The unit tier, less the readers (they read the Release build's outputs)
-  # and the two kill-and-resume end-to-end tests (minutes of the same code
-  # paths, tripled by ASan).
-  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit \
-    -E '^readers_|BedResume.SigkillAtAnyMomentResumesIdentically|BedResume.KilledRunsResumeToIdenticalOutputs'
+  # The unit tier, less the readers (they read the Release build's outputs),
+  # the two kill-and-resume end-to-end tests, and the five multi-case sweeps
+  # on the 1100-grain bed (concurrency, seeds, reproduce, thread counts):
+  # minutes each under ASan (1.7–2.3 min measured, 10 min of the stage's
+  # 15 CPU-minutes) over code paths the smaller sweep, resume and guard tests
+  # of the tier run too (docs/reliability.md).
+  heavy='BedResume.SigkillAtAnyMomentResumesIdentically|BedResume.KilledRunsResumeToIdenticalOutputs'
+  heavy+='|SweepSafety.TwoSweepsOnOneDirectoryRunEveryCaseOnce|SweepSafety.GnuParallelBesideJobs2RunsEveryCaseOnce'
+  heavy+='|Sweep.SeedAxisNamesBedsAndCasesAndResumes|Sweep.ReproduceRunsThreeSweepsAsOnePoolAndReports'
+  heavy+='|Sweep.ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused'
+  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -E "^readers_|$heavy"
   ;;
 tsan)
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \

@@ -143,8 +143,8 @@ TEST(BedMatch, RunRefusesAStaleBedAndNamesTheKey) {
 }
 
 // A sweep rerun into its directory after the scene was edited: refused before
-// any case runs (the finished cases would otherwise be mixed with new ones on
-// the old bed).
+// anything is written or run (the finished cases would otherwise be mixed
+// with new ones on the old bed).
 TEST(BedMatch, SweepRefusesAStaleBedBeforeAnyCase) {
   const fs::path dir = fs::temp_directory_path() / ("impactdem_bed_match_sweep_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -156,6 +156,8 @@ TEST(BedMatch, SweepRefusesAStaleBedBeforeAnyCase) {
                             (dir / "out").string() + " --threads 1 -q";
   const auto first = sh(sweep);
   ASSERT_EQ(first.code, 0) << first.output;
+  const std::string record = slurp(dir / "out" / "sweep-sweep.json");
+  ASSERT_FALSE(record.empty());
   // edit the scene: settling 601 steps
   std::string edited = kTinyScene;
   edited.replace(edited.find("steps = 600"), 11, "steps = 601");
@@ -167,5 +169,6 @@ TEST(BedMatch, SweepRefusesAStaleBedBeforeAnyCase) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("was prepared with settle.steps = 600, this scene has 601"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "runs" / "rho0200-m0.10g-u0.50")) << "a case ran on the stale bed";
+  EXPECT_EQ(slurp(dir / "out" / "sweep-sweep.json"), record) << "the refused sweep rewrote its record";
   fs::remove_all(dir);
 }

@@ -8,7 +8,7 @@
 namespace impactdem::bed {
 
 double pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                        double dt) {
+                          double dt) {
   return evaluate_slot_range<double>(s, begin, end, p, dt);
 }
 double pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
@@ -46,7 +46,7 @@ PairKernelInfo resolve_pair_kernel(const std::string& choice) {
 }
 
 double evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
-                    const ContactParams& p, double dt) {
+                      const ContactParams& p, double dt) {
   return find_pair_kernel(kernel).run(s, begin, end, p, dt);
 }
 

@@ -47,7 +47,7 @@ struct PairSlots {
 // Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock.
 // Returns the largest overlap ξ_n of a touching slot [m] (0 if none).
 using PairKernel = double (*)(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                            double dt);
+                              double dt);
 
 struct PairKernelInfo {
   std::string name;
@@ -66,16 +66,16 @@ PairKernelInfo resolve_pair_kernel(const std::string& choice);
 std::string pair_kernel_names();
 // Runs one named kernel (returns its largest overlap); throws if it is not available.
 double evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
-                    const ContactParams& p, double dt);
+                      const ContactParams& p, double dt);
 
 // The instantiations, one per translation unit (pair_kernel_*.cpp).
 double pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                        double dt);
+                          double dt);
 double pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
 #if defined(IMPACTDEM_X86_KERNELS)
 double pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
 double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                        double dt);
+                          double dt);
 #endif
 
 }  // namespace impactdem::bed

@@ -163,11 +163,14 @@ Scene sweep_bed_scene(const SweepSpec& spec, const std::string& bed_id) {
   return load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
 }
 
-// A finished bed is reused only if that scene, Δt included, made it
-// (runs/bed_match.hpp): a sweep rerun into its directory after an edit of the
-// scene is refused with the key and both values, never run on the old bed.
-void check_ready_bed(const SweepSpec& spec, const std::string& bed_id, const fs::path& bed_dir) {
+// True when bed_dir holds a finished bed, and that bed is the one this
+// sweep's scene (Δt included) makes (runs/bed_match.hpp); throws SceneError,
+// naming the key and both values, when it is another scene's: a sweep rerun
+// into its directory after an edit of the scene never runs on the old bed.
+bool reusable_bed(const SweepSpec& spec, const std::string& bed_id, const fs::path& bed_dir) {
+  if (!bed_ready(bed_dir)) return false;
   check_bed_matches(sweep_bed_scene(spec, bed_id), bed_dir, BedDt::compared);
+  return true;
 }
 
 }  // namespace
@@ -180,9 +183,9 @@ void check_ready_bed(const SweepSpec& spec, const std::string& bed_id, const fs:
 fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& o) {
   const fs::path bed_dir = o.out_dir / "beds" / bed_id;
   fs::create_directories(bed_dir.parent_path());
-  if (bed_ready(bed_dir)) return check_ready_bed(spec, bed_id, bed_dir), bed_dir;
+  if (reusable_bed(spec, bed_id, bed_dir)) return bed_dir;
   const SweepLock lock(o.out_dir / "beds" / (bed_id + ".lock"), "bed " + bed_id, o.lock_timeout);
-  if (bed_ready(bed_dir)) return check_ready_bed(spec, bed_id, bed_dir), bed_dir;  // prepared by the holder we waited for
+  if (reusable_bed(spec, bed_id, bed_dir)) return bed_dir;  // prepared by the holder we waited for
   const Scene scene = sweep_bed_scene(spec, bed_id);
   RunOptions ro;
   ro.out_dir = bed_dir;
@@ -232,6 +235,9 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }
 
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
+  // every finished bed checked before anything is written or run
+  for (const SweepSpec* spec : specs)
+    for (const auto& b : spec->bed_ids()) reusable_bed(*spec, b, o.out_dir / "beds" / b);
   fs::create_directories(o.out_dir);
   std::vector<Task> beds, cases;
   std::set<std::string> seen;
@@ -247,11 +253,8 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
                             {"speed", c.speed}, {"dt", c.dt}, {"seed", c.seed}, {"overrides", c.overrides}});
     // several sweeps may share one directory (reproduce): one file each
     OutputDir(o.out_dir).write_json("sweep-" + spec->file.stem().string() + ".json", j);
-    for (const auto& b : spec->bed_ids()) {
-      const fs::path bed_dir = o.out_dir / "beds" / b;
-      if (bed_ready(bed_dir)) check_ready_bed(*spec, b, bed_dir);  // before any case runs
-      else if (seen.insert("bed " + b).second) beds.push_back({spec, "--bed", b, b});
-    }
+    for (const auto& b : spec->bed_ids())
+      if (!bed_ready(o.out_dir / "beds" / b) && seen.insert("bed " + b).second) beds.push_back({spec, "--bed", b, b});
     for (const auto& c : spec->cases) {
       if (!seen.insert(c.id).second) continue;  // a case common to two sweeps runs once
       ++all;
