@@ -424,6 +424,8 @@ TEST(ImpactCheckpointCodec, EveryFieldRoundTrips) {
   r.rest.quiet_since = RestSample{1e-4, 0.01, 0.5, 0.25};
   r.rest.recent = {RestSample{1e-4, 0.01, 0.5, 0.25}, RestSample{2e-4, 0.011, 0.4, 0.2}};
   r.rest.verdict = RestVerdict{1e-4, 0.01, "relative_speed"};
+  r.energy_reference = 1.25e-2;
+  r.energy_scale = 3.5e-3;
   const std::string bytes = encode_impact_progress(r);
   const ImpactProgress d = decode_impact_progress(bytes, "test");
   EXPECT_EQ(encode_impact_progress(d), bytes);
@@ -453,6 +455,9 @@ TEST(ImpactCheckpointCodec, EveryFieldRoundTrips) {
   ASSERT_EQ(d.rest.recent.size(), 2u);
   EXPECT_EQ(d.rest.recent[1].depth, 0.011);
   EXPECT_EQ(d.rest.verdict->rule, "relative_speed");
+  EXPECT_EQ(d.energy_reference, 1.25e-2);
+  ASSERT_TRUE(d.energy_scale);
+  EXPECT_EQ(*d.energy_scale, 3.5e-3);
   for (const std::size_t cut : {std::size_t{0}, std::size_t{7}, bytes.size() / 2, bytes.size() - 1})
     EXPECT_THROW(decode_impact_progress(bytes.substr(0, cut), "test"), bed::CheckpointError) << cut;
   EXPECT_THROW(decode_impact_progress(bytes + "x", "test"), bed::CheckpointError);

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 
 #include "engine/verlet_step.hpp"
+#include "physics/run_guards.hpp"
 
 namespace impactdem::bed {
 
@@ -47,10 +50,50 @@ void BedEngine::rebuild(bool wrap_and_sort) {
   force_rebuild_ = false;
 }
 
-void BedEngine::pair_pass(double dt_spring) {
-  evaluate_pairs(state_, list_, config_.field, dt_spring, kernel_.run, pair_forces_, config_.threads);
+BedEngine::PassOverlaps BedEngine::pair_pass(double dt_spring) {
+  PassOverlaps o;
+  o.grains = evaluate_pairs(state_, list_, config_.field, dt_spring, kernel_.run, pair_forces_, config_.threads);
   // serially, before the grains' sums: a fixed order for the reactions
-  if (projectile_) add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
+  if (projectile_) o.projectile = add_projectile_forces(*projectile_, state_, config_.field, dt_spring);
+  return o;
+}
+
+double BedEngine::deepest_wall_overlap(bool floor) const {
+  const Index n = state_.size();
+  const double h = config_.field.box.height;
+  double deepest = 0.0;
+#pragma omp parallel for schedule(static) num_threads(config_.threads) reduction(max : deepest)
+  for (Index i = 0; i < n; ++i) {
+    const double z = state_.x[i].z(), r = state_.radius[i];
+    deepest = std::max(deepest, floor ? r - z : z + r - h);
+  }
+  return deepest;
+}
+
+void BedEngine::check_overlaps(std::int64_t step, const DriftResult& drift, const PassOverlaps& pass) const {
+  // ξ_floor = R_i − z_i (floor at z = 0), ξ_lid = z_i + R_i − H; the limit
+  // is the sample guard's: kMaxOverlapFraction × the grain radius R
+  // (bed_run.cpp). The drift's extremes bound them (R_i ≤ R): ξ_floor ≤
+  // R − z_min, ξ_lid ≤ z_max + R − H; only when a bound passes the limit is
+  // the exact value scanned — in settling and impact never (the lowest grain
+  // rests at z ≈ R), in growth while grains still sit below R/2.
+  const double limit = kMaxOverlapFraction * config_.max_radius;
+  const ForceField& f = config_.field;
+  const double r = config_.max_radius, h = f.box.height;
+  const bool floor_may = f.floor_on && r - drift.lowest > limit, lid_may = f.lid_on && drift.highest + r - h > limit;
+  const std::pair<const char*, double> overlaps[] = {
+      {"grain-grain", pass.grains},
+      {"grain-floor", floor_may ? deepest_wall_overlap(true) : 0.0},
+      {"grain-lid", lid_may ? deepest_wall_overlap(false) : 0.0},
+      {"projectile-grain", pass.projectile},
+  };
+  for (const auto& [kind, xi] : overlaps) {
+    if (xi <= limit) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "step %lld: a %s overlap of %.3g m exceeds %.2g of the grain radius (%.3g m)",
+                  static_cast<long long>(step), kind, xi, kMaxOverlapFraction, config_.max_radius);
+    throw EngineError(buf);
+  }
 }
 
 void BedEngine::start_phase() {
@@ -92,7 +135,7 @@ void BedEngine::advance(std::int64_t steps) {
     if (!drift.finite)
       throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
     if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
-    pair_pass(dt);
+    check_overlaps(s, drift, pair_pass(dt));
     const ParticleForceSum sum(state_, list_, pair_forces_, field, dt);
     if (k + 1 == steps) {
       sum_and_kick(state_, sum, nt);

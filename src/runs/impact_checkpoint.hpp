@@ -9,6 +9,7 @@
 // memory and the start facts summary.json reports.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ struct ImpactProgress {
   std::vector<bed::VtkEntry> grain_snapshots;   // impact.pvd entries so far
   std::vector<bed::VtkEntry> projectile_snapshots;  // projectile.pvd entries so far
   RestMemory rest;                          // the rest rule's memory at impact_step
+  double energy_reference = 0.0;            // E₀ of the energy guard (runs/impact_guards.hpp) [J]
+  std::optional<double> energy_scale;       // its scale [J]; unset until the first sample
 };
 
 std::string encode_impact_progress(const ImpactProgress& r);

@@ -41,8 +41,10 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
+#include "runs/bed_match.hpp"
 #include "runs/bed_run.hpp"
 #include "runs/impact_checkpoint.hpp"
+#include "runs/impact_guards.hpp"
 #include "output/exit_codes.hpp"
 #include "physics/run_guards.hpp"
 #include "physics/sphere.hpp"
@@ -63,35 +65,9 @@ struct SettledBed {
   std::string dt_note;     // check_bed_time_step's note on this scene's Δt (empty: none)
 };
 
-// Every key that fixes the grains and the contact law must agree between the
-// scene and the bed's own scene (Δt may differ: the Δt study).
-void check_same_bed(const Scene& scene, const Scene& bed_scene, const fs::path& bed_dir) {
-  const BedSettings &b = *scene.bed, &bb = *bed_scene.bed;
-  const std::pair<const char*, std::pair<double, double>> keys[] = {
-      {"bed.count", {double(b.count), double(bb.count)}},
-      {"bed.radius", {b.radius, bb.radius}},
-      {"bed.density", {b.density, bb.density}},
-      {"bed.seed", {double(b.seed), double(bb.seed)}},
-      {"bed.size[0]", {b.size.x(), bb.size.x()}},
-      {"bed.size[1]", {b.size.y(), bb.size.y()}},
-      {"contact.kn", {scene.contact.kn, bed_scene.contact.kn}},
-      {"contact.ks", {scene.contact.ks, bed_scene.contact.ks}},
-      {"contact.gamma_n", {scene.contact.gamma_n, bed_scene.contact.gamma_n}},
-      {"contact.mu", {scene.contact.mu, bed_scene.contact.mu}},
-  };
-  for (const auto& [key, v] : keys)
-    if (std::abs(v.first - v.second) > 1e-12 * std::max(std::abs(v.first), std::abs(v.second))) {
-      std::ostringstream m;
-      m.precision(17);
-      m << scene.path << ": the bed in " << bed_dir.string() << " was prepared with " << key << " = " << v.second
-        << ", this scene has " << v.first << "; prepare a bed for this scene (or point --bed at one)";
-      throw SceneError(m.str());
-    }
-}
-
 // Refuses (throws) before anything is written: a scene that is no impact, a
-// directory without a finished bed, a bed of other grains or contact law, an
-// unstable Δt.
+// directory without a finished bed, a bed of another scene (runs/bed_match.hpp),
+// an unstable Δt.
 SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
   if (!scene.bed || !scene.projectile || scene.impact.steps <= 0)
     throw SceneError(scene.path + ": an impact needs [bed], [projectile] and [impact] steps > 0");
@@ -100,10 +76,7 @@ SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
                              "report a finished settling and checkpoint.bin must exist)");
   SettledBed bed;
   bed.summary = read_json_file(bed_dir / "summary.json");
-  const auto bed_prov = read_json_file(bed_dir / "provenance.json");
-  const Scene bed_scene =
-      load_scene_from_string(bed_prov.value("scene_resolved", ""), (bed_dir / "provenance.json").string());
-  check_same_bed(scene, bed_scene, bed_dir);
+  check_bed_matches(scene, bed_dir, BedDt::may_differ);  // Δt may differ: the Δt study
   bed.dt_note =
       check_bed_time_step(*scene.bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
   return bed;
@@ -298,7 +271,8 @@ std::int64_t next_stop(std::int64_t k, const ImpactLoop& l) {
 // Steps the engine through the impact from record.impact_step (0, or where
 // a resumed checkpoint left it), sampling, snapshotting, checkpointing and
 // feeding the rest detector; stops at the end, at rest (if asked) or on a
-// failure (the overlap guard of physics/run_guards.hpp, or an EngineError).
+// failure (the overlap guard of physics/run_guards.hpp, the energy guard of
+// runs/impact_guards.hpp, or an EngineError — the engine's per-step guards).
 ImpactOutcome run_impact_phase(ImpactLoop& l) {
   BedEngine& engine = l.engine;
   ImpactProgress& r = l.record;
@@ -308,12 +282,24 @@ ImpactOutcome run_impact_phase(ImpactLoop& l) {
   const double grain_radius = l.scene.bed->radius;
   ImpactOutcome out;
   Progress progress(when.total, l.scene.bed->count + 1, l.show_progress);
+  // E₀ and its scale: from the first sample, or from the checkpoint resumed
+  std::optional<ImpactEnergyGuard> energy;
+  if (r.energy_scale) energy.emplace(r.energy_reference, *r.energy_scale);
   auto sample = [&](std::int64_t k) {
     const BedObservables o = l.rec.sample(k, engine, l.scene.gravity, l.threads);
+    const ImpactEnergy e = impact_energy(o, p, engine.state(), engine.field(), l.scene.gravity);
+    if (!energy) {
+      energy.emplace(e);
+      r.energy_reference = energy->reference();
+      r.energy_scale = energy->scale();
+    }
     if (o.max_overlap > kMaxOverlapFraction * grain_radius)
-      out.failure = RunFailure{"a grain–grain overlap exceeds half a radius", k * dt};
+      out.failure = RunFailure{"impact step " + std::to_string(k) + ": an overlap exceeds half a grain radius", k * dt};
+    else
+      out.failure = energy->check(k, k * dt, e);
   };
   std::int64_t& k = r.impact_step;
+  const std::int64_t first_step = engine.counters().step - k;  // the bed's last step
   if (k == 0) {  // (a resumed phase has its first row and snapshot in its record)
     sample(0);
     if (when.vtk_every > 0) l.rec.snapshot(0, engine);
@@ -346,7 +332,9 @@ ImpactOutcome run_impact_phase(ImpactLoop& l) {
       }
     }
   } catch (const EngineError& e) {
-    out.failure = RunFailure{e.what(), k * dt};
+    // the engine counts the bed's steps too: name the impact step it was completing
+    const std::int64_t at = engine.counters().step + 1 - first_step;
+    out.failure = RunFailure{"impact step " + std::to_string(at) + ": engine " + e.what(), k * dt};
   }
   if (when.splash_step > k) l.rec.splash(engine.state());  // the run ended before the splash time: the last state
   l.rec.write_series();
@@ -515,6 +503,9 @@ int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
     bed_options.resume = fs::exists(bed_options.out_dir / "checkpoint.bin");
     const int rc = prepare_bed(scene, bed_options);
     if (rc != 0) return rc;
+  } else {
+    // a finished bed is reused only if this very scene (Δt included) made it
+    check_bed_matches(scene, bed_options.out_dir, BedDt::compared);
   }
   return run_impact_from_bed(scene, bed_options.out_dir, options);
 }

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output/checkpoint.hpp"
+#include "runs/bed_match.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "output/json_file.hpp"
@@ -157,6 +158,26 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
 
 bool case_finished(const fs::path& case_dir) { return completed(case_dir); }
 
+namespace {
+
+// The scene a sweep prepares bed `bed_id` from: the sweep's scene with its
+// --set overrides and the bed's density (and seed).
+Scene sweep_bed_scene(const SweepSpec& spec, const std::string& bed_id) {
+  return load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
+}
+
+// True when bed_dir holds a finished bed, and that bed is the one this
+// sweep's scene (Δt included) makes (runs/bed_match.hpp); throws SceneError,
+// naming the key and both values, when it is another scene's: a sweep rerun
+// into its directory after an edit of the scene never runs on the old bed.
+bool reusable_bed(const SweepSpec& spec, const std::string& bed_id, const fs::path& bed_dir) {
+  if (!bed_ready(bed_dir)) return false;
+  check_bed_matches(sweep_bed_scene(spec, bed_id), bed_dir, BedDt::compared);
+  return true;
+}
+
+}  // namespace
+
 // The bed under its lock (sweep_lock.hpp): whoever holds it prepares the bed,
 // the others wait and then find it ready. A bed killed part-way resumes from
 // its checkpoint when it has one; without one (killed before its first
@@ -165,10 +186,10 @@ bool case_finished(const fs::path& case_dir) { return completed(case_dir); }
 fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& o) {
   const fs::path bed_dir = o.out_dir / "beds" / bed_id;
   fs::create_directories(bed_dir.parent_path());
-  if (bed_ready(bed_dir)) return bed_dir;
+  if (reusable_bed(spec, bed_id, bed_dir)) return bed_dir;
   const SweepLock lock(o.out_dir / "beds" / (bed_id + ".lock"), "bed " + bed_id, o.lock_timeout);
-  if (bed_ready(bed_dir)) return bed_dir;  // prepared by the holder we waited for
-  const Scene scene = load_scene(spec.scene.string(), spec.bed_overrides(bed_id));
+  if (reusable_bed(spec, bed_id, bed_dir)) return bed_dir;  // prepared by the holder we waited for
+  const Scene scene = sweep_bed_scene(spec, bed_id);
   RunOptions ro;
   ro.out_dir = bed_dir;
   ro.threads = default_threads(o);
@@ -230,6 +251,9 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }
 
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
+  // every finished bed checked before anything is written or run
+  for (const SweepSpec* spec : specs)
+    for (const auto& b : spec->bed_ids()) reusable_bed(*spec, b, o.out_dir / "beds" / b);
   fs::create_directories(o.out_dir);
   std::vector<Task> beds, cases;
   std::set<std::string> seen;
