@@ -30,11 +30,16 @@ void add_bench_command(CLI::App& app, const std::string& command_line) {
   b->add_option("--seed", o->seed, "Seed of the bed")->capture_default_str();
   b->add_option("--tile", o->tile, "Beds of k x this many grains (k >= 2) are k stacked copies of a settled tile "
                                    "(0: grow every bed whole)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  b->add_option("--relax", o->relax, "Settling steps of a stacked bed")->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  b->add_option("--relax", o->relax, "Relaxation steps of a stacked bed (closing, then damped)")->check(CLI::NonNegativeNumber)->capture_default_str();
   b->add_option("--stack-quantile", o->stack_quantile,
-                "Tile grains above this quantile of height go loose on top of a stacked bed (the rough crust)")
+                "Tile grains above this quantile of height are its crust: the stack's cap is made of them")
       ->check(CLI::Range(0.5, 1.0))->capture_default_str();
+  b->add_option("--stack-close", o->stack_close,
+                "Of the relaxation steps of a stacked bed, the first that drive its copies together")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  b->add_option("--relax-damping", o->relax_damping,
+                "Time constant [s] of the drag that relaxes a stacked bed")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   b->add_option("--skin", o->skin, "Verlet-list skin [m] (default: the scene's)")->check(CLI::PositiveNumber);
   b->add_option("--pair-kernel", o->pair_kernel,
                 "Pair kernel: auto (IMPACTDEM_PAIR_KERNEL, else the widest this CPU has), scalar, base, avx2, avx512")

@@ -22,6 +22,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "runs/bed_run.hpp"
+#include "runs/bench_stack.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem::bed {
@@ -48,6 +49,7 @@ struct BenchBed {
   bool prepared_now = false;
   double prepare_seconds = 0.0;  // of the preparation, now or when it was cached
   std::int64_t copies = 1;       // stacked copies of the tile (1: grown as it is)
+  nlohmann::json preparation;    // how a stacked bed was made (its sidecar file)
 };
 
 // The bench's scene for a bed of n grains: the scene's grain, contact law,
@@ -77,15 +79,17 @@ Scene bench_scene(const BenchOptions& o, std::int64_t n) {
   return load_scene(o.scene.string(), sets);
 }
 
-double cached_seconds(const fs::path& sidecar) {
+nlohmann::json read_sidecar(const fs::path& sidecar) {
   std::ifstream in(sidecar);
-  if (!in) return 0.0;
+  if (!in) return nlohmann::json::object();
   try {
-    return nlohmann::json::parse(in).value("prepare_seconds", 0.0);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception&) {
-    return 0.0;
+    return nlohmann::json::object();
   }
 }
+
+double cached_seconds(const fs::path& sidecar) { return read_sidecar(sidecar).value("prepare_seconds", 0.0); }
 
 // A bed of n grains by the bed run's own protocol (runs/bed_run.hpp), in
 // DIR/bed-N-seedS/; reused when its checkpoint belongs to this very scene.
@@ -124,114 +128,62 @@ BenchBed grown_bed(const BenchOptions& o, std::int64_t n, int threads) {
   return r;
 }
 
-// A settled tile, ready to stack: its grains split into the bed and the
-// loose grains on top (centre above the `quantile` of z: the crust that
-// would keep the next copy high above most of the surface, and grains still
-// bouncing when settling ended). The next copy lands on the bed below after
-// a fall of (gap); the loose grains are put on top of the stack.
-struct TileSplit {
-  std::vector<Index> bed, fliers;
-  double zmin = 0.0, bed_top = 0.0, flier_bottom = 0.0, flier_top = 0.0, rmax = 0.0;
+// The stack's relaxation (docs/performance.md "The stacked bench bed"):
+// gravity on, no lid, the scene's contact law untouched, and a drag towards
+// a reference velocity u applied after every step,
+//   v ← u + (1 − Δt/τ)(v − u),   ω ← (1 − Δt/τ) ω      (a force m (u − v)/τ),
+//   1. closing, `stack_close` steps: part p of the stack has u = −D_p/(T + τ) ẑ
+//      (D_p its closing distance, runs/bench_stack.hpp; T the stage's
+//      duration; it starts at v = u, and the lag τ of the drag adds u τ), so
+//      all the interfaces close together, at a speed the drag holds — not
+//      by collisions whose energy the column would then ring with;
+//   2. damped, the rest of `relax` steps: u = 0, so the motion dies out while
+//      the load of the upper copies travels down and compresses the lower
+//      ones. τ = 1 ms is about critical for the lowest mode of a 25 cm column.
+// The drag is part of the preparation only: the timed run is plain dynamics
+// from rest, as LAMMPS's. (Measured, docs/performance.md: copies started at
+// i V and left to collide ring for thousands of steps; a column quenched
+// grain by grain, v_i = 0 where F_i·v_i < 0, loses nine in ten contacts.)
+struct Relaxation {
+  double contacts_per_grain = 0.0, kinetic_to_potential = 0.0;
 };
 
-TileSplit split_tile(const BedState& s, double quantile) {
-  TileSplit t;
-  std::vector<double> z(s.x.size());
-  for (Index i = 0; i < s.size(); ++i) {
-    z[i] = s.x[i].z();
-    t.rmax = std::max(t.rmax, s.radius[i]);
+Relaxation relax_stack(BedEngine& e, const TileStack& stack, const Vec3& gravity, const BenchOptions& o, int threads) {
+  const double dt = e.config().dt, tau = o.relax_damping, keep = 1.0 - dt / tau;
+  const std::int64_t close = std::min(o.stack_close, o.relax);
+  // u_z by id (the engine reorders the grains)
+  std::vector<double> u(stack.state.size());
+  for (Index i = 0; i < stack.state.size(); ++i)
+    u[stack.state.id[i]] = -stack.closing[stack.part[i]] / (static_cast<double>(close) * dt + tau);
+  {
+    BedState& s = e.mutable_state();
+    for (Index i = 0; i < s.size(); ++i) s.v[i] = Vec3(0.0, 0.0, u[s.id[i]]);
   }
-  std::vector<double> sorted = z;
-  const std::size_t q = std::min(sorted.size() - 1, static_cast<std::size_t>(quantile * static_cast<double>(sorted.size())));
-  std::nth_element(sorted.begin(), sorted.begin() + q, sorted.end());
-  const double cut = sorted[q];
-  t.zmin = *std::min_element(z.begin(), z.end());
-  t.bed_top = t.zmin;
-  t.flier_bottom = 1e300;
-  t.flier_top = -1e300;
-  for (Index i = 0; i < s.size(); ++i) {
-    if (z[i] <= cut) {
-      t.bed.push_back(i);
-      t.bed_top = std::max(t.bed_top, z[i]);
-    } else {
-      t.fliers.push_back(i);
-      t.flier_bottom = std::min(t.flier_bottom, z[i]);
-      t.flier_top = std::max(t.flier_top, z[i]);
-    }
-  }
-  return t;
-}
-
-// The lift Δz at which a copy of the tile's bed stacked on it overlaps it
-// nowhere: for every pair (i low copy, j high copy) with lateral distance
-// ρ < R_i + R_j, z_j + Δz − z_i ≥ √((R_i + R_j)² − ρ²). Only pairs with i in
-// the top band and j in the bottom band (4 R_max each) are searched; every
-// other pair needs at most z_top − z_min − 2 R_max, which is taken as a floor.
-double stack_offset(const BedState& s, const TileSplit& t, const PeriodicBox& box) {
-  std::vector<Index> top, bottom;
-  for (const Index i : t.bed) {
-    if (s.x[i].z() > t.bed_top - 4.0 * t.rmax) top.push_back(i);
-    if (s.x[i].z() < t.zmin + 4.0 * t.rmax) bottom.push_back(i);
-  }
-  double dz = t.bed_top - t.zmin - 2.0 * t.rmax;
-  for (const Index i : top)
-    for (const Index j : bottom) {
-      const Vec3 d = box.separation(s.x[i], s.x[j]);
-      const double reach = s.radius[i] + s.radius[j];
-      const double rho2 = d.x() * d.x() + d.y() * d.y();
-      if (rho2 < reach * reach) dz = std::max(dz, d.z() + std::sqrt(reach * reach - rho2));
-    }
-  return dz + 1e-3 * t.rmax;  // a clearance of 10⁻³ R: no contact at the start
-}
-
-// `copies` copies of the tile's bed, copy c lifted by c Δz, ids c·n + id; the
-// fliers of copy c keep their place above the top copy, their sets stacked
-// (c + 1) L apart (L = the set's height + 2 R_max + clearance, so no two sets
-// meet); the top copy keeps its own. At rest, no wall springs.
-BedState stack_copies(const BedState& tile, const TileSplit& t, std::int64_t copies, double dz) {
-  const Index n = tile.size();
-  const double top = static_cast<double>(copies - 1) * dz;
-  const double set_gap = t.fliers.empty() ? 0.0 : t.flier_top - t.flier_bottom + 2.001 * t.rmax;
-  BedState s;
-  s.resize(static_cast<Index>(copies * n));
-  Index k = 0;
-  auto put = [&](std::int64_t c, Index i, double lift) {
-    s.id[k] = static_cast<Index>(c * n + tile.id[i]);
-    s.x[k] = tile.x[i] + Vec3(0.0, 0.0, lift);
-    s.radius[k] = tile.radius[i];
-    s.mass[k] = tile.mass[i];
-    s.inertia[k] = tile.inertia[i];
-    ++k;
-  };
-  for (std::int64_t c = 0; c < copies; ++c) {
-    for (const Index i : t.bed) put(c, i, static_cast<double>(c) * dz);
-    const double lift = c == copies - 1 ? top : top + static_cast<double>(c + 1) * set_gap;
-    for (const Index i : t.fliers) put(c, i, lift);
-  }
-  s.x_ref = s.x;
-  s.update_index_of_id();
-  return s;
-}
-
-// The settling phase of the protocol (gravity on, no lid) for `steps` steps.
-BedEngine relaxed(BedState s, const Scene& scene, const PeriodicBox& box, const BenchOptions& o, int threads) {
-  const BedSettings& b = *scene.bed;
-  EngineConfig cfg = engine_config(b, scene.contact, scene.gravity, scene.integrator.dt, threads);
-  cfg.field.box = box;
-  cfg.pair_kernel = o.pair_kernel;
-  BedEngine e(std::move(s), cfg);
-  const BedPhase settle{"relax", 0, o.relax, true, false, false};
-  enter_phase(e, settle, b);
-  e.start_phase();
   Progress progress(o.relax, e.state().size(), o.progress);
-  const std::int64_t chunk = std::max<std::int64_t>(1, 20000000 / e.state().size());
-  for (std::int64_t step = 0; step < o.relax;) {
-    const std::int64_t n = std::min(chunk, o.relax - step);
-    e.advance(n);
-    step += n;
-    progress.update(step, static_cast<double>(step) * cfg.dt, "relax stacked bed");
+  const auto trace = [&](std::int64_t step) {  // one line per 250 steps with progress on
+    const BedObservables b = observe(e.state(), e.list(), e.field(), gravity, threads);
+    std::fprintf(stderr, "impactdem bench: relax step %lld: %.3f contacts per grain, KE/PE %.3e, max speed %.3e m/s\n",
+                 static_cast<long long>(step), 2.0 * static_cast<double>(b.contacts) / e.state().size(),
+                 b.kinetic() / b.potential, b.max_speed);
+  };
+  for (std::int64_t step = 0; step < o.relax; ++step) {
+    e.advance(1);
+    const bool closing = step < close;
+    BedState& s = e.mutable_state();
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (Index i = 0; i < s.size(); ++i) {
+      const Vec3 ref(0.0, 0.0, closing ? u[s.id[i]] : 0.0);
+      s.v[i] = ref + keep * (s.v[i] - ref);
+      s.w[i] *= keep;
+    }
+    progress.update(step + 1, static_cast<double>(step + 1) * dt, closing ? "relax stack (closing)" : "relax stack (damped)");
+    if (o.progress && (step + 1) % 250 == 0) trace(step + 1);
   }
-  return e;
+  Relaxation r;
+  const BedObservables obs = observe(e.state(), e.list(), e.field(), gravity, threads);
+  r.contacts_per_grain = 2.0 * static_cast<double>(obs.contacts) / e.state().size();
+  r.kinetic_to_potential = obs.potential > 0.0 ? obs.kinetic() / obs.potential : 0.0;
+  return r;
 }
 
 // k × tile grains: k stacked copies of the settled tile, relaxed; cached
@@ -239,8 +191,11 @@ BedEngine relaxed(BedState s, const Scene& scene, const PeriodicBox& box, const 
 BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const std::int64_t copies = o.grains / o.tile;
   BenchBed tile = grown_bed(o, o.tile, threads);
-  const std::string key = "bench stacked bed (fliers on top): tile scene " + std::to_string(tile.bed.scene_hash) + ", " +
-                          std::to_string(copies) + " copies, " + std::to_string(o.relax) + " relaxation steps, loose above quantile " + number(o.stack_quantile);
+  const std::string key = "bench stacked bed (capped, driven closing, then damped): tile scene " +
+                          std::to_string(tile.bed.scene_hash) + ", " + std::to_string(copies) + " copies, " +
+                          std::to_string(o.relax) + " relaxation steps of which " + std::to_string(o.stack_close) +
+                          " closing, crust above quantile " + number(o.stack_quantile) + ", tau = " +
+                          number(o.relax_damping) + " s";
   const fs::path cached = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".ckpt");
   const fs::path sidecar = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".json");
   BenchBed r;
@@ -250,7 +205,8 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
     try {
       r.bed = read_checkpoint(cached);
       if (r.bed.scene_hash == scene_hash(key)) {
-        r.prepare_seconds = cached_seconds(sidecar);
+        r.preparation = read_sidecar(sidecar);
+        r.prepare_seconds = r.preparation.value("prepare_seconds", 0.0);
         if (o.progress) std::cerr << "impactdem bench: reusing the stacked bed " << cached.string() << "\n";
         return r;
       }
@@ -260,14 +216,28 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const auto t0 = Clock::now();
   const Scene scene = bench_scene(o, o.tile);
   PeriodicBox box = tile.bed.box;
-  const TileSplit split = split_tile(tile.bed.state, o.stack_quantile);
-  const double dz = stack_offset(tile.bed.state, split, box);
+  const TileStack stack = stack_tile(tile.bed.state, box, copies, o.stack_quantile);
   box.height = static_cast<double>(copies) * box.height;
   if (o.progress)
-    std::cerr << "impactdem bench: " << copies << " copies of the " << o.tile << "-grain bed stacked " << dz * 1e3
-              << " mm apart (" << split.fliers.size() << " grains above its surface go on top), relaxing "
-              << o.relax << " steps\n";
-  const BedEngine e = relaxed(stack_copies(tile.bed.state, split, copies, dz), scene, box, o, threads);
+    std::fprintf(stderr,
+                 "impactdem bench: %lld copies of the %lld-grain bed stacked %.4f mm apart (mean gap %.4f mm, %.4f mm "
+                 "to close at the tile's bulk fraction %.4f) under a cap of %lld grains (%.4f mm to close); relaxing "
+                 "%lld steps, the first %lld closing\n",
+                 static_cast<long long>(copies), static_cast<long long>(o.tile), stack.copy_fit.lift * 1e3,
+                 stack.copy_fit.mean_gap * 1e3, stack.closing[1] * 1e3, stack.bulk_fraction,
+                 static_cast<long long>(copies * stack.crust),
+                 (stack.closing[copies] - stack.closing[copies - 1]) * 1e3, static_cast<long long>(o.relax),
+                 static_cast<long long>(std::min(o.stack_close, o.relax)));
+  EngineConfig cfg = engine_config(*scene.bed, scene.contact, scene.gravity, scene.integrator.dt, threads);
+  cfg.field.box = box;
+  cfg.field.gravity_on = true;
+  cfg.pair_kernel = o.pair_kernel;
+  BedEngine e(stack.state, cfg);
+  e.start_phase();
+  const Relaxation relax = relax_stack(e, stack, scene.gravity, o, threads);
+  if (o.progress)
+    std::fprintf(stderr, "impactdem bench: after %lld relaxation steps: %.3f contacts per grain, KE/PE %.3g\n",
+                 static_cast<long long>(o.relax), relax.contacts_per_grain, relax.kinetic_to_potential);
   r.bed.build = build_identity();
   r.bed.scene_hash = scene_hash(key);
   r.bed.scene_path = key;
@@ -278,9 +248,22 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   r.bed.history = e.history();
   write_checkpoint(cached, r.bed);
   r.prepare_seconds = tile.prepare_seconds + seconds_since(t0);
-  OutputDir(o.out_dir).write_json(sidecar.filename().string(),
-                                  {{"prepare_seconds", r.prepare_seconds}, {"stack_offset", dz}, {"copies", copies},
-                                   {"fliers_per_copy", split.fliers.size()}});
+  r.preparation = {{"prepare_seconds", r.prepare_seconds},
+                   {"tile_prepare_seconds", tile.prepare_seconds},
+                   {"copies", copies},
+                   {"crust_per_copy", stack.crust},
+                   {"stack_offset", stack.copy_fit.lift},
+                   {"stack_mean_gap", stack.copy_fit.mean_gap},
+                   {"cap_mean_gap", stack.cap_fit.mean_gap},
+                   {"bulk_fraction", stack.bulk_fraction},
+                   {"closing_distance", stack.closing[1]},
+                   {"cap_closing_distance", stack.closing[copies] - stack.closing[copies - 1]},
+                   {"relax_steps", o.relax},
+                   {"closing_steps", std::min(o.stack_close, o.relax)},
+                   {"relax_damping_time", o.relax_damping},
+                   {"contacts_per_grain_relaxed", relax.contacts_per_grain},
+                   {"kinetic_to_potential_relaxed", relax.kinetic_to_potential}};
+  OutputDir(o.out_dir).write_json(sidecar.filename().string(), r.preparation);
   r.prepared_now = true;
   return r;
 }
@@ -383,6 +366,7 @@ int run_bench(const BenchOptions& o, const std::string& command_line) {
   j["prep_settle_steps"] = o.prep_settle;
   j["stacked_copies"] = b.copies;
   j["relax_steps"] = b.copies > 1 ? o.relax : 0;
+  if (b.copies > 1) j["stacked_bed"] = b.preparation;
   j["box"] = {b.bed.box.lx, b.bed.box.ly};
   j["wall_seconds_each"] = times;
   j["wall_seconds"] = median;

@@ -38,8 +38,10 @@ struct BenchOptions {
   std::int64_t prep_growth = 5000;     // protocol of a bed of ≤ `tile` grains (or of the tile)
   std::int64_t prep_settle = 30000;
   std::int64_t tile = 20736;           // beds of k × tile grains (k ≥ 2) are stacked copies of the tile
-  std::int64_t relax = 3500;           // settling steps of the stacked bed
-  double stack_quantile = 0.97;        // tile grains above this quantile of z go loose on top of the stack
+  std::int64_t relax = 3500;           // relaxation steps of the stacked bed (closing, then damped)
+  double stack_quantile = 0.97;        // tile grains above this quantile of z: its crust (runs/bench_stack.hpp)
+  std::int64_t stack_close = 1000;     // of which the first steps drive the copies together
+  double relax_damping = 1e-3;         // τ [s] of the relaxation's drag
   std::uint64_t seed = 1;
   double skin = 0.0;                   // Verlet-list skin [m]; 0 = the scene's
   int sort_every = 1;
