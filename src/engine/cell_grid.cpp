@@ -25,27 +25,22 @@ void CellGrid::build(const std::vector<Vec3>& x, const PeriodicBox& box, double 
   const double layers = std::floor(zmax / cz_) + 1.0;
   nz_ = static_cast<int>(std::min<double>(layers, static_cast<double>(layers_cap)));
 
-  // Cell order: tiles of two y rows (one if ny is odd, the last tile takes
-  // three), then z, then the tile's rows, then x — so a particle's
-  // neighbours above and beside it are close in memory too (the spatial
-  // sort follows this order).
+  // Cell order: the geometric index (iz·ny + iy)·nx + ix — layer by layer
+  // from the floor up, each layer row by row. A particle's neighbours lie
+  // within one layer (nx·ny cells, ≈ 1800 grains on the paper's box) of it
+  // in memory at any bed height, so the partner window of the pair pass and
+  // the sums stays inside the L2 cache; the two-row tiles that spanned the
+  // bed's whole height put every neighbour across a tile edge a whole tile
+  // away (≈ 13,000 grains at 207k) and cost 3.9 L2 misses per grain-step
+  // there (docs/performance.md, "The cell order"). The spatial sort follows
+  // this order.
   const int nc = cell_count();
-  rank_.resize(nc);
-  const int tiles = std::max(1, ny_ / 2);
-  int r = 0;
-  for (int s = 0; s < tiles; ++s) {
-    const int y0 = static_cast<int>(static_cast<long>(ny_) * s / tiles);
-    const int y1 = static_cast<int>(static_cast<long>(ny_) * (s + 1) / tiles);
-    for (int iz = 0; iz < nz_; ++iz)
-      for (int iy = y0; iy < y1; ++iy)
-        for (int ix = 0; ix < nx_; ++ix) rank_[(iz * ny_ + iy) * nx_ + ix] = r++;
-  }
 
-  // Stable counting sort of the particle indices by cell rank.
+  // Stable counting sort of the particle indices by cell.
   cell_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
   cell_.resize(n);
   for (Index i = 0; i < n; ++i) {
-    cell_[i] = rank_[cell_of(x[i])];
+    cell_[i] = cell_of(x[i]);
     ++cell_start_[cell_[i] + 1];
   }
   for (int c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -86,7 +81,7 @@ int CellGrid::stencil(int c, std::array<int, 27>& out) const {
 
 std::size_t CellGrid::bytes() const {
   return cell_start_.capacity() * sizeof(Index) + members_.capacity() * sizeof(Index) +
-         cell_.capacity() * sizeof(int) + rank_.capacity() * sizeof(int);
+         cell_.capacity() * sizeof(int);
 }
 
 }  // namespace impactdem::bed

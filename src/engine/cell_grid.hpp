@@ -20,9 +20,10 @@ namespace impactdem::bed {
 class CellGrid {
  public:
   // Bins `x` (positions already wrapped into [0, L) in x and y). Particles
-  // are listed cell by cell in a fixed cell order (below), each cell's
-  // members in ascending particle index (stable counting sort), so the grid
-  // is a pure function of (x, box, cutoff).
+  // are listed cell by cell in the order of the geometric cell index (layer
+  // by layer, cell_grid.cpp), each cell's members in ascending particle
+  // index (stable counting sort), so the grid is a pure function of
+  // (x, box, cutoff).
   void build(const std::vector<Vec3>& x, const PeriodicBox& box, double cutoff);
 
   int cell_of(const Vec3& p) const;  // geometric index (iz·ny + iy)·nx + ix
@@ -35,8 +36,8 @@ class CellGrid {
   int stencil(int c, std::array<int, 27>& out) const;
 
   // Particles of cell c: members()[begin(c) .. end(c)).
-  Index begin(int c) const { return cell_start_[rank_[c]]; }
-  Index end(int c) const { return cell_start_[rank_[c] + 1]; }
+  Index begin(int c) const { return cell_start_[c]; }
+  Index end(int c) const { return cell_start_[c + 1]; }
   const std::vector<Index>& members() const { return members_; }
 
   std::size_t bytes() const;
@@ -44,10 +45,9 @@ class CellGrid {
  private:
   double cx_ = 0, cy_ = 0, cz_ = 0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
-  std::vector<int> rank_;          // geometric cell index → position in the cell order
-  std::vector<Index> cell_start_;  // by rank, cell_count()+1 offsets into members_
+  std::vector<Index> cell_start_;  // by cell, cell_count()+1 offsets into members_
   std::vector<Index> members_;     // particle indices in cell order
-  std::vector<int> cell_;          // rank of each particle's cell (scratch)
+  std::vector<int> cell_;          // each particle's cell (scratch)
 };
 
 }  // namespace impactdem::bed
