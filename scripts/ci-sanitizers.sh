@@ -34,12 +34,13 @@ asan)
   for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
   cmake --build build-asan -j "$jobs" --target "${targets[@]}"
   # The unit tier, less the readers (they read the Release build's outputs),
-  # the two kill-and-resume end-to-end tests, and the five multi-case sweeps
+  # the three kill-and-resume end-to-end tests, and the five multi-case sweeps
   # on the 1100-grain bed (concurrency, seeds, reproduce, thread counts):
   # minutes each under ASan (1.7–2.3 min measured, 10 min of the stage's
   # 15 CPU-minutes) over code paths the smaller sweep, resume and guard tests
   # of the tier run too (docs/reliability.md).
   heavy='BedResume.SigkillAtAnyMomentResumesIdentically|BedResume.KilledRunsResumeToIdenticalOutputs'
+  heavy+='|ImpactSigkill.RunKilledAtAnyMomentResumesIdentically'
   heavy+='|SweepSafety.TwoSweepsOnOneDirectoryRunEveryCaseOnce|SweepSafety.GnuParallelBesideJobs2RunsEveryCaseOnce'
   heavy+='|Sweep.SeedAxisNamesBedsAndCasesAndResumes|Sweep.ReproduceRunsThreeSweepsAsOnePoolAndReports'
   heavy+='|Sweep.ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused'
