@@ -7,8 +7,8 @@
 #                                   less its multi-minute end-to-end runs (below).
 #                                   .ci/run runs this stage.
 #   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
-#                                   determinism tests, on the scalar pair kernel (the SIMD
-#                                   kernels are wrong under clang-14: docs/reliability.md).
+#                                   determinism tests, on the scalar pair kernel (as validated;
+#                                   the clang-14 SIMD bug is worked around: docs/reliability.md).
 #                                   .ci/run runs this stage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -51,8 +51,9 @@ tsan)
   cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor
   export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
   export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
-  # the scalar pair kernel: clang-14's build of the SIMD ones is wrong (NaN),
-  # and the thread structure (what TSan checks) is the same for every kernel
+  # the scalar pair kernel: the stage was validated with it, when clang-14's
+  # SIMD kernels were still wrong (NaN; worked around since, docs/reliability.md);
+  # the thread structure (what TSan checks) is the same for every kernel
   export IMPACTDEM_PAIR_KERNEL=scalar
   OMP_WAIT_POLICY=passive ctest --test-dir build-tsan --output-on-failure -j 1 -R 'BedDeterminism|NeighborSearch' \
     -E 'SameBitsForEveryPairKernel'
