@@ -61,8 +61,11 @@ PairSet listed(const NeighborList& l, const std::vector<Index>& id) {
   PairSet p;
   for (Index i = 0; i < l.owners(); ++i)
     for (Index q = l.offset[i]; q < l.offset[i + 1]; ++q) {
-      EXPECT_LT(id[i], id[l.partner[q]]) << "owner must be the lower id";
-      p.emplace_back(id[i], id[l.partner[q]]);
+      const Index j = l.other(q, i);
+      EXPECT_LT(i, j) << "a pair is stored with its lower index";
+      EXPECT_EQ(l.owner[q], id[i] < id[j] ? i : j) << "the owner must be the lower id";
+      EXPECT_EQ(l.partner[q], id[i] < id[j] ? j : i);
+      p.emplace_back(id[l.owner[q]], id[l.partner[q]]);
     }
   const std::size_t n = p.size();
   std::sort(p.begin(), p.end());
@@ -72,9 +75,10 @@ PairSet listed(const NeighborList& l, const std::vector<Index>& id) {
 }
 
 // The slot arrays the pair pass and the force sums rely on
-// (pair_forces.hpp): owner[p] is the CSR owner of slot p; the padding up to
-// a whole block is self-pairs of particle 0; the reverse index lists every
-// real slot exactly once, under its partner, in ascending slot order.
+// (pair_forces.hpp): slot p of row i pairs i with a particle of higher
+// index, one of the two its owner; the padding up to a whole block is
+// self-pairs of particle 0; the reverse index lists every real slot exactly
+// once, under its higher-index particle, in ascending slot order.
 void check_slots(const NeighborList& l) {
   const Index n = l.owners();
   const Index real = l.offset[n];
@@ -82,7 +86,10 @@ void check_slots(const NeighborList& l) {
   ASSERT_EQ(l.padded_slots() % NeighborList::kSlotBlock, 0);
   ASSERT_LT(l.padded_slots() - real, NeighborList::kSlotBlock);
   for (Index i = 0; i < n; ++i)
-    for (Index q = l.offset[i]; q < l.offset[i + 1]; ++q) ASSERT_EQ(l.owner[q], i) << q;
+    for (Index q = l.offset[i]; q < l.offset[i + 1]; ++q) {
+      ASSERT_TRUE(l.owner[q] == i || l.partner[q] == i) << q;
+      ASSERT_GT(l.other(q, i), i) << q;
+    }
   for (Index q = real; q < l.padded_slots(); ++q) {
     EXPECT_EQ(l.owner[q], 0);
     EXPECT_EQ(l.partner[q], 0);
@@ -93,7 +100,8 @@ void check_slots(const NeighborList& l) {
   for (Index j = 0; j < n; ++j)
     for (Index k = l.incoming_offset[j]; k < l.incoming_offset[j + 1]; ++k) {
       const Index q = l.incoming[k];
-      ASSERT_EQ(l.partner[q], j) << "slot " << q << " listed under the wrong partner";
+      ASSERT_TRUE(l.owner[q] == j || l.partner[q] == j) << "slot " << q << " listed under the wrong particle";
+      ASSERT_LT(l.other(q, j), j) << "slot " << q << " is stored with the wrong particle";
       if (k > l.incoming_offset[j]) {
         EXPECT_LT(l.incoming[k - 1], q) << "not in ascending slot order";
       }

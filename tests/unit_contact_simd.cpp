@@ -143,7 +143,8 @@ void check_against_eigen(const Scene& sc, const Outputs& out, int c, const Conta
   const ContactForce f = evaluate_contact(p, k, spring, dt);
   (f.slipping ? cov.slip : cov.stick)++;
   EXPECT_EQ(out.touching[c], 1) << c;
-  EXPECT_TRUE(same(at(out.force, c), f.force_i)) << c;
+  // stored as the force on the lower-index one of i, j (pair_kernel.hpp)
+  EXPECT_TRUE(same(at(out.force, c), i < j ? f.force_i : Vec3(-f.force_i))) << c;
   // the bed's sums scale u by each grain's own radius: τ_i = −R_i u, τ_j = −R_j u
   EXPECT_TRUE(same(Vec3(-sc.radius[i] * at(out.moment, c)), f.torque_i)) << c;
   EXPECT_TRUE(same(Vec3(-sc.radius[j] * at(out.moment, c)), f.torque_j)) << c;

@@ -46,7 +46,7 @@ BedObservables observe(const BedState& s, const NeighborList& list, const ForceF
       }
       for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
         if (!list.touching[q]) continue;
-        const Index j = list.partner[q];
+        const Index j = list.other(q, i);
         const double xi = s.radius[i] + s.radius[j] - field.box.separation(s.x[i], s.x[j]).norm();
         ++o.contacts;
         if (xi <= 0.0) continue;
@@ -79,7 +79,7 @@ std::vector<std::int32_t> contact_counts(const BedState& s, const NeighborList& 
     for (Index q = list.offset[i]; q < list.offset[i + 1]; ++q) {
       if (!list.touching[q]) continue;
       ++c[i];
-      ++c[list.partner[q]];
+      ++c[list.other(q, i)];
     }
   }
   return c;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/fused_pass.hpp"
 #include "engine/verlet_step.hpp"
 
 namespace impactdem::bed {
@@ -92,14 +93,16 @@ void BedEngine::advance(std::int64_t steps) {
     if (!drift.finite)
       throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
     if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
-    pair_pass(dt);
-    const ParticleForceSum sum(state_, list_, pair_forces_, field, dt);
-    if (k + 1 == steps) {
-      sum_and_kick(state_, sum, nt);
-      if (projectile_) kick_projectile(*projectile_, dt);
-    } else {
-      drift = sum_kick_kick_drift(state_, sum, field, dt, growth_.radius_at(s + 1), nt);
-      if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s
+    // the projectile first: it reads only the state, and its reactions
+    // reach F before the pair sums, as in pair_pass()
+    if (projectile_) add_projectile_forces(*projectile_, state_, field, dt);
+    // the pair pass and the closing pass in one sweep (fused_pass.hpp)
+    const bool last = k + 1 == steps;
+    const DriftResult d = fused_pass(state_, list_, field, dt, kernel_.run, pair_forces_,
+                                     FusedClosing{!last, dt, growth_.radius_at(s + 1)}, nt);
+    if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s
+    if (!last) {
+      drift = d;
       projectile_drift(drift);
     }
     counters_.step = s;

@@ -33,14 +33,13 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& i
     std::array<int, 27> cells;
     for (Index i = begin; i < end; ++i) {
       const Vec3 xi = x[i];
-      const Index idi = id[i];
       const int m = grid.stencil(grid.cell_of(xi), cells);
       Index count = 0;
       for (int c = 0; c < m; ++c) {
         for (Index k = grid.begin(cells[c]); k < grid.end(cells[c]); ++k) {
           const Index j = members[k];
-          // owner = lower id; |x_i − x_j| < r_c (nearest images)
-          if (id[j] <= idi) continue;
+          // stored with the lower index; |x_i − x_j| < r_c (nearest images)
+          if (j <= i) continue;
           if (box.separation(xi, x[j]).squaredNorm() < cut2) {
             buf.push_back(j);
             ++count;
@@ -69,26 +68,38 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& i
   reserve_huge(incoming, static_cast<std::size_t>(total), static_cast<std::size_t>(total) / 8);
   owner.assign(padded, 0);
   partner.assign(padded, 0);
-#pragma omp parallel num_threads(threads)
+  Index span = 0;
+#pragma omp parallel num_threads(threads) reduction(max : span)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const Index begin = static_cast<Index>(static_cast<long>(n) * t / nt);
     const Index end = static_cast<Index>(static_cast<long>(n) * (t + 1) / nt);
-    std::copy(scratch_[t].begin(), scratch_[t].end(), partner.begin() + offset[begin]);
-    for (Index i = begin; i < end; ++i) std::fill(owner.begin() + offset[i], owner.begin() + offset[i + 1], i);
+    const std::vector<Index>& found = scratch_[t];  // this thread's rows, from offset[begin] on
+    const Index base = offset[begin];
+    // row i pairs i with `found` (higher indices) in the search's order,
+    // each oriented by id: the evaluator's i is the lower id
+    for (Index i = begin; i < end; ++i)
+      for (Index m = offset[i]; m < offset[i + 1]; ++m) {
+        const Index j = found[m - base];
+        const bool mine = id[i] < id[j];
+        owner[m] = mine ? i : j;
+        partner[m] = mine ? j : i;
+        span = std::max(span, j - i);
+      }
   }
+  max_span_ = span;
   for (auto& component : spring) component.assign(padded, 0.0);
   touching.assign(padded, 0);
 
-  // The reverse index, a counting sort of the slots by partner (ascending
-  // slot order within each partner).
+  // The reverse index, a counting sort of the slots by their higher-index
+  // particle max(owner, partner) (ascending slot order within each).
   incoming_offset.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (Index p = 0; p < offset[n]; ++p) ++incoming_offset[partner[p] + 1];
+  for (Index p = 0; p < offset[n]; ++p) ++incoming_offset[std::max(owner[p], partner[p]) + 1];
   for (Index j = 0; j < n; ++j) incoming_offset[j + 1] += incoming_offset[j];
   incoming.resize(offset[n]);
   std::vector<Index>& fill = scratch_count_;  // reused as the fill pointer
   std::copy(incoming_offset.begin(), incoming_offset.end() - 1, fill.begin());
-  for (Index p = 0; p < offset[n]; ++p) incoming[fill[partner[p]]++] = p;
+  for (Index p = 0; p < offset[n]; ++p) incoming[fill[std::max(owner[p], partner[p])]++] = p;
 }
 
 ContactHistory NeighborList::history(const std::vector<Index>& id) const {
@@ -98,20 +109,19 @@ ContactHistory NeighborList::history(const std::vector<Index>& id) const {
     return h;
   }
   const Index n = owners();
+  const Index real = offset[n];
+  // by owner id, each owner's entries in ascending slot order
   h.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (Index i = 0; i < n; ++i)
-    for (Index p = offset[i]; p < offset[i + 1]; ++p) h.offset[id[i] + 1] += touching[p];
+  for (Index p = 0; p < real; ++p) h.offset[id[owner[p]] + 1] += touching[p];
   for (Index k = 0; k < n; ++k) h.offset[k + 1] += h.offset[k];
   h.partner_id.resize(h.offset[n]);
   h.spring.resize(h.offset[n]);
-  for (Index i = 0; i < n; ++i) {
-    Index q = h.offset[id[i]];
-    for (Index p = offset[i]; p < offset[i + 1]; ++p) {
-      if (!touching[p]) continue;
-      h.partner_id[q] = id[partner[p]];
-      h.spring[q] = spring_at(p);
-      ++q;
-    }
+  std::vector<Index> fill(h.offset.begin(), h.offset.end() - 1);
+  for (Index p = 0; p < real; ++p) {
+    if (!touching[p]) continue;
+    const Index q = fill[id[owner[p]]]++;
+    h.partner_id[q] = id[partner[p]];
+    h.spring[q] = spring_at(p);
   }
   return h;
 }
@@ -121,12 +131,9 @@ std::size_t NeighborList::restore(const ContactHistory& h, const std::vector<Ind
   long found = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : found)
   for (Index i = 0; i < n; ++i) {
-    const Index owner = id[i];
-    const Index hb = h.offset[owner], he = h.offset[owner + 1];
-    if (hb == he) continue;
     for (Index p = offset[i]; p < offset[i + 1]; ++p) {
-      const Index pid = id[partner[p]];
-      for (Index q = hb; q < he; ++q) {
+      const Index oid = id[owner[p]], pid = id[partner[p]];
+      for (Index q = h.offset[oid]; q < h.offset[oid + 1]; ++q) {
         if (h.partner_id[q] == pid) {
           for (int d = 0; d < 3; ++d) spring[d][p] = h.spring[q][d];
           touching[p] = 1;

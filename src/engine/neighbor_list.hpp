@@ -1,14 +1,20 @@
 #pragma once
 // Broad search, step 2: a half Verlet list with a skin. Every pair closer
-// than the cutoff r_c = 2 R_max + skin appears once, owned by the particle
-// with the lower *id* (so the pair's orientation — which particle is "i" in
-// the contact evaluator — never depends on the particles' order in memory).
+// than the cutoff r_c = 2 R_max + skin appears once, *stored* with the
+// particle of the lower *index* (its row: the pair lies where that particle
+// lies in memory, so a particle's slots are all evaluated by the time the
+// sweep has passed it, engine/fused_pass.hpp) and *oriented* by the lower
+// *id*: owner[p], the evaluator's "i", is the lower id of the two, so the
+// pair's orientation — and with it the evaluator's bits and the sign of its
+// spring — never depends on the particles' order in memory.
 // The list stays valid until some particle has moved more than skin/2 since
 // the build (two particles approach by at most twice that).
 //
-// Per pair slot p (CSR over owners):
-//   owner[p]     index of the owner i (offset[i] ≤ p < offset[i+1])
-//   partner[p]   index of the other particle j
+// Per pair slot p (CSR over rows: offset[i] ≤ p < offset[i+1] are the slots
+// stored with particle i, paired with particles of higher index):
+//   owner[p]     the evaluator's i: the one of the two with the lower id
+//   partner[p]   the evaluator's j, the other one (other(p, k) = the one of
+//                the two that is not k)
 //   spring[d][p] component d of the tangential spring ξ_s of the contact
 //                (i = owner), the history; zero when not touching
 //   touching[p]  1 if the pair was in contact at the last force evaluation
@@ -16,9 +22,11 @@
 // self-pairs (owner = partner = 0: distance 0, never a contact) so the pair
 // kernels evaluate whole vectors; pairs() is the real count.
 //
-// The reverse index: the slots where particle j is the *partner*,
-// incoming[incoming_offset[j] .. incoming_offset[j+1]), in ascending slot
-// order. With it each particle sums its own forces (engine/pair_forces.hpp).
+// The reverse index: the slots stored with a lower-index particle where
+// particle j is the other one, incoming[incoming_offset[j] ..
+// incoming_offset[j+1]), in ascending slot order. With it each particle sums
+// its own forces (engine/pair_forces.hpp; the pair kernels store each
+// slot's force as the force on the particle it is stored with).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -55,22 +63,28 @@ class NeighborList {
 
   Index owners() const { return static_cast<Index>(offset.size()) - 1; }
   std::size_t pairs() const { return pairs_; }
+  // The largest index distance of a listed pair (0 if none): particle i's
+  // slots in other rows lie in the rows of i − max_span() … i − 1.
+  Index max_span() const { return max_span_; }
   Index padded_slots() const { return static_cast<Index>(partner.size()); }
   Vec3 spring_at(Index p) const { return Vec3(spring[0][p], spring[1][p], spring[2][p]); }
+  // The particle of slot p that is not k (k one of its two).
+  Index other(Index p, Index k) const { return owner[p] ^ partner[p] ^ k; }
   std::size_t bytes() const;
 
   double cutoff = 0.0;
-  std::vector<Index> offset;  // owners()+1
+  std::vector<Index> offset;  // owners()+1 (rows, by index)
   std::vector<Index> owner, partner;
   std::array<std::vector<double>, 3> spring;
   std::vector<std::uint8_t> touching;
   std::vector<Index> incoming_offset;  // owners()+1
-  std::vector<Index> incoming;         // slots, by partner
+  std::vector<Index> incoming;         // slots, by the higher-index particle
 
  private:
   std::vector<std::vector<Index>> scratch_;  // per-thread partner buffers
   std::vector<Index> scratch_count_;
   std::size_t pairs_ = 0;
+  Index max_span_ = 0;
 };
 
 }  // namespace impactdem::bed

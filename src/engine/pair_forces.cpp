@@ -39,10 +39,7 @@ void reset_forces(BedState& s, const ForceField& field, int threads) {
   }
 }
 
-void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
-                    PairKernel kernel, PairForces& out, int threads) {
-  const Index slots = list.padded_slots();
-  out.resize(slots);
+PairSlots pair_slots(const BedState& s, NeighborList& list, const ForceField& field, PairForces& out) {
   PairSlots v;
   v.owner = list.owner.data();
   v.partner = list.partner.data();
@@ -58,6 +55,14 @@ void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& fie
     v.force[d] = out.force[d].data();
     v.moment[d] = out.moment[d].data();
   }
+  return v;
+}
+
+void evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
+                    PairKernel kernel, PairForces& out, int threads) {
+  const Index slots = list.padded_slots();
+  out.resize(slots);
+  const PairSlots v = pair_slots(s, list, field, out);
   const Index n = s.size();
 #pragma omp parallel num_threads(threads)
   {

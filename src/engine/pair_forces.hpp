@@ -5,11 +5,13 @@
 //   1. the pair pass (evaluate_pairs): every neighbour-list slot (i, j), i
 //      the owner (lower id), evaluated once by a pair kernel
 //      (engine/pair_kernel.hpp) into its own entries of PairForces:
-//        F_ij (on i; on j it is −F_ij) and u_ij = n̂ × F_s, 0 where not touching
+//        F, the force on the slot's lower-index particle (the one it is
+//        stored with; on the other it is −F), and u_ij = n̂ × F_s, 0 where
+//        not touching
 //   2. the sum (ParticleForceSum, per particle i, in a fixed order):
-//        F_i += walls (floor, then lid) + Σ_{slots owned by i} F_ij
-//                                      − Σ_{slots with partner i} F_ji
-//        τ_i += walls + Σ_{owned and partnered slots} (−R_i) u
+//        F_i += walls (floor, then lid) + Σ_{slots stored with i} F
+//                                      − Σ_{slots of i stored with another} F
+//        τ_i += walls + Σ_{the same slots} (−R_i) u
 //      (τ_i = r_c,i × F_s = −R_i u on either side of a contact, the
 //      evaluator's own expression, physics/contact_force.hpp)
 //      each sum in ascending slot order, so F and τ are a pure function of
@@ -52,6 +54,10 @@ struct PairForces {
 // F_i = m_i g (gravity on) or 0, τ_i = 0: the start of every force sum.
 void reset_forces(BedState& s, const ForceField& field, int threads);
 
+// The kernels' view of `list`, `s` and `out` (out must already have the
+// list's padded size).
+PairSlots pair_slots(const BedState& s, NeighborList& list, const ForceField& field, PairForces& out);
+
 // Pass 1: evaluates every slot of `list` into `out` (resized to the list),
 // advancing the springs by Δt = dt_spring (0 at the start of a phase).
 // `kernel`: one of engine/pair_kernel.hpp's (all give the same bits).
@@ -84,7 +90,7 @@ class ParticleForceSum {
                        fw, tw);
     double f0 = fw.x(), f1 = fw.y(), f2 = fw.z(), t0 = tw.x(), t1 = tw.y(), t2 = tw.z();
     const double lever = -ri;  // τ = −R_i u on either side
-    for (Index q = offset_[i]; q < offset_[i + 1]; ++q) {
+    for (Index q = offset_[i]; q < offset_[i + 1]; ++q) {  // stored with i: F on i
       f0 += fx_[q];
       f1 += fy_[q];
       f2 += fz_[q];
@@ -92,7 +98,7 @@ class ParticleForceSum {
       t1 += lever * uy_[q];
       t2 += lever * uz_[q];
     }
-    for (Index k = in_offset_[i]; k < in_offset_[i + 1]; ++k) {
+    for (Index k = in_offset_[i]; k < in_offset_[i + 1]; ++k) {  // stored with another: −F on i
       const Index q = incoming_[k];
       f0 -= fx_[q];
       f1 -= fy_[q];

@@ -40,7 +40,8 @@ struct PairSlots {
   double lx = 0.0, ly = 0.0;              // periods of the box [m] (minimum image)
   double* spring[3] = {};                 // in: ξ_s (history); out: updated, 0 where not touching
   std::uint8_t* touching = nullptr;       // out: 1 if ξ_n > 0 (and |x_ij| > 0)
-  double* force[3] = {};                  // out: F_i, on i (on j: −F_i) [N]; 0 where not touching
+  double* force[3] = {};                  // out: the force on the lower-index one of i, j — F_i if i < j, else
+                                          // −F_i (F_i on i, −F_i on j) [N]; 0 where not touching
   double* moment[3] = {};                 // out: u = n̂ × F_s [N]: τ_i = −R_i u, τ_j = −R_j u
 };
 

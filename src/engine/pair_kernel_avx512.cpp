@@ -14,9 +14,16 @@ namespace impactdem::bed {
 #endif
 using Lanes8 = stdx::simd<double, stdx::simd_abi::deduce_t<double, 8>>;
 
-// The indexed loads as hardware gathers (vgatherdpd): the same values as the
-// lane-by-lane loads of the generic SlotGather.
+// The indexed loads as hardware gathers (vgatherdpd), and the row sign from
+// one integer compare: the same values as the lane-by-lane generic SlotGather.
 struct Gather8 {
+  IMPACTDEM_LANES_INLINE static Lanes8 row_sign(const std::int32_t* i, const std::int32_t* j) {
+    const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(i));
+    const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(j));
+    const __m256i gt = _mm256_cmpgt_epi32(a, b);                                  // −1 where i > j, else 0
+    const __m256i s = _mm256_or_si256(_mm256_add_epi32(gt, gt), _mm256_set1_epi32(1));  // −1 or +1
+    return Lanes8(_mm512_cvtepi32_pd(s));
+  }
   IMPACTDEM_LANES_INLINE static Lanes8 one(const double* a, const std::int32_t* idx) {
     const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
     return Lanes8(_mm512_i32gather_pd(i, a, 8));

@@ -33,10 +33,15 @@ template <class Abi> struct LaneIO<stdx::simd<double, Abi>> {
 };
 
 // Indexed loads: lane l gets a[idx[l]] (stride 1) or component d of the
-// packed triplet idx[l] (a[3 idx[l] + d]). A kernel may specialise it
-// (hardware gathers, pair_kernel_avx512.cpp); it only moves data.
+// packed triplet idx[l] (a[3 idx[l] + d]); and row_sign, the side a slot's
+// force is stored for: −1 where the owner (the evaluator's i) has the
+// higher index of the two, else +1 — the force on the lower-index particle,
+// the one the slot is stored with (engine/neighbor_list.hpp). A kernel may
+// specialise it (hardware gathers and compares, pair_kernel_avx*.cpp); it
+// only moves and compares indices.
 template <class T> struct SlotGather;
 template <> struct SlotGather<double> {
+  static double row_sign(const std::int32_t* i, const std::int32_t* j) { return i[0] > j[0] ? -1.0 : 1.0; }
   static double one(const double* a, const std::int32_t* idx) { return a[idx[0]]; }
   static V3<double> three(const double* a, const std::int32_t* idx) {
     const double* p = a + 3 * static_cast<std::int64_t>(idx[0]);
@@ -45,6 +50,9 @@ template <> struct SlotGather<double> {
 };
 template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
   using T = stdx::simd<double, Abi>;
+  IMPACTDEM_LANES_INLINE static T row_sign(const std::int32_t* i, const std::int32_t* j) {
+    return T([&](auto l) { return i[l] > j[l] ? -1.0 : 1.0; });
+  }
   IMPACTDEM_LANES_INLINE static T one(const double* a, const std::int32_t* idx) {
     return T([&](auto l) { return a[idx[l]]; });
   }
@@ -57,7 +65,9 @@ template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
 // Slots [begin, end): x_ij = x_i − x_j of the nearest images, the
 // kinematics, the evaluator; a slot touches when ξ_n > 0 and |x_ij| > 0 (a
 // padding self-pair has |x_ij| = 0). Outside contact every output is 0 and
-// the spring is deleted (docs/model.md "Tangential force").
+// the spring is deleted (docs/model.md "Tangential force"). The force is
+// stored as s F_i with s = G::row_sign: the force on the slot's lower-index
+// particle (×(±1) is exact, so it is the evaluator's F_i or −F_i bit for bit).
 template <class T, class G = SlotGather<T>>
 IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t begin, std::int64_t end,
                                                 const ContactParams& p, double dt) {
@@ -82,7 +92,7 @@ IMPACTDEM_LANES_INLINE void evaluate_slot_range(const PairSlots& s, std::int64_t
     const ContactForceT<T> f = evaluate_contact(p, k, spring, T(dt));
     const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
     store3(select(in, spring, zero3<T>()), s.spring, c);
-    store3(select(in, f.force_i, zero3<T>()), s.force, c);
+    store3(select(in, G::row_sign(i, j) * f.force_i, zero3<T>()), s.force, c);
     store3(select(in, f.n_cross_fs, zero3<T>()), s.moment, c);
     IO::store_flags(in, s.touching + c);
   }

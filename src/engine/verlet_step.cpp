@@ -8,21 +8,6 @@
 namespace impactdem::bed {
 namespace {
 
-// v += Δt/(2m) F,  ω += Δt/(2I) τ
-inline void kick_one(BedState& s, Index i) {
-  s.v[i] += s.kick_v[i] * s.f[i];
-  s.w[i] += s.kick_w[i] * s.t[i];
-}
-
-// x += Δt v; F, τ start over; returns |x − x_ref|²
-inline double drift_one(BedState& s, const ForceField& field, double dt, double new_radius, Index i) {
-  s.x[i] += dt * s.v[i];
-  if (new_radius >= 0.0) s.radius[i] = new_radius;
-  s.f[i] = field.gravity_on ? Vec3(s.mass[i] * field.gravity) : Vec3::Zero();
-  s.t[i].setZero();
-  return (s.x[i] - s.x_ref[i]).squaredNorm();
-}
-
 DriftResult finish(double max_d2, int bad) {
   DriftResult r;
   r.max_displacement2 = max_d2;

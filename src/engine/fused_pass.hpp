@@ -1,0 +1,47 @@
+#pragma once
+// The pair pass and the closing pass of a step in one sweep
+// (docs/performance.md, "The fused pass"): each thread evaluates the slots
+// of its particles chunk by chunk (kernel, engine/pair_kernel.hpp) and
+// closes every particle — force sum, closing kick, and unless it is the
+// last step of advance() the next opening kick and drift (verlet_step.hpp)
+// — as soon as every slot that touches it has been evaluated, while those
+// slots' results and the particle's own state are still in cache, instead
+// of one pass over all slots and then one over all particles.
+//
+// A particle may be closed once the slots that read its x, v, ω, R or
+// hold its forces are all evaluated: closing moves it to the next step, and
+// a later slot would read the wrong state. Those slots are its row — the
+// pairs stored with it, partners of higher index — and slots in the rows of
+// lower-index particles (neighbor_list.hpp), so the thread closes each
+// particle right after evaluating its row, while the slots of its
+// lower-index neighbours (within about one cell layer in memory,
+// cell_grid.cpp) are still in cache. A particle that shares a slot with
+// another thread's range waits for the barrier that ends the sweep and is
+// closed after it.
+//
+// Every particle is closed by the same expressions as the two-pass form
+// (evaluate_pairs, then sum_and_kick or sum_kick_kick_drift) from the same
+// slot results and state, so the bits are the same for any chunk size,
+// thread count and team split (tests/unit_fused_pass.cpp); only the
+// moment each particle is closed differs.
+#include "engine/neighbor_list.hpp"
+#include "engine/pair_forces.hpp"
+#include "engine/pair_kernel.hpp"
+#include "engine/verlet_step.hpp"
+
+namespace impactdem::bed {
+
+struct FusedClosing {
+  bool drift = true;          // false: closing kick only (the last step of advance())
+  double dt = 0.0;            // [s]
+  double new_radius = -1.0;   // ≥ 0: the drift sets every radius (growth)
+};
+
+// Evaluates every slot of `list` into `out` (resized to it) with Δt_spring
+// = dt_spring, and closes every particle as `closing` says. F and τ must
+// hold what comes before the pair sums (m g or 0, projectile reactions).
+// `chunk`: particles per kernel call.
+DriftResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
+                       PairForces& out, const FusedClosing& closing, int threads, Index chunk = 512);
+
+}  // namespace impactdem::bed

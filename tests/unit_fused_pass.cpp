@@ -1,0 +1,100 @@
+// The fused pass (engine/fused_pass.hpp) against the two-pass form it
+// replaces in the step: evaluate_pairs, then sum_kick_kick_drift (or
+// sum_and_kick on the last step of advance()). From the same state and list
+// both must leave bitwise the same state, springs, touch flags and slot
+// results, for any chunk size (1 particle per kernel call exercises every
+// wait and every particle set aside for the barrier) and thread count.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "bed/bed_protocol.hpp"
+#include "engine/bed_engine.hpp"
+#include "engine/fused_pass.hpp"
+#include "engine/pair_kernel.hpp"
+#include "engine/verlet_step.hpp"
+
+using namespace impactdem;
+using namespace impactdem::bed;
+
+namespace {
+
+// A settling bed with contacts, mid-run, its step opened (kick and drift
+// done, F = m g, τ = 0): what the pair pass of a step starts from.
+struct Opened {
+  BedState state;
+  NeighborList list;
+  ForceField field;
+  double dt = 5e-6;
+};
+
+Opened opened_step() {
+  BedSettings b;
+  b.count = 1500;
+  b.radius = 1e-3;
+  b.density = 200.0;
+  b.size = Vec3(0.02, 0.02, 0.03);
+  b.seed = 5;
+  BedEngine e(random_bed(b), engine_config(b, ContactParams{}, Vec3(0, 0, -9.8), 5e-6, 2));
+  for (const BedPhase& ph : bed_phases(b, 300, 300)) {
+    enter_phase(e, ph, b);
+    e.start_phase();
+    e.advance(ph.end - ph.begin);
+  }
+  Opened o{e.state(), e.list(), e.field(), e.config().dt};
+  kick_and_drift(o.state, o.field, o.dt, -1.0, 1);
+  return o;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+void expect_same(const Opened& a, const PairForces& fa, const Opened& b, const PairForces& fb) {
+  for (auto m : {&BedState::x, &BedState::v, &BedState::w, &BedState::f, &BedState::t, &BedState::floor_spring})
+    EXPECT_TRUE(same_bits(a.state.*m, b.state.*m));
+  EXPECT_TRUE(same_bits(a.state.radius, b.state.radius));
+  EXPECT_TRUE(same_bits(a.state.floor_touch, b.state.floor_touch));
+  EXPECT_TRUE(same_bits(a.list.touching, b.list.touching));
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_TRUE(same_bits(a.list.spring[d], b.list.spring[d]));
+    EXPECT_TRUE(same_bits(fa.force[d], fb.force[d]));
+    EXPECT_TRUE(same_bits(fa.moment[d], fb.moment[d]));
+  }
+}
+
+TEST(FusedPass, SameBitsAsThePairPassThenTheClosingPass) {
+  const Opened start = opened_step();
+  const PairKernel kernel = resolve_pair_kernel("auto").run;
+  ASSERT_GT(start.list.pairs(), 1000u);
+  for (const bool drift : {true, false}) {
+    Opened two = start;
+    PairForces f_two;
+    evaluate_pairs(two.state, two.list, two.field, two.dt, kernel, f_two, 1);
+    const ParticleForceSum sum(two.state, two.list, f_two, two.field, two.dt);
+    DriftResult d_two;
+    if (drift)
+      d_two = sum_kick_kick_drift(two.state, sum, two.field, two.dt, -1.0, 1);
+    else
+      sum_and_kick(two.state, sum, 1);
+    int touching = 0;
+    for (Index p = 0; p < static_cast<Index>(two.list.pairs()); ++p) touching += two.list.touching[p];
+    ASSERT_GT(touching, 300) << "a bed with contacts";
+    for (const int threads : {1, 2, 3, 4})
+      for (const Index chunk : {1, 7, 512}) {
+        SCOPED_TRACE(testing::Message() << "drift " << drift << ", " << threads << " threads, chunk " << chunk);
+        Opened one = start;
+        PairForces f_one;
+        const DriftResult d_one = fused_pass(one.state, one.list, one.field, one.dt, kernel, f_one,
+                                             FusedClosing{drift, one.dt, -1.0}, threads, chunk);
+        expect_same(one, f_one, two, f_two);
+        if (drift) {
+          EXPECT_EQ(d_one.max_displacement2, d_two.max_displacement2);
+        }
+      }
+  }
+}
+
+}  // namespace
