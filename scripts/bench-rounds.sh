@@ -3,13 +3,14 @@
 # one session (docs/performance.md). Absolute figures drift with the load of
 # this shared machine: quote the medians and the same-round ratios.
 # usage: scripts/bench-rounds.sh [ROUNDS=3] [ROUNDS_207K=2] [STEPS=1000]
-#   the 20k bed is prepared (then cached) in /tmp/perfbench/b20k, the 207k
-#   bed (10 stacked copies of the 20k bed, `bench --grains 207360`) in
-#   /tmp/perfbench/b207k. Extra bench options (e.g. --pair-kernel avx2) go in
+#   the 20k bed is prepared (then cached) in $BENCH_DIR/b20k, the 207k bed
+#   (10 stacked copies of the 20k bed, `bench --grains 207360`) in
+#   $BENCH_DIR/b207k ($BENCH_DIR: /tmp/perfbench unless set). Extra bench options (e.g. --pair-kernel avx2) go in
 #   $BENCH_ARGS. Each line: what, grains, threads/ranks, particle-steps/s, load.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${IMPACTDEM:-$here/build/src/impactdem}
+dir=${BENCH_DIR:-/tmp/perfbench}
 peer=$here/../shared/bench/peer-bench.sh
 [ -x "$peer" ] || peer=/work/shared/bench/peer-bench.sh
 rounds=${1:-3}
@@ -26,9 +27,9 @@ round() {  # grains dir repeats
 }
 for r in $(seq "$rounds"); do
   echo "round 20k-$r $(date +%T)"
-  round 20736 /tmp/perfbench/b20k 3
+  round 20736 "$dir/b20k" 3
 done
 for r in $(seq "$rounds207"); do
   echo "round 207k-$r $(date +%T)"
-  round 207360 /tmp/perfbench/b207k 1
+  round 207360 "$dir/b207k" 1
 done
