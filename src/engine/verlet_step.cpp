@@ -6,31 +6,8 @@
 #include "engine/thread_share.hpp"
 
 namespace impactdem::bed {
-namespace {
 
-// v += Δt/(2m) F,  ω += Δt/(2I) τ
-inline void kick_one(BedState& s, Index i) {
-  s.v[i] += s.kick_v[i] * s.f[i];
-  s.w[i] += s.kick_w[i] * s.t[i];
-}
-
-// x += Δt v; F, τ start over; returns |x − x_ref|²
-inline double drift_one(BedState& s, const ForceField& field, double dt, double new_radius, Index i) {
-  s.x[i] += dt * s.v[i];
-  if (new_radius >= 0.0) s.radius[i] = new_radius;
-  s.f[i] = field.gravity_on ? Vec3(s.mass[i] * field.gravity) : Vec3::Zero();
-  s.t[i].setZero();
-  return (s.x[i] - s.x_ref[i]).squaredNorm();
-}
-
-// The grain's height into the pass's extremes.
-inline void reach(const BedState& s, Index i, double& lowest, double& highest) {
-  const double z = s.x[i].z();
-  lowest = std::min(lowest, z);
-  highest = std::max(highest, z);
-}
-
-DriftResult finish(double max_d2, int bad, double lowest, double highest) {
+DriftResult drift_result(double max_d2, int bad, double lowest, double highest) {
   DriftResult r;
   r.max_displacement2 = max_d2;
   r.finite = !bad && std::isfinite(max_d2);
@@ -38,8 +15,6 @@ DriftResult finish(double max_d2, int bad, double lowest, double highest) {
   r.highest = highest;
   return r;
 }
-
-}  // namespace
 
 DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, double new_radius, int threads) {
   const Index n = s.size();
@@ -57,7 +32,7 @@ DriftResult kick_and_drift(BedState& s, const ForceField& field, double dt, doub
       reach(s, i, lowest, highest);
     }
   }
-  return finish(max_d2, bad, lowest, highest);
+  return drift_result(max_d2, bad, lowest, highest);
 }
 
 void sum_and_kick(BedState& s, const ParticleForceSum& forces, int threads) {
@@ -90,7 +65,7 @@ DriftResult sum_kick_kick_drift(BedState& s, const ParticleForceSum& forces, con
       reach(s, i, lowest, highest);
     }
   }
-  return finish(max_d2, bad, lowest, highest);
+  return drift_result(max_d2, bad, lowest, highest);
 }
 
 }  // namespace impactdem::bed

@@ -12,6 +12,8 @@
 // the next step's opening kick and drift — follow in the same pass. The
 // fused and the split forms run the same expressions in the same order, so
 // they give the same bits (tests/unit_bed_determinism.cpp checks it).
+#include <algorithm>
+
 #include "engine/bed_state.hpp"
 #include "engine/pair_forces.hpp"
 
@@ -27,6 +29,32 @@ struct DriftResult {
   double lowest = 1e300;    // min z [m]
   double highest = -1e300;  // max z [m]
 };
+
+// One particle's half kick: v += Δt/(2m) F,  ω += Δt/(2I) τ
+inline void kick_one(BedState& s, Index i) {
+  s.v[i] += s.kick_v[i] * s.f[i];
+  s.w[i] += s.kick_w[i] * s.t[i];
+}
+
+// One particle's drift x += Δt v (and radius, if ≥ 0); F, τ start over;
+// returns |x − x_ref|²
+inline double drift_one(BedState& s, const ForceField& field, double dt, double new_radius, Index i) {
+  s.x[i] += dt * s.v[i];
+  if (new_radius >= 0.0) s.radius[i] = new_radius;
+  s.f[i] = field.gravity_on ? Vec3(s.mass[i] * field.gravity) : Vec3::Zero();
+  s.t[i].setZero();
+  return (s.x[i] - s.x_ref[i]).squaredNorm();
+}
+
+// One particle's height into a pass's extremes (DriftResult::lowest, highest).
+inline void reach(const BedState& s, Index i, double& lowest, double& highest) {
+  const double z = s.x[i].z();
+  lowest = std::min(lowest, z);
+  highest = std::max(highest, z);
+}
+
+// The result of a drift pass from its reductions.
+DriftResult drift_result(double max_d2, int bad, double lowest, double highest);
 
 // Opening half kick and drift, then F, τ reset for the next force sum;
 // `new_radius` ≥ 0 sets every radius (growth).
