@@ -18,6 +18,10 @@ option(IMPACTDEM_SANITIZE "Build with address + undefined-behaviour sanitizers" 
 if(IMPACTDEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # -O1, as the AddressSanitizer documentation advises: with the sanitizers
+  # GCC's -O3 compiles about 5x slower (106 s against 20 s for
+  # tests/unit_impact_resume.cpp), which was most of CI's time
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
 endif()
 option(IMPACTDEM_TSAN "Build with the thread sanitizer (clang + libomp; docs/reliability.md)" OFF)
 if(IMPACTDEM_TSAN)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Sanitizer and fuzz stages (docs/reliability.md). usage:
-#   scripts/ci-sanitizers.sh fuzz   clang-14 + libFuzzer + ASan/UBSan (build-fuzz): each fuzz
+#   scripts/ci-sanitizers.sh fuzz   clang-14 -O1 + libFuzzer + ASan/UBSan (build-fuzz): each fuzz
 #                                   target for FUZZ_SECONDS (default 30) from its seed corpus.
 #                                   .ci/run runs this stage.
-#   scripts/ci-sanitizers.sh asan   GCC + ASan/UBSan, no recovery (build-asan): the unit tier
+#   scripts/ci-sanitizers.sh asan   GCC -O1 + ASan/UBSan, no recovery (build-asan): the unit tier
 #                                   less its multi-minute end-to-end runs (below).
 #                                   .ci/run runs this stage.
 #   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
@@ -28,6 +28,7 @@ fuzz)
   ctest --test-dir build-fuzz --output-on-failure -j "$jobs" -L fuzz
   ;;
 asan)
+  # (at -O1: CMakeLists.txt)
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DIMPACTDEM_SANITIZE=ON >/dev/null
   targets=(impactdem)
   for f in tests/unit_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
