@@ -35,8 +35,9 @@ asan)
   for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
   cmake --build build-asan -j "$jobs" --target "${targets[@]}"
   # The unit tier, less the readers (they read the Release build's outputs),
-  # the three kill-and-resume end-to-end tests, and the five multi-case sweeps
-  # on the 1100-grain bed (concurrency, seeds, reproduce, thread counts):
+  # the three kill-and-resume end-to-end tests, the settle-further test (three
+  # bed runs) and the five multi-case sweeps on the 1100-grain bed
+  # (concurrency, seeds, reproduce, thread counts):
   # minutes each under ASan (1.7–2.3 min measured, 10 min of the stage's
   # 15 CPU-minutes) over code paths the smaller sweep, resume and guard tests
   # of the tier run too (docs/reliability.md).
@@ -45,19 +46,20 @@ asan)
   heavy+='|SweepSafety.TwoSweepsOnOneDirectoryRunEveryCaseOnce|SweepSafety.GnuParallelBesideJobs2RunsEveryCaseOnce'
   heavy+='|Sweep.SeedAxisNamesBedsAndCasesAndResumes|Sweep.ReproduceRunsThreeSweepsAsOnePoolAndReports'
   heavy+='|Sweep.ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused'
+  heavy+='|BedResume.SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart'
   OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -E "^readers_|$heavy"
   ;;
 tsan)
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
     -DIMPACTDEM_TSAN=ON >/dev/null
-  cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor
+  cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor unit_fused_pass
   export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
   export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
   # the scalar pair kernel: the stage was validated with it, when clang-14's
   # SIMD kernels were still wrong (NaN; worked around since, docs/reliability.md);
   # the thread structure (what TSan checks) is the same for every kernel
   export IMPACTDEM_PAIR_KERNEL=scalar
-  OMP_WAIT_POLICY=passive ctest --test-dir build-tsan --output-on-failure -j 1 -R 'BedDeterminism|NeighborSearch' \
+  OMP_WAIT_POLICY=passive ctest --test-dir build-tsan --output-on-failure -j 1 -R 'BedDeterminism|NeighborSearch|FusedPass' \
     -E 'SameBitsForEveryPairKernel'
   ;;
 *)

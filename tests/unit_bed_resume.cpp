@@ -172,6 +172,41 @@ TEST(BedResume, SigkillAtAnyMomentResumesIdentically) {
   fs::remove_all(full);
 }
 
+// A finished bed resumed with a longer settle.steps settles on
+// (runs/settle_extension.hpp, docs/bed.md "Settling a bed further"): its
+// files are those of a run made with the longer settling from the start
+// (the old end, step 600, is on the sample grid and on vtk_every), and
+// provenance names the settle.steps it was resumed from. A bed past the
+// end of a shorter settling is refused.
+TEST(BedResume, SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart) {
+  const Scene shorter = load_scene_from_string(kScene, "resume.toml");
+  const Scene longer = load_scene_from_string(kScene, "resume.toml", {"settle.steps=500"});
+  const fs::path direct = fresh_dir("settle-direct"), further = fresh_dir("settle-further");
+  ASSERT_EQ(run(longer, direct, 2, false), 0);
+  ASSERT_EQ(run(shorter, further, 1, false), 0);
+  ASSERT_EQ(bed::read_checkpoint(further / "checkpoint.bin").counters.step, 600) << "the shorter bed finished";
+  ASSERT_EQ(run(longer, further, 2, true), 0);
+  EXPECT_EQ(bed::read_checkpoint(further / "checkpoint.bin").counters.step, 800);
+  expect_same_outputs(direct, further);
+  const auto prov = nlohmann::json::parse(slurp(further / "provenance.json"));
+  EXPECT_EQ(prov["resumed_with_other_settle_steps"], 300);
+  EXPECT_EQ(prov["resumed_from_step"], 600);
+  EXPECT_TRUE(nlohmann::json::parse(slurp(direct / "provenance.json"))["resumed_with_other_settle_steps"].is_null());
+  // settled to step 800: a settling that ends at step 500 cannot continue it
+  const Scene too_short = load_scene_from_string(kScene, "resume.toml", {"settle.steps=200"});
+  try {
+    run(too_short, further, 2, true);
+    FAIL() << "a bed past the end of the shorter settling was resumed";
+  } catch (const bed::CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be settled less"), std::string::npos) << e.what();
+  }
+  // another change besides settle.steps is still another scene
+  const Scene other = load_scene_from_string(kScene, "resume.toml", {"settle.steps=700", "bed.seed=6"});
+  EXPECT_THROW(run(other, further, 2, true), bed::CheckpointError);
+  fs::remove_all(direct);
+  fs::remove_all(further);
+}
+
 TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {
   const Scene scene = load_scene_from_string(kScene, "resume.toml");
   const fs::path d = fresh_dir("refuse");

@@ -26,6 +26,7 @@
 #include "physics/stability.hpp"
 #include "output/exit_codes.hpp"
 #include "runs/impact_run.hpp"
+#include "runs/settle_extension.hpp"
 #include "runs/stop_note.hpp"
 #include "scene/scene_error.hpp"
 
@@ -158,6 +159,7 @@ class BedRun {
   std::optional<RunFailure> failure_;
   BuildMatch build_match_;  // of the checkpoint resumed (default: this build)
   std::optional<std::int64_t> last_checkpoint_;  // step of the last checkpoint written or resumed from
+  std::optional<SettleExtension> extension_;     // resumed from a checkpoint of another settle.steps
   Progress progress_;
   RunClock clock_;
 };
@@ -254,7 +256,13 @@ int BedRun::run() {
   std::optional<Checkpoint> ck;
   if (opt_.resume) {
     ck = read_checkpoint(ck_path_);
-    build_match_ = check_compatible(*ck, ck_path_, {kBedKind, hash_, scene_.path, opt_.resume_any_build});
+    // the same bed with another settle.steps continues (settle_extension.hpp)
+    extension_ = settle_extension(*ck, scene_, hash_, total_);
+    const std::uint64_t want = extension_ ? extension_->checkpoint_hash : hash_;
+    build_match_ = check_compatible(*ck, ck_path_, {kBedKind, want, scene_.path, opt_.resume_any_build});
+    if (extension_ && opt_.progress)
+      std::cerr << "impactdem: settling the bed of settle.steps = " << extension_->settle_steps << " on to "
+                << scene_.settle.steps << "\n";
     std::cerr << other_build_warning(build_match_, ck_path_);
   }
   clock_ = RunClock{};
@@ -308,6 +316,8 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   nlohmann::json prov = make_provenance(scene_, threads_, clock_, opt_.command_line);
   prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
   prov["resumed_with_other_build"] = other_build_note(build_match_);
+  prov["resumed_with_other_settle_steps"] =
+      extension_ ? nlohmann::json(extension_->settle_steps) : nlohmann::json(nullptr);
   prov["pair_kernel"] = engine_->pair_kernel().name;
   out_->write_json("provenance.json", prov);
   std::cout << one_line_report(a) << "\n";
