@@ -34,20 +34,33 @@ asan)
   for f in tests/unit_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
   for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
   cmake --build build-asan -j "$jobs" --target "${targets[@]}"
-  # The unit tier, less the readers (they read the Release build's outputs),
-  # the three kill-and-resume end-to-end tests, the settle-further test (three
-  # bed runs) and the five multi-case sweeps on the 1100-grain bed
-  # (concurrency, seeds, reproduce, thread counts):
-  # minutes each under ASan (1.7–2.3 min measured, 10 min of the stage's
-  # 15 CPU-minutes) over code paths the smaller sweep, resume and guard tests
-  # of the tier run too (docs/reliability.md).
-  heavy='BedResume.SigkillAtAnyMomentResumesIdentically|BedResume.KilledRunsResumeToIdenticalOutputs'
-  heavy+='|ImpactSigkill.RunKilledAtAnyMomentResumesIdentically'
-  heavy+='|SweepSafety.TwoSweepsOnOneDirectoryRunEveryCaseOnce|SweepSafety.GnuParallelBesideJobs2RunsEveryCaseOnce'
-  heavy+='|Sweep.SeedAxisNamesBedsAndCasesAndResumes|Sweep.ReproduceRunsThreeSweepsAsOnePoolAndReports'
-  heavy+='|Sweep.ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused'
-  heavy+='|BedResume.SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart'
-  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -E "^readers_|$heavy"
+  # The unit tier, less the readers (they read the Release build's outputs)
+  # and the end-to-end runs below: whole bed and impact runs of a minute or
+  # more each under ASan, which repeat code paths the tier's smaller tests
+  # run under ASan too (the checkpoint codecs, the resume and sweep logic);
+  # all of them run in the Release stage. Measured 16 Dec 2026 (load ≈ 4):
+  # without the first nine the tier's tests took 885 CPU-s, 465 of
+  # them in the last six (docs/reliability.md).
+  heavy=(
+    BedResume.SigkillAtAnyMomentResumesIdentically
+    BedResume.KilledRunsResumeToIdenticalOutputs
+    BedResume.SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart
+    ImpactSigkill.RunKilledAtAnyMomentResumesIdentically
+    SweepSafety.TwoSweepsOnOneDirectoryRunEveryCaseOnce
+    SweepSafety.GnuParallelBesideJobs2RunsEveryCaseOnce
+    Sweep.SeedAxisNamesBedsAndCasesAndResumes
+    Sweep.ReproduceRunsThreeSweepsAsOnePoolAndReports
+    Sweep.ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused
+    # (kept: ImpactResume.KilledImpactsResumeToIdenticalOutputs, ImpactCheckpointCodec.*)
+    ImpactResume.TheRestRuleRemembersAcrossTheResume
+    ImpactResume.NoImpactCheckpointStartsAfresh
+    ImpactResume.OtherPhysicsOptionsNeedTheOverrideAndAnotherFormatIsRefused
+    ImpactResume.CheckpointOfAnotherBuildResumesWithAWarningAndANote
+    SweepSafety.BedKilledBeforeItsFirstCheckpointStartsAfresh
+    Sweep.KilledSweepResumesAndKeepsFinishedRuns
+  )
+  exclude=$(IFS='|'; echo "^readers_|${heavy[*]}")
+  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -E "$exclude"
   ;;
 tsan)
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
