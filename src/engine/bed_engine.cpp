@@ -45,8 +45,8 @@ void BedEngine::rebuild(bool wrap_and_sort) {
                       " touching pairs fell outside the neighbour cutoff — particles moved more "
                       "than the skin in one step (explosion or far too large a time step)");
   state_.x_ref = state_.x;
-  // the projectile's partners (projectile.hpp)
-  if (projectile_) rebuild_projectile_candidates();
+  // the projectile's partners: grains within R_p + R_max + skin
+  if (projectile_) build_projectile_candidates(*projectile_, state_, config_.field.box, config_.max_radius + config_.skin);
   ++counters_.builds;
   force_rebuild_ = false;
 }
@@ -112,13 +112,7 @@ void BedEngine::resume(const ContactHistory& history, const EngineCounters& coun
   if (lost > 0)
     throw EngineError("checkpoint: " + std::to_string(lost) +
                       " stored contacts have no pair in the rebuilt neighbour list (corrupt checkpoint)");
-  if (projectile_) rebuild_projectile_candidates();
-}
-
-void BedEngine::rebuild_projectile_candidates() {
-  const double skin = kProjectileSkinFactor * config_.skin;  // S of projectile.hpp
-  build_projectile_candidates(*projectile_, state_, config_.field.box, config_.max_radius + skin);
-  projectile_moved_ = false;
+  if (projectile_) build_projectile_candidates(*projectile_, state_, config_.field.box, config_.max_radius + config_.skin);
 }
 
 void BedEngine::advance(std::int64_t steps) {
@@ -126,16 +120,14 @@ void BedEngine::advance(std::int64_t steps) {
   const int nt = config_.threads;
   const double dt = config_.dt;
   const double limit2 = 0.25 * config_.skin * config_.skin;  // (skin/2)²
-  // the projectile's candidates hold while it moves < S − skin (projectile.hpp)
-  const double projectile_limit = (kProjectileSkinFactor - 1.0) * config_.skin;
   const ForceField& field = config_.field;
   // the projectile's opening kick and drift, with the grains'
   auto projectile_drift = [&](DriftResult& d) {
     if (!projectile_) return;
     kick_projectile(*projectile_, dt);
     const double p2 = drift_projectile(*projectile_, dt);
+    d.max_displacement2 = std::max(d.max_displacement2, p2);
     d.finite = d.finite && std::isfinite(p2);
-    projectile_moved_ = projectile_moved_ || !(p2 <= projectile_limit * projectile_limit);
   };
   DriftResult drift = kick_and_drift(state_, field, dt, growth_.radius_at(counters_.step + 1), nt);
   projectile_drift(drift);
@@ -143,10 +135,7 @@ void BedEngine::advance(std::int64_t steps) {
     const std::int64_t s = counters_.step + 1;  // the step being completed
     if (!drift.finite)
       throw EngineError("step " + std::to_string(s) + ": a position became NaN or infinite");
-    if (force_rebuild_ || drift.max_displacement2 > limit2)
-      rebuild(true);  // the candidates too
-    else if (projectile_moved_)
-      rebuild_projectile_candidates();
+    if (force_rebuild_ || drift.max_displacement2 > limit2) rebuild(true);
     // the walls before the sweep moves the grains, the pairs after it: both
     // guards name step s, whose positions they measure
     check_overlaps(s, drift, PassOverlaps{});

@@ -4,9 +4,7 @@
 //
 //   1. v += Δt/2 F/m, ω += Δt/2 τ/I; x += Δt v      (radius set if growing)
 //   2. if max |x − x_ref| > skin/2: rebuild (wrap, sort every k-th, list,
-//      history carried by ids; the projectile's candidates); else if the
-//      projectile has moved past its candidates' reach, those alone
-//      (projectile.hpp)
+//      history carried by ids)
 //   3. the pair pass from x(t+Δt) and the half-step v, ω (every list slot;
 //      springs advanced by v_s Δt inside evaluate_contact, pair_forces.hpp);
 //      then the projectile (impact phase, projectile.hpp) adds its forces
@@ -120,8 +118,6 @@ class BedEngine {
     double projectile = 0.0;  // projectile–grain
   };
   void rebuild(bool wrap_and_sort);
-  // The projectile's candidates around its position now (projectile.hpp).
-  void rebuild_projectile_candidates();
   PassOverlaps pair_pass(double dt_spring);
   // The largest floor (or lid) overlap of any grain [m], by a pass over them.
   double deepest_wall_overlap(bool floor) const;
@@ -138,7 +134,6 @@ class BedEngine {
   PairForces pair_forces_;
   bool force_rebuild_ = false;
   Projectile* projectile_ = nullptr;
-  bool projectile_moved_ = false;  // past its candidates' reach since their build
 };
 
 }  // namespace impactdem::bed

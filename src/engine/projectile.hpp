@@ -2,19 +2,12 @@
 // The projectile of the impact phase: one large sphere (the paper's 1.5 cm,
 // 7.5× a grain radius) kept apart from the grains' SoA arrays, so the cell
 // grid and the neighbour list keep the grain cutoff 2R + skin. Its candidate
-// partners are the grains within R_p + R_g,max + S of its position at the
-// last candidate build, S = kProjectileSkinFactor · skin (one O(N) pass per
-// build, a few hundred grains kept). The candidates are rebuilt with every
-// grain-list build and, between those, whenever the projectile has moved
-// more than S − skin from where they were built — its own motion does not
-// rebuild the grains' list. Exact: since the grains' last list build each
-// grain has moved < skin/2 (the grains' criterion), so since the candidate
-// build < skin, and the projectile < S − skin: the separation of a pair has
-// changed by < S, and a grain outside R_p + R_g + S then cannot touch.
-// Contact law, spring history and walls: the same evaluators as every other
-// contact, with i = projectile and j = grain. Which grains are candidates
-// does not change a bit of the result: only touching candidates add forces.
-// (docs/impact.md "Engine"; docs/performance.md, issue 10 third session.)
+// partners are the grains within R_p + R_g,max + skin of its position at the
+// last build (one O(N) pass per neighbour-list build, a few hundred grains
+// kept); the same skin criterion as the grains makes the list exact: the
+// separation of a pair changes by at most |Δx_p| + |Δx_g| ≤ skin between
+// builds. Contact law, spring history and walls: the same evaluators as
+// every other contact, with i = projectile and j = grain.
 //
 // Determinism: the projectile's reactions are added to the grains' forces
 // serially, in ascending grain id, after the grains' own pass and before the
@@ -27,16 +20,11 @@
 
 namespace impactdem::bed {
 
-// S / skin. At 3 the projectile moves 2 skins (0.4 mm at the paper's skin,
-// 46 steps at 1.73 m/s) between candidate builds, against skin/2 (11.6
-// steps) when it shared the grains' criterion and rebuilt their list.
-inline constexpr double kProjectileSkinFactor = 3.0;
-
 struct Projectile {
   Vec3 x = Vec3::Zero(), v = Vec3::Zero(), w = Vec3::Zero();  // SI
   Vec3 f = Vec3::Zero(), t = Vec3::Zero();                    // force and torque of the last evaluation
   double radius = 0.0, mass = 0.0, inertia = 0.0;             // I = (2/5) m R²
-  Vec3 x_ref = Vec3::Zero();                                  // position at the last candidate build
+  Vec3 x_ref = Vec3::Zero();                                  // position at the last build
   // Candidate grains, ascending id, with their contact history.
   std::vector<Index> candidate_id, candidate_index;
   std::vector<Vec3> spring;
