@@ -144,7 +144,9 @@ TEST_F(Sweep, ImpactIsTheSameForOneAndTwoThreadsAndTheBedIsReused) {
     const double gap = s["projectile"]["start_gap_above_surface"].get<double>();
     EXPECT_NEAR(start.z() - rp, s["surface_height"].get<double>() + gap, 1e-12);
     EXPECT_GT(clearance, 0.0) << "the projectile starts inside a grain";
-    if (gap > 0.0) EXPECT_LE(clearance, 1e-7 + 1e-12) << "raised higher than needed (gap " << gap << " m)";
+    if (gap > 0.0) {
+      EXPECT_LE(clearance, 1e-7 + 1e-12) << "raised higher than needed (gap " << gap << " m)";
+    }
   }
   // The second case reuses the bed: its preparation is not repeated.
   const auto bed_time = fs::last_write_time(dir_ / "a" / "beds" / "rho0200" / "checkpoint.bin");
