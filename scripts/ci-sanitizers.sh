@@ -3,9 +3,12 @@
 #   scripts/ci-sanitizers.sh fuzz   clang-14 -O1 + libFuzzer + ASan/UBSan (build-fuzz): each fuzz
 #                                   target for FUZZ_SECONDS (default 30) from its seed corpus.
 #                                   .ci/run runs this stage.
-#   scripts/ci-sanitizers.sh asan   GCC -O1 + ASan/UBSan, no recovery (build-asan): the unit tier
-#                                   less its multi-minute end-to-end runs (below).
+#   scripts/ci-sanitizers.sh asan   the unit tier under ASan/UBSan in the same clang build
+#                                   (build-fuzz: the library is compiled once for both
+#                                   stages), less its multi-minute end-to-end runs (below).
 #                                   .ci/run runs this stage.
+#   scripts/ci-sanitizers.sh asan-gcc  the same tier with GCC -O1 + ASan/UBSan (build-asan);
+#                                   not in CI (its own library build added ≈ 4 min).
 #   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
 #                                   determinism tests, on the scalar pair kernel (as validated;
 #                                   the clang-14 SIMD bug is worked around: docs/reliability.md).
@@ -14,26 +17,37 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 fuzz_seconds=${FUZZ_SECONDS:-30}
-stage=${1:?usage: scripts/ci-sanitizers.sh fuzz|asan|tsan}
+stage=${1:?usage: scripts/ci-sanitizers.sh fuzz|asan|asan-gcc|tsan}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # halt on the first report; leaks are reported too
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-case "$stage" in
-fuzz)
+# clang-14 at -O1 (CMakeLists.txt) with ASan/UBSan and libFuzzer's coverage:
+# the fuzz targets and the ASan unit tier share it
+configure_clang_asan() {
   cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
     -DIMPACTDEM_SANITIZE=ON -DIMPACTDEM_FUZZ=ON -DIMPACTDEM_FUZZ_SECONDS="$fuzz_seconds" >/dev/null
+}
+
+case "$stage" in
+fuzz)
+  configure_clang_asan
   cmake --build build-fuzz -j "$jobs" --target fuzz_scene fuzz_set fuzz_checkpoint fuzz_sweep_spec
   ctest --test-dir build-fuzz --output-on-failure -j "$jobs" -L fuzz
   ;;
-asan)
-  # (at -O1: CMakeLists.txt)
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DIMPACTDEM_SANITIZE=ON >/dev/null
+asan | asan-gcc)
+  if [ "$stage" = asan ]; then
+    dir=build-fuzz
+    configure_clang_asan
+  else
+    dir=build-asan
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DIMPACTDEM_SANITIZE=ON >/dev/null
+  fi
   targets=(impactdem)
   for f in tests/unit_*.cpp; do targets+=("$(basename "$f" .cpp)"); done
   for t in scene set checkpoint sweep_spec; do targets+=("fuzz_replay_$t"); done
-  cmake --build build-asan -j "$jobs" --target "${targets[@]}"
+  cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
   # The unit tier, less the readers (they read the Release build's outputs)
   # and the end-to-end runs below: whole bed and impact runs of a minute or
   # more each under ASan, which repeat code paths the tier's smaller tests
@@ -60,7 +74,7 @@ asan)
     Sweep.KilledSweepResumesAndKeepsFinishedRuns
   )
   exclude=$(IFS='|'; echo "^readers_|${heavy[*]}")
-  OMP_WAIT_POLICY=passive ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -E "$exclude"
+  OMP_WAIT_POLICY=passive ctest --test-dir "$dir" --output-on-failure -j "$jobs" -L unit -E "$exclude"
   ;;
 tsan)
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
@@ -76,7 +90,7 @@ tsan)
     -E 'SameBitsForEveryPairKernel'
   ;;
 *)
-  echo "usage: scripts/ci-sanitizers.sh fuzz|asan|tsan" >&2
+  echo "usage: scripts/ci-sanitizers.sh fuzz|asan|asan-gcc|tsan" >&2
   exit 2
   ;;
 esac
