@@ -4,11 +4,13 @@
 // and read a file whole.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace impactdem::test {
 
@@ -50,6 +52,15 @@ inline Result sh(const std::string& cmd) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// The regular files under `root`, as paths relative to it, sorted.
+inline std::vector<std::string> regular_files(const std::filesystem::path& root) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root))
+    if (e.is_regular_file()) files.push_back(std::filesystem::relative(e.path(), root).string());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 inline std::string slurp(const std::filesystem::path& p) {

@@ -68,13 +68,7 @@ int run(const Scene& scene, const fs::path& dir, int threads, bool resume, std::
 // Every file of `a` equals its twin in `b`: bytes, except summary.json
 // without its two timing fields; provenance.json records times and threads.
 void expect_same_outputs(const fs::path& a, const fs::path& b) {
-  std::vector<std::string> fa, fb;
-  for (const auto& e : fs::recursive_directory_iterator(a))
-    if (e.is_regular_file()) fa.push_back(fs::relative(e.path(), a).string());
-  for (const auto& e : fs::recursive_directory_iterator(b))
-    if (e.is_regular_file()) fb.push_back(fs::relative(e.path(), b).string());
-  std::sort(fa.begin(), fa.end());
-  std::sort(fb.begin(), fb.end());
+  const std::vector<std::string> fa = impactdem::test::regular_files(a), fb = impactdem::test::regular_files(b);
   ASSERT_EQ(fa, fb);
   EXPECT_GT(fa.size(), 8u);
   for (const auto& f : fa) {
