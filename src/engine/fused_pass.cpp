@@ -1,7 +1,11 @@
 #include "engine/fused_pass.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "engine/thread_share.hpp"
@@ -30,6 +34,13 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   // the padding slots are self-pairs of particle 0 (neighbor_list.hpp): it
   // is read by the last block, so it is closed after the barrier
   const Index padding_reads = static_cast<Index>(list.pairs()) < slots ? 0 : -1;
+  // tail_ready[t]: thread t has evaluated its tail (below); release/acquire,
+  // so its slot results and springs are visible to the thread that reads
+  // them. More threads than flags: every head particle waits for the barrier.
+  constexpr int kMaxHandoff = 64;
+  std::atomic<bool> tail_ready[kMaxHandoff];
+  for (auto& f : tail_ready) f.store(false, std::memory_order_relaxed);
+  const bool handoff = threads <= kMaxHandoff;
   double max_d2 = 0.0, lowest = 1e300, highest = -1e300, deepest = 0.0;
   int bad = 0;
   // min and max are exact: none of the reductions depends on the order
@@ -39,10 +50,13 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     // this thread's particles and the slots they own (block-aligned, as
     // evaluate_pairs cuts them: the ranges tile [0, slots))
     const IndexRange mine = thread_share(n);
+    const int me = omp_get_thread_num(), team = omp_get_num_threads();
     const Index sb = mine.begin == 0 ? 0 : block_start(mine.begin);
     const Index se = mine.end == n ? slots : block_start(mine.end);
-    static thread_local std::vector<Index> after_barrier;  // kept between calls: no allocation per step
+    // kept between calls: no allocation per step
+    static thread_local std::vector<Index> after_barrier, after_lower_tails;
     after_barrier.clear();
+    after_lower_tails.clear();
     // (always inlined: called out of line it reloads every array pointer per particle)
     const auto close = [&](Index i) __attribute__((always_inline)) {
       sum.add(i);
@@ -55,7 +69,29 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
         reach(s, i, lowest, highest);
       }
     };
-    Index done = sb;          // slots [sb, done) evaluated
+    const auto evaluate = [&](Index from, Index to) {
+      if (to > from) deepest = std::max(deepest, kernel(view, from, to, field.contact, dt_spring));
+    };
+    // The tail: the rows of this thread's last max_span particles, the
+    // only rows of it that reach a higher thread's particles (a slot in
+    // another row lies within max_span rows below, neighbor_list.hpp).
+    // Evaluated first and flagged, so the next thread can close its head
+    // particles early in its sweep instead of after the barrier, while
+    // this one sweeps the rest.
+    const bool early_tail = handoff && me + 1 < team && mine.end > mine.begin;
+    const Index tail = !early_tail ? se
+                                   : std::max(sb, block_start(std::max<Index>(
+                                                      mine.begin, static_cast<Index>(std::max<long>(
+                                                                      0, static_cast<long>(mine.end) - list.max_span())))));
+    if (early_tail) evaluate(tail, se);
+    if (mine.begin == mine.end) evaluate(sb, se);  // no particles, slots left
+    if (handoff) tail_ready[me].store(true, std::memory_order_release);  // (set by every thread: none waits forever)
+    const auto lower_tails_ready = [&]() {
+      for (int u = 0; u < me; ++u)
+        if (!tail_ready[u].load(std::memory_order_acquire)) return false;
+      return true;
+    };
+    Index done = sb;          // slots [sb, done) evaluated (and [tail, se))
     Index next = mine.begin;  // the first particle not yet closed or set aside
     // closes particles in order while their slots are evaluated; sets aside
     // those that share a slot with another thread. The slots that touch
@@ -67,8 +103,10 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     const auto close_ready = [&]() __attribute__((always_inline)) {
       for (; next < mine.end; ++next) {
         const Index row_end = list.offset[next + 1];
-        if (row_end > se || (next < checked_below && first_incoming(list, next, sb) < sb) || next == padding_reads) {
-          after_barrier.push_back(next);
+        if (row_end > se || next == padding_reads) {
+          after_barrier.push_back(next);  // a slot of it is another thread's to evaluate
+        } else if (next < checked_below && first_incoming(list, next, sb) < sb) {
+          (handoff ? after_lower_tails : after_barrier).push_back(next);  // a slot of it is in a lower thread's row
         } else if (row_end <= done) {
           close(next);
         } else {
@@ -76,14 +114,31 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
         }
       }
     };
+    // the particles set aside for the lower threads' tails, once those are
+    // evaluated, as far as this thread's own slots of them are
+    std::size_t waiting = 0;
+    const auto close_handed_over = [&](bool wait) {
+      if (waiting == after_lower_tails.size()) return;
+      if (wait) {
+        while (!lower_tails_ready()) std::this_thread::yield();  // (more threads than cores)
+      } else if (!lower_tails_ready()) {
+        return;
+      }
+      for (; waiting < after_lower_tails.size(); ++waiting) {
+        const Index i = after_lower_tails[waiting];
+        if (list.offset[i + 1] > done) break;
+        close(i);
+      }
+    };
     for (Index c = mine.begin; c < mine.end;) {
       c = std::min<Index>(mine.end, c + chunk);
-      const Index upto = c == mine.end ? se : std::max(done, block_start(c));
-      if (upto > done) deepest = std::max(deepest, kernel(view, done, upto, field.contact, dt_spring));
-      done = upto;
+      const Index upto = std::min(tail, c == mine.end ? se : std::max(done, block_start(c)));
+      evaluate(done, upto);
+      done = upto == tail ? se : upto;
       close_ready();
+      close_handed_over(false);
     }
-    if (mine.begin == mine.end && se > sb) deepest = std::max(deepest, kernel(view, sb, se, field.contact, dt_spring));  // no particles, slots left
+    close_handed_over(true);
 #pragma omp barrier
     for (const Index i : after_barrier) close(i);
   }

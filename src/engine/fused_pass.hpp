@@ -15,9 +15,16 @@
 // lower-index particles (neighbor_list.hpp), so the thread closes each
 // particle right after evaluating its row, while the slots of its
 // lower-index neighbours (within about one cell layer in memory,
-// cell_grid.cpp) are still in cache. A particle that shares a slot with
-// another thread's range waits for the barrier that ends the sweep and is
-// closed after it.
+// cell_grid.cpp) are still in cache. The particles at the head of a
+// thread's range share slots with the tail of the range below (the rows
+// of its last max_span particles): each thread evaluates that tail first
+// and flags it (release/acquire), and the thread above closes its head as
+// soon as every lower tail is flagged, early in its own sweep — instead of
+// after the barrier, which had left the lower thread idle while the upper
+// one closed a whole cell layer (≈ 10 % of a thread's particles at 20k).
+// Only a particle whose row runs into the next thread's slots, and
+// particle 0 (the padding's self-pairs), wait for the barrier that ends
+// the sweep.
 //
 // Every particle is closed by the same expressions as the two-pass form
 // (evaluate_pairs, then sum_and_kick or sum_kick_kick_drift) from the same
