@@ -10,7 +10,8 @@
 # JOBS speeds run at once (GNU parallel), THREADS threads each;
 # SETTLE_STEPS=N (environment) settles the bed for N steps instead of the
 # scenes' 6·10⁴ (data/paper-fig5 holds the runs on the paper's 3·10⁴:
-# SETTLE_STEPS=30000). Then each
+# SETTLE_STEPS=30000). FIG5_DATA=DIR copies the runs to DIR instead of
+# data/paper-fig5. Then each
 # finished run's series.csv, summary.json and provenance.json are copied to
 # data/paper-fig5/u<speed>/ and `impactdem fit data/paper-fig5` writes the
 # report there (fits.json: depth_linear_drag is the model fitted to D(u0)).
@@ -25,7 +26,7 @@ speeds=("$@")
 [ ${#speeds[@]} -gt 0 ] || speeds=(1.73 0.80 1.19 1.49 0.00)
 scene=$here/scenes/paper-impact.toml
 settle=(); [ -n "${SETTLE_STEPS:-}" ] && settle=(--set "settle.steps=$SETTLE_STEPS")
-data=$here/data/paper-fig5
+data=${FIG5_DATA:-$here/data/paper-fig5}
 mkdir -p "$work"
 
 # The bed, once: a bed-only run of the impact scene's bed (scenes/paper.toml
