@@ -20,6 +20,39 @@ inline Index first_incoming(const NeighborList& l, Index i, Index none) {
   return b < l.incoming_offset[i + 1] ? l.incoming[b] : none;
 }
 
+// The first slot of the kernel block that holds slot offset[i].
+inline Index block_start(const NeighborList& l, Index i) {
+  return l.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock;
+}
+
+// The first slot of a thread's tail: the rows of its last max_span
+// particles (block-aligned, not before its own first slot sb), the only
+// rows of it that reach a higher thread's particles (a slot in another row
+// lies within max_span rows below, neighbor_list.hpp).
+inline Index tail_start(const NeighborList& l, IndexRange mine, Index sb) {
+  const long last_span = std::max<long>(0, static_cast<long>(mine.end) - l.max_span());
+  return std::max(sb, block_start(l, std::max<Index>(mine.begin, static_cast<Index>(last_span))));
+}
+
+// ready[t]: thread t has evaluated its tail; release/acquire, so its slot
+// results and springs are visible to the thread that reads them. With more
+// threads than flags there is no handover: every head particle waits for
+// the barrier.
+struct TailFlags {
+  static constexpr int kMax = 64;
+  std::atomic<bool> ready[kMax];
+  explicit TailFlags(int threads) : on(threads <= kMax) {
+    for (auto& f : ready) f.store(false, std::memory_order_relaxed);
+  }
+  void raise(int t) { ready[t].store(true, std::memory_order_release); }
+  bool below_ready(int t) const {
+    for (int u = 0; u < t; ++u)
+      if (!ready[u].load(std::memory_order_acquire)) return false;
+    return true;
+  }
+  const bool on;
+};
+
 }  // namespace
 
 FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
@@ -29,18 +62,12 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   out.resize(slots);
   const PairSlots view = pair_slots(s, list, field, out);
   const ParticleForceSum sum(s, list, out, field, dt_spring);
-  const auto block_start = [&](Index i) { return list.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock; };
   chunk = std::max<Index>(1, chunk);
   // the padding slots are self-pairs of particle 0 (neighbor_list.hpp): it
   // is read by the last block, so it is closed after the barrier
   const Index padding_reads = static_cast<Index>(list.pairs()) < slots ? 0 : -1;
-  // tail_ready[t]: thread t has evaluated its tail (below); release/acquire,
-  // so its slot results and springs are visible to the thread that reads
-  // them. More threads than flags: every head particle waits for the barrier.
-  constexpr int kMaxHandoff = 64;
-  std::atomic<bool> tail_ready[kMaxHandoff];
-  for (auto& f : tail_ready) f.store(false, std::memory_order_relaxed);
-  const bool handoff = threads <= kMaxHandoff;
+  TailFlags tails(threads);
+  const bool handoff = tails.on;
   double max_d2 = 0.0, lowest = 1e300, highest = -1e300, deepest = 0.0;
   int bad = 0;
   // min and max are exact: none of the reductions depends on the order
@@ -51,8 +78,8 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     // evaluate_pairs cuts them: the ranges tile [0, slots))
     const IndexRange mine = thread_share(n);
     const int me = omp_get_thread_num(), team = omp_get_num_threads();
-    const Index sb = mine.begin == 0 ? 0 : block_start(mine.begin);
-    const Index se = mine.end == n ? slots : block_start(mine.end);
+    const Index sb = mine.begin == 0 ? 0 : block_start(list, mine.begin);
+    const Index se = mine.end == n ? slots : block_start(list, mine.end);
     // kept between calls: no allocation per step
     static thread_local std::vector<Index> after_barrier, after_lower_tails;
     after_barrier.clear();
@@ -72,25 +99,14 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     const auto evaluate = [&](Index from, Index to) {
       if (to > from) deepest = std::max(deepest, kernel(view, from, to, field.contact, dt_spring));
     };
-    // The tail: the rows of this thread's last max_span particles, the
-    // only rows of it that reach a higher thread's particles (a slot in
-    // another row lies within max_span rows below, neighbor_list.hpp).
-    // Evaluated first and flagged, so the next thread can close its head
-    // particles early in its sweep instead of after the barrier, while
-    // this one sweeps the rest.
+    // The tail (tail_start) is evaluated first and flagged, so the next
+    // thread can close its head particles early in its sweep instead of
+    // after the barrier, while this one sweeps the rest.
     const bool early_tail = handoff && me + 1 < team && mine.end > mine.begin;
-    const Index tail = !early_tail ? se
-                                   : std::max(sb, block_start(std::max<Index>(
-                                                      mine.begin, static_cast<Index>(std::max<long>(
-                                                                      0, static_cast<long>(mine.end) - list.max_span())))));
+    const Index tail = early_tail ? tail_start(list, mine, sb) : se;
     if (early_tail) evaluate(tail, se);
     if (mine.begin == mine.end) evaluate(sb, se);  // no particles, slots left
-    if (handoff) tail_ready[me].store(true, std::memory_order_release);  // (set by every thread: none waits forever)
-    const auto lower_tails_ready = [&]() {
-      for (int u = 0; u < me; ++u)
-        if (!tail_ready[u].load(std::memory_order_acquire)) return false;
-      return true;
-    };
+    if (handoff) tails.raise(me);  // (raised by every thread: none waits forever)
     Index done = sb;          // slots [sb, done) evaluated (and [tail, se))
     Index next = mine.begin;  // the first particle not yet closed or set aside
     // closes particles in order while their slots are evaluated; sets aside
@@ -120,8 +136,8 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     const auto close_handed_over = [&](bool wait) {
       if (waiting == after_lower_tails.size()) return;
       if (wait) {
-        while (!lower_tails_ready()) std::this_thread::yield();  // (more threads than cores)
-      } else if (!lower_tails_ready()) {
+        while (!tails.below_ready(me)) std::this_thread::yield();  // (more threads than cores)
+      } else if (!tails.below_ready(me)) {
         return;
       }
       for (; waiting < after_lower_tails.size(); ++waiting) {
@@ -132,7 +148,7 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     };
     for (Index c = mine.begin; c < mine.end;) {
       c = std::min<Index>(mine.end, c + chunk);
-      const Index upto = std::min(tail, c == mine.end ? se : std::max(done, block_start(c)));
+      const Index upto = std::min(tail, c == mine.end ? se : std::max(done, block_start(list, c)));
       evaluate(done, upto);
       done = upto == tail ? se : upto;
       close_ready();
