@@ -99,8 +99,8 @@ Scene random_scene(std::mt19937_64& rng) {
 Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactParams& p, double dt) {
   Outputs o;
   o.spring = sc.spring;
-  for (auto* group : {&o.force, &o.moment})
-    for (auto& c : *group) c.assign(kSlots, -1.0);  // every slot must be written
+  // every record must be written, padding included
+  std::vector<SlotResult> records(kSlots, SlotResult{{-1.0, -1.0, -1.0, -1.0}, {-1.0, -1.0, -1.0, -1.0}});
   o.touching.assign(kSlots, 7);
   PairSlots v;
   v.owner = sc.owner.data();
@@ -114,10 +114,18 @@ Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactPara
   v.touching = o.touching.data();
   for (int d = 0; d < 3; ++d) {
     v.spring[d] = o.spring[d].data();
-    v.force[d] = o.force[d].data();
-    v.moment[d] = o.moment[d].data();
   }
+  v.result = records.data();
   o.deepest = evaluate_slots(kernel, v, 0, kSlots, p, dt);
+  for (int d = 0; d < 3; ++d)
+    for (int c = 0; c < kSlots; ++c) {
+      o.force[d].push_back(records[c].force[d]);
+      o.moment[d].push_back(records[c].moment[d]);
+    }
+  for (int c = 0; c < kSlots; ++c) {  // the records' padding is 0
+    EXPECT_EQ(records[c].force[3], 0.0) << kernel << " slot " << c;
+    EXPECT_EQ(records[c].moment[3], 0.0) << kernel << " slot " << c;
+  }
   return o;
 }
 

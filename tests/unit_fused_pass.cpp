@@ -60,9 +60,8 @@ void expect_same(const Opened& a, const PairForces& fa, const Opened& b, const P
   EXPECT_TRUE(same_bits(a.list.touching, b.list.touching));
   for (int d = 0; d < 3; ++d) {
     EXPECT_TRUE(same_bits(a.list.spring[d], b.list.spring[d]));
-    EXPECT_TRUE(same_bits(fa.force[d], fb.force[d]));
-    EXPECT_TRUE(same_bits(fa.moment[d], fb.moment[d]));
   }
+  EXPECT_TRUE(same_bits(fa.slot, fb.slot));
 }
 
 TEST(FusedPass, SameBitsAsThePairPassThenTheClosingPass) {

@@ -61,19 +61,23 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   const Index slots = list.padded_slots();
   out.resize(slots);
   const PairSlots view = pair_slots(s, list, field, out);
-  const ParticleForceSum sum(s, list, out, field, dt_spring);
+  const ParticleForceSum shared_sum(s, list, out, field, dt_spring);
   chunk = std::max<Index>(1, chunk);
   // the padding slots are self-pairs of particle 0 (neighbor_list.hpp): it
   // is read by the last block, so it is closed after the barrier
   const Index padding_reads = static_cast<Index>(list.pairs()) < slots ? 0 : -1;
   TailFlags tails(threads);
   const bool handoff = tails.on;
-  double max_d2 = 0.0, lowest = 1e300, highest = -1e300, deepest = 0.0;
-  int bad = 0;
+  DriftExtremes extremes;
+  double deepest = 0.0;
   // min and max are exact: none of the reductions depends on the order
-#pragma omp parallel num_threads(threads) reduction(max : max_d2, highest, deepest) reduction(min : lowest) \
-    reduction(| : bad)
+#pragma omp parallel num_threads(threads) reduction(extremes : extremes) reduction(max : deepest)
   {
+    // this thread's own copies, held by value: their pointers stay in registers (verlet_step.hpp)
+    const ParticleForceSum sum = shared_sum;
+    const KickDrift kd(s, field, closing.dt, closing.new_radius);
+    const bool drift = closing.drift;
+    DriftExtremes e;
     // this thread's particles and the slots they own (block-aligned, as
     // evaluate_pairs cuts them: the ranges tile [0, slots))
     const IndexRange mine = thread_share(n);
@@ -86,14 +90,12 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     after_lower_tails.clear();
     // (always inlined: called out of line it reloads every array pointer per particle)
     const auto close = [&](Index i) __attribute__((always_inline)) {
-      sum.add(i);
-      kick_one(s, i);  // closing kick of this step
-      if (closing.drift) {
-        kick_one(s, i);  // opening kick of the next
-        const double d2 = drift_one(s, field, closing.dt, closing.new_radius, i);
-        max_d2 = std::max(max_d2, d2);
-        bad |= !(d2 < 1e300);
-        reach(s, i, lowest, highest);
+      if (drift) {  // closing kick of this step, opening kick and drift of the next
+        const ParticleForceSum::Totals total = sum.total(i);
+        kd.kick_kick_drift(i, total.force, total.torque, e);
+      } else {  // closing kick only: F and τ stay
+        sum.add(i);
+        kd.kick(i);
       }
     };
     const auto evaluate = [&](Index from, Index to) {
@@ -157,9 +159,10 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     close_handed_over(true);
 #pragma omp barrier
     for (const Index i : after_barrier) close(i);
+    extremes = e;
   }
   FusedResult r;
-  if (closing.drift) r.drift = drift_result(max_d2, bad, lowest, highest);
+  if (closing.drift) r.drift = drift_result(extremes);
   r.deepest_overlap = deepest;
   return r;
 }

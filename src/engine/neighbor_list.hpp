@@ -59,7 +59,7 @@ class NeighborList {
   // history entries that found no slot (0 when the list is valid).
   std::size_t restore(const ContactHistory& h, const std::vector<Index>& id, int threads);
 
-  static constexpr Index kSlotBlock = 8;  // the widest kernel's lane count
+  static constexpr Index kSlotBlock = 16;  // the widest kernel's slots per iteration (2 × 8, pair_kernel_avx512.cpp)
 
   Index owners() const { return static_cast<Index>(offset.size()) - 1; }
   std::size_t pairs() const { return pairs_; }

@@ -10,22 +10,14 @@
 namespace impactdem::bed {
 
 void PairForces::resize(Index slots) {
-  for (auto* group : {&force, &moment})
-    for (auto& component : *group) {
-      // grow by 1/8 at a time, not the vector's doubling: the list's size
-      // drifts by a few slots from build to build
-      // (new buffers on huge pages, engine/huge_pages.hpp)
-      reserve_huge(component, static_cast<std::size_t>(slots), static_cast<std::size_t>(slots) / 8);
-      component.resize(slots);
-    }
+  // grow by 1/8 at a time, not the vector's doubling: the list's size
+  // drifts by a few slots from build to build
+  // (new buffers on huge pages, engine/huge_pages.hpp)
+  reserve_huge(slot, static_cast<std::size_t>(slots), static_cast<std::size_t>(slots) / 8);
+  slot.resize(slots);
 }
 
-std::size_t PairForces::bytes() const {
-  std::size_t b = 0;
-  for (const auto* group : {&force, &moment})
-    for (const auto& component : *group) b += component.capacity() * sizeof(double);
-  return b;
-}
+std::size_t PairForces::bytes() const { return slot.capacity() * sizeof(SlotResult); }
 
 void reset_forces(BedState& s, const ForceField& field, int threads) {
   const Index n = s.size();
@@ -52,9 +44,8 @@ PairSlots pair_slots(const BedState& s, NeighborList& list, const ForceField& fi
   v.touching = list.touching.data();
   for (int d = 0; d < 3; ++d) {
     v.spring[d] = list.spring[d].data();
-    v.force[d] = out.force[d].data();
-    v.moment[d] = out.moment[d].data();
   }
+  v.result = out.slot.data();
   return v;
 }
 

@@ -4,25 +4,27 @@
 //
 //   1. the pair pass (evaluate_pairs): every neighbour-list slot (i, j), i
 //      the owner (lower id), evaluated once by a pair kernel
-//      (engine/pair_kernel.hpp) into its own entries of PairForces:
+//      (engine/pair_kernel.hpp) into its own record of PairForces:
 //        F, the force on the slot's lower-index particle (the one it is
 //        stored with; on the other it is −F), and u_ij = n̂ × F_s, 0 where
 //        not touching
 //   2. the sum (ParticleForceSum, per particle i, in a fixed order):
-//        F_i += walls (floor, then lid) + Σ_{slots stored with i} F
-//                                      − Σ_{slots of i stored with another} F
-//        τ_i += walls + Σ_{the same slots} (−R_i) u
+//        A = Σ_{slots stored with i} (F, u)      B = Σ_{slots of i stored with another} (F, u)
+//        F_i += walls (floor, then lid) + (A_F − B_F)
+//        τ_i += walls + (−R_i)(A_u + B_u)
 //      (τ_i = r_c,i × F_s = −R_i u on either side of a contact, the
-//      evaluator's own expression, physics/contact_force.hpp)
-//      each sum in ascending slot order, so F and τ are a pure function of
-//      the list and the state, whatever the thread count (docs/bed.md,
-//      "Determinism"). The integrator fuses this sum with its kicks and
-//      drift (engine/verlet_step.hpp).
+//      evaluator's own expression, physics/contact_force.hpp; the lever is
+//      applied once to the sum, not to every slot)
+//      A and B each in ascending slot order, whole records at a time, so F
+//      and τ are a pure function of the list and the state, whatever the
+//      thread count (docs/bed.md, "Determinism"). The integrator fuses this
+//      sum with its kicks and drift (engine/verlet_step.hpp).
 //
 // The caller initialises F (gravity) and τ (zero) before the sum — the
 // drift pass does it — and may add other forces in between (the
 // projectile's reactions, engine/projectile.hpp).
 #include <array>
+#include <cstring>
 #include <vector>
 
 #include "engine/bed_state.hpp"
@@ -43,10 +45,9 @@ struct ForceField {
   bool lid_on = false;  // lid at z = box.height
 };
 
-// The pair pass's results, by slot (components [d][slot]), SI units.
+// The pair pass's results, one record per slot (pair_kernel.hpp), SI units.
 struct PairForces {
-  std::array<std::vector<double>, 3> force;   // F_ij on the owner i [N]
-  std::array<std::vector<double>, 3> moment;  // u_ij = n̂ × F_s [N]
+  std::vector<SlotResult> slot;
   void resize(Index slots);
   std::size_t bytes() const;
 };
@@ -67,58 +68,81 @@ double evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& f
 
 // Pass 2 for one particle: its walls and its slots' results added to F_i,
 // τ_i (written into `s`; each add(i) touches particle i only, so threads may
-// share one object). Built once per pass (raw pointers, so the per-particle
-// call inlines into the integrator's loop with nothing to reload).
+// share one object). Built once per pass and held by value: raw pointers
+// and flags, no references to BedState's vectors or the field, so once a
+// thread has its own copy (fused_pass.cpp) the per-particle call inlines
+// with nothing to reload after a store or the rare out-of-line wall contact.
 class ParticleForceSum {
  public:
   ParticleForceSum(BedState& s, const NeighborList& list, const PairForces& pf, const ForceField& field,
                    double dt_spring)
-      : s_(s), field_(field), floor_(floor_wall()), lid_(lid_wall(field.box.height)), dt_(dt_spring),
-        offset_(list.offset.data()), in_offset_(list.incoming_offset.data()), incoming_(list.incoming.data()),
-        fx_(pf.force[0].data()), fy_(pf.force[1].data()), fz_(pf.force[2].data()),
-        ux_(pf.moment[0].data()), uy_(pf.moment[1].data()), uz_(pf.moment[2].data()) {}
+      : x_(s.x.data()), v_(s.v.data()), w_(s.w.data()), f_(s.f.data()), t_(s.t.data()), radius_(s.radius.data()),
+        floor_spring_(s.floor_spring.data()), lid_spring_(s.lid_spring.data()), floor_touch_(s.floor_touch.data()),
+        lid_touch_(s.lid_touch.data()), contact_(&field.contact), floor_on_(field.floor_on), lid_on_(field.lid_on),
+        floor_(floor_wall()), lid_(lid_wall(field.box.height)), dt_(dt_spring), offset_(list.offset.data()),
+        in_offset_(list.incoming_offset.data()), incoming_(list.incoming.data()), slot_(pf.slot.data()) {}
 
-  inline __attribute__((always_inline)) void add(Index i) const {
+  struct Totals {
+    Vec3 force, torque;  // F_i [N], τ_i [N m]
+  };
+  // F_i and τ_i complete — what add(i) stores — without storing them (a
+  // closing that drifts starts them over at once, engine/verlet_step.hpp).
+  inline __attribute__((always_inline)) Totals total(Index i) const {
     Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
-    const Vec3& xi = s_.x[i];
-    const double ri = s_.radius[i];
+    const Vec3& xi = x_[i];
+    const double ri = radius_[i];
     // the floor only when near it or still touching (add_wall_contact's own test, inlined)
-    if (field_.floor_on && (xi.z() < ri || s_.floor_touch[i]))
-      add_wall_contact(field_.contact, floor_, xi, ri, s_.v[i], s_.w[i], dt_, s_.floor_spring[i],
-                       s_.floor_touch[i], fw, tw);
-    if (field_.lid_on)
-      add_wall_contact(field_.contact, lid_, xi, ri, s_.v[i], s_.w[i], dt_, s_.lid_spring[i], s_.lid_touch[i],
-                       fw, tw);
-    double f0 = fw.x(), f1 = fw.y(), f2 = fw.z(), t0 = tw.x(), t1 = tw.y(), t2 = tw.z();
+    if (floor_on_ && (xi.z() < ri || floor_touch_[i]))
+      add_wall_contact(*contact_, floor_, xi, ri, v_[i], w_[i], dt_, floor_spring_[i], floor_touch_[i], fw, tw);
+    if (lid_on_) add_wall_contact(*contact_, lid_, xi, ri, v_[i], w_[i], dt_, lid_spring_[i], lid_touch_[i], fw, tw);
+    // whole records (the padding element is 0 and unused): vector adds
+    Sums own, other;
+    for (Index q = offset_[i]; q < offset_[i + 1]; ++q) own.add(slot_[q]);  // stored with i: F on i
+    for (Index k = in_offset_[i]; k < in_offset_[i + 1]; ++k) other.add(slot_[incoming_[k]]);  // −F on i
     const double lever = -ri;  // τ = −R_i u on either side
-    for (Index q = offset_[i]; q < offset_[i + 1]; ++q) {  // stored with i: F on i
-      f0 += fx_[q];
-      f1 += fy_[q];
-      f2 += fz_[q];
-      t0 += lever * ux_[q];
-      t1 += lever * uy_[q];
-      t2 += lever * uz_[q];
-    }
-    for (Index k = in_offset_[i]; k < in_offset_[i + 1]; ++k) {  // stored with another: −F on i
-      const Index q = incoming_[k];
-      f0 -= fx_[q];
-      f1 -= fy_[q];
-      f2 -= fz_[q];
-      t0 += lever * ux_[q];
-      t1 += lever * uy_[q];
-      t2 += lever * uz_[q];
-    }
-    s_.f[i] += Vec3(f0, f1, f2);
-    s_.t[i] += Vec3(t0, t1, t2);
+    return {f_[i] + (fw + Vec3(own.force(0) - other.force(0), own.force(1) - other.force(1),
+                               own.force(2) - other.force(2))),
+            t_[i] + (tw + lever * Vec3(own.moment(0) + other.moment(0), own.moment(1) + other.moment(1),
+                                       own.moment(2) + other.moment(2)))};
+  }
+  inline __attribute__((always_inline)) void add(Index i) const {
+    const Totals s = total(i);
+    f_[i] = s.force;
+    t_[i] = s.torque;
   }
 
  private:
-  BedState& s_;
-  const ForceField& field_;
-  const FlatWall floor_, lid_;
-  const double dt_;
+  // A record as four pairs (GCC's vector extension: the baseline's SSE2
+  // registers, one packed add per pair; the second element of f2 and u2 is
+  // the padding)
+  using Two = double __attribute__((vector_size(16)));
+  static inline __attribute__((always_inline)) Two pair_at(const double* p) {
+    Two v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  struct Sums {
+    Two f01 = {}, f2 = {}, u01 = {}, u2 = {};
+    inline __attribute__((always_inline)) void add(const SlotResult& r) {
+      f01 += pair_at(r.force);
+      f2 += pair_at(r.force + 2);
+      u01 += pair_at(r.moment);
+      u2 += pair_at(r.moment + 2);
+    }
+    double force(int d) const { return d < 2 ? f01[d] : f2[0]; }
+    double moment(int d) const { return d < 2 ? u01[d] : u2[0]; }
+  };
+  const Vec3 *x_, *v_, *w_;
+  Vec3 *f_, *t_;
+  const double* radius_;
+  Vec3 *floor_spring_, *lid_spring_;
+  std::uint8_t *floor_touch_, *lid_touch_;
+  const ContactParams* contact_;
+  bool floor_on_, lid_on_;
+  FlatWall floor_, lid_;
+  double dt_;
   const Index *offset_, *in_offset_, *incoming_;
-  const double *fx_, *fy_, *fz_, *ux_, *uy_, *uz_;
+  const SlotResult* slot_;
 };
 
 // Pass 2 alone (no integration) for particles 0..n−1: the initial forces

@@ -3,7 +3,7 @@
 // instruction. A kernel reads a block of slots straight from the list and
 // the particle arrays (gathers by the owner and partner indices), evaluates
 // every slot — touching or not, no filter and no compaction — and writes
-// the slot's results into per-slot arrays, zero where the pair does not
+// the slot's results into its record (SlotResult), zero where the pair does not
 // touch; each particle then sums its slots (engine/pair_forces.hpp). The
 // kernel is the foundation's evaluator (physics/contact_force.hpp)
 // instantiated on a SIMD type — no second copy of the law — and gives
@@ -28,6 +28,19 @@
 
 namespace impactdem::bed {
 
+// A slot's results, one cache line per slot, so a particle's force sum
+// adds whole vectors — two loads and two adds of a record — instead of six
+// scalar loads and adds from six arrays (docs/performance.md, "Slot records"):
+//   force   F, the force on the lower-index one of i, j — F_i if i < j,
+//           else −F_i (F_i on i, −F_i on j) [N]
+//   moment  u = n̂ × F_s [N]: τ_i = −R_i u, τ_j = −R_j u
+// Element 3 of each is padding, always 0. Every output is 0 where the slot
+// does not touch.
+struct alignas(64) SlotResult {
+  double force[4];
+  double moment[4];
+};
+
 // One pass's view of the slots and the particles (raw pointers, SI units).
 // Particle vectors are packed xyz triplets by particle index (BedState).
 struct PairSlots {
@@ -40,9 +53,7 @@ struct PairSlots {
   double lx = 0.0, ly = 0.0;              // periods of the box [m] (minimum image)
   double* spring[3] = {};                 // in: ξ_s (history); out: updated, 0 where not touching
   std::uint8_t* touching = nullptr;       // out: 1 if ξ_n > 0 (and |x_ij| > 0)
-  double* force[3] = {};                  // out: the force on the lower-index one of i, j — F_i if i < j, else
-                                          // −F_i (F_i on i, −F_i on j) [N]; 0 where not touching
-  double* moment[3] = {};                 // out: u = n̂ × F_s [N]: τ_i = −R_i u, τ_j = −R_j u
+  SlotResult* result = nullptr;           // out: F and u of each slot
 };
 
 // Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock.

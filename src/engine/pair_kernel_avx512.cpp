@@ -34,11 +34,36 @@ struct Gather8 {
     return {Lanes8(_mm512_i32gather_pd(i3, a, 8)), Lanes8(_mm512_i32gather_pd(i3, a + 1, 8)),
             Lanes8(_mm512_i32gather_pd(i3, a + 2, 8))};
   }
+  // The 8 records from the six component vectors: a transpose of the 8×8
+  // block [F_x F_y F_z 0 u_x u_y u_z 0] in 24 shuffles, then one aligned
+  // 64-byte store per slot (a whole cache line).
+  IMPACTDEM_LANES_INLINE static void store_results(const V3<Lanes8>& f, const V3<Lanes8>& u, SlotResult* r) {
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d fx = static_cast<__m512d>(f.x), fy = static_cast<__m512d>(f.y), fz = static_cast<__m512d>(f.z);
+    const __m512d ux = static_cast<__m512d>(u.x), uy = static_cast<__m512d>(u.y), uz = static_cast<__m512d>(u.z);
+    // pairs (a_l, b_l) of lanes l = 2k (even) and 2k + 1 (odd) in 128-bit chunk k
+    const __m512d fxy[2] = {_mm512_unpacklo_pd(fx, fy), _mm512_unpackhi_pd(fx, fy)};
+    const __m512d fz0[2] = {_mm512_unpacklo_pd(fz, zero), _mm512_unpackhi_pd(fz, zero)};
+    const __m512d uxy[2] = {_mm512_unpacklo_pd(ux, uy), _mm512_unpackhi_pd(ux, uy)};
+    const __m512d uz0[2] = {_mm512_unpacklo_pd(uz, zero), _mm512_unpackhi_pd(uz, zero)};
+    for (int odd = 0; odd < 2; ++odd) {
+      // chunks 0, 1 (lanes 0–3) and 2, 3 (lanes 4–7) of the force and moment halves
+      const __m512d f_lo = _mm512_shuffle_f64x2(fxy[odd], fz0[odd], _MM_SHUFFLE(1, 0, 1, 0));
+      const __m512d f_hi = _mm512_shuffle_f64x2(fxy[odd], fz0[odd], _MM_SHUFFLE(3, 2, 3, 2));
+      const __m512d u_lo = _mm512_shuffle_f64x2(uxy[odd], uz0[odd], _MM_SHUFFLE(1, 0, 1, 0));
+      const __m512d u_hi = _mm512_shuffle_f64x2(uxy[odd], uz0[odd], _MM_SHUFFLE(3, 2, 3, 2));
+      // record of chunk k: [fxy_k fz0_k uxy_k uz0_k]
+      _mm512_store_pd(r[odd + 0].force, _mm512_shuffle_f64x2(f_lo, u_lo, _MM_SHUFFLE(2, 0, 2, 0)));
+      _mm512_store_pd(r[odd + 2].force, _mm512_shuffle_f64x2(f_lo, u_lo, _MM_SHUFFLE(3, 1, 3, 1)));
+      _mm512_store_pd(r[odd + 4].force, _mm512_shuffle_f64x2(f_hi, u_hi, _MM_SHUFFLE(2, 0, 2, 0)));
+      _mm512_store_pd(r[odd + 6].force, _mm512_shuffle_f64x2(f_hi, u_hi, _MM_SHUFFLE(3, 1, 3, 1)));
+    }
+  }
 };
 
 double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                           double dt) {
-  return evaluate_slot_range<Lanes8, Gather8>(s, begin, end, p, dt);
+  return evaluate_slot_range<Twin<Lanes8>, TwinGather<Lanes8, Gather8>>(s, begin, end, p, dt);
 }
 #endif
 

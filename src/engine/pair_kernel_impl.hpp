@@ -11,6 +11,7 @@
 #include "physics/contact_kinematics.hpp"
 #include "physics/lanes.hpp"
 #include "physics/lanes_simd.hpp"
+#include "physics/lanes_twin.hpp"
 
 namespace impactdem::bed {
 
@@ -32,16 +33,35 @@ template <class Abi> struct LaneIO<stdx::simd<double, Abi>> {
   }
 };
 
+template <class V> struct LaneIO<Twin<V>> {
+  using Half = LaneIO<V>;
+  static constexpr int lanes = 2 * Half::lanes;
+  IMPACTDEM_LANES_INLINE static Twin<V> load(const double* p) { return {Half::load(p), Half::load(p + Half::lanes)}; }
+  IMPACTDEM_LANES_INLINE static void store(const Twin<V>& v, double* p) {
+    Half::store(v.a, p);
+    Half::store(v.b, p + Half::lanes);
+  }
+  template <class M> IMPACTDEM_LANES_INLINE static void store_flags(const TwinMask<M>& m, std::uint8_t* p) {
+    Half::store_flags(m.a, p);
+    Half::store_flags(m.b, p + Half::lanes);
+  }
+};
+
 // Indexed loads: lane l gets a[idx[l]] (stride 1) or component d of the
 // packed triplet idx[l] (a[3 idx[l] + d]); and row_sign, the side a slot's
 // force is stored for: −1 where the owner (the evaluator's i) has the
 // higher index of the two, else +1 — the force on the lower-index particle,
 // the one the slot is stored with (engine/neighbor_list.hpp). A kernel may
 // specialise it (hardware gathers and compares, pair_kernel_avx*.cpp); it
-// only moves and compares indices.
+// only moves and compares indices. store_results writes lane l's F and u
+// into record r[l] (pair_kernel.hpp; a kernel may specialise it with a
+// register transpose): it only moves values.
 template <class T> struct SlotGather;
 template <> struct SlotGather<double> {
   static double row_sign(const std::int32_t* i, const std::int32_t* j) { return i[0] > j[0] ? -1.0 : 1.0; }
+  static void store_results(const V3<double>& f, const V3<double>& u, SlotResult* r) {
+    *r = SlotResult{{f.x, f.y, f.z, 0.0}, {u.x, u.y, u.z, 0.0}};
+  }
   static double one(const double* a, const std::int32_t* idx) { return a[idx[0]]; }
   static V3<double> three(const double* a, const std::int32_t* idx) {
     const double* p = a + 3 * static_cast<std::int64_t>(idx[0]);
@@ -53,12 +73,36 @@ template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
   IMPACTDEM_LANES_INLINE static T row_sign(const std::int32_t* i, const std::int32_t* j) {
     return T([&](auto l) { return i[l] > j[l] ? -1.0 : 1.0; });
   }
+  IMPACTDEM_LANES_INLINE static void store_results(const V3<T>& f, const V3<T>& u, SlotResult* r) {
+    for (int l = 0; l < static_cast<int>(T::size()); ++l)
+      r[l] = SlotResult{{f.x[l], f.y[l], f.z[l], 0.0}, {u.x[l], u.y[l], u.z[l], 0.0}};
+  }
   IMPACTDEM_LANES_INLINE static T one(const double* a, const std::int32_t* idx) {
     return T([&](auto l) { return a[idx[l]]; });
   }
   IMPACTDEM_LANES_INLINE static V3<T> three(const double* a, const std::int32_t* idx) {
     const auto component = [&](int d) { return T([&](auto l) { return a[3 * static_cast<std::int64_t>(idx[l]) + d]; }); };
     return {component(0), component(1), component(2)};
+  }
+};
+
+// The indexed loads and stores of a Twin<V>: those of G on each half.
+template <class V, class G> struct TwinGather {
+  using T = Twin<V>;
+  static constexpr int half = LaneIO<V>::lanes;
+  IMPACTDEM_LANES_INLINE static T row_sign(const std::int32_t* i, const std::int32_t* j) {
+    return {G::row_sign(i, j), G::row_sign(i + half, j + half)};
+  }
+  IMPACTDEM_LANES_INLINE static T one(const double* a, const std::int32_t* idx) {
+    return {G::one(a, idx), G::one(a, idx + half)};
+  }
+  IMPACTDEM_LANES_INLINE static V3<T> three(const double* a, const std::int32_t* idx) {
+    const V3<V> first = G::three(a, idx), second = G::three(a, idx + half);
+    return {{first.x, second.x}, {first.y, second.y}, {first.z, second.z}};
+  }
+  IMPACTDEM_LANES_INLINE static void store_results(const V3<T>& f, const V3<T>& u, SlotResult* r) {
+    G::store_results({f.x.a, f.y.a, f.z.a}, {u.x.a, u.y.a, u.z.a}, r);
+    G::store_results({f.x.b, f.y.b, f.z.b}, {u.x.b, u.y.b, u.z.b}, r + half);
   }
 };
 
@@ -82,6 +126,7 @@ IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64
     IO::store(v.y, a[1] + c);
     IO::store(v.z, a[2] + c);
   };
+  const V3<T> none = zero3<T>();
   T deepest(0.0);
   for (std::int64_t c = begin; c < end; c += IO::lanes) {
     const std::int32_t* i = s.owner + c;
@@ -94,9 +139,8 @@ IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64
     V3<T> spring = load3(s.spring, c);
     const ContactForceT<T> f = evaluate_contact(p, k, spring, T(dt));
     const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
-    store3(select(in, spring, zero3<T>()), s.spring, c);
-    store3(select(in, G::row_sign(i, j) * f.force_i, zero3<T>()), s.force, c);
-    store3(select(in, f.n_cross_fs, zero3<T>()), s.moment, c);
+    store3(select(in, spring, none), s.spring, c);
+    G::store_results(select(in, G::row_sign(i, j) * f.force_i, none), select(in, f.n_cross_fs, none), s.result + c);
     IO::store_flags(in, s.touching + c);
     deepest = lane_max(deepest, select(in, k.overlap, T(0.0)));
   }

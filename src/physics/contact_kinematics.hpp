@@ -39,7 +39,10 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, c
                                                               const V3<T>& wi, const V3<T>& wj) {
   Kinematics<T> k;
   k.distance = lane_sqrt(squared_norm(dx));
-  k.normal = dx / k.distance;
+  // n̂ = x_ij · (1/|x_ij|): one division, not three (the divider is the bed
+  // kernel's narrowest unit, docs/performance.md)
+  const T inverse_distance = T(1.0) / k.distance;
+  k.normal = dx * inverse_distance;
   k.overlap = ri + rj - k.distance;
   const V3<T> v_ij = vi - vj;
   k.overlap_rate = -dot(v_ij, k.normal);
@@ -51,7 +54,7 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, c
   const V3<T> v_c = v_ij - cross(ri * wi + rj * wj, k.normal);
   k.v_slip = v_c - dot(v_c, k.normal) * k.normal;
   // dn̂/dt = (v_ij − (v_ij·n̂) n̂)/|x_ij|
-  k.normal_rate = (v_ij + k.overlap_rate * k.normal) / k.distance;
+  k.normal_rate = (v_ij + k.overlap_rate * k.normal) * inverse_distance;
   return k;
 }
 

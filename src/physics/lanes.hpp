@@ -31,6 +31,7 @@ template <> struct LaneOps<double> {
   IMPACTDEM_LANES_INLINE static double abs(double x) { return std::fabs(x); }
   IMPACTDEM_LANES_INLINE static double max(double a, double b) { return a < b ? b : a; }
   IMPACTDEM_LANES_INLINE static double hmax(double x) { return x; }
+  IMPACTDEM_LANES_INLINE static bool any(bool m) { return m; }
 };
 template <class T> using Mask = typename LaneOps<T>::Mask;
 
@@ -43,6 +44,9 @@ template <class T> IMPACTDEM_LANES_INLINE T lane_abs(const T& x) { return LaneOp
 // the same result, so a reduction by max is bitwise thread-count independent).
 template <class T> IMPACTDEM_LANES_INLINE T lane_max(const T& a, const T& b) { return LaneOps<T>::max(a, b); }
 template <class T> IMPACTDEM_LANES_INLINE double lane_hmax(const T& x) { return LaneOps<T>::hmax(x); }
+// Whether any lane of m is set (lane_any<T>(m)): for skipping work that no
+// lane needs, a whole vector at once — the lanes' results must not depend on it.
+template <class T> IMPACTDEM_LANES_INLINE bool lane_any(const Mask<T>& m) { return LaneOps<T>::any(m); }
 
 // A 3-vector of T. Every operation is written out so that the order of the
 // roundings is the same for every T: a·b = (a_x b_x + a_y b_y) + a_z b_z.

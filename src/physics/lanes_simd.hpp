@@ -31,6 +31,7 @@ template <class Abi> struct LaneOps<stdx::simd<double, Abi>> {
   IMPACTDEM_LANES_INLINE static T abs(const T& x) { return stdx::abs(x); }
   IMPACTDEM_LANES_INLINE static T max(const T& a, const T& b) { return stdx::max(a, b); }
   IMPACTDEM_LANES_INLINE static double hmax(const T& x) { return stdx::hmax(x); }
+  IMPACTDEM_LANES_INLINE static bool any(const Mask& m) { return stdx::any_of(m); }
 };
 
 }  // namespace impactdem

@@ -62,7 +62,8 @@ IMPACTDEM_LANES_INLINE TangentialStep<T> tangential_force_step(const ContactPara
   // slip if |F_s| > μ|F_n|: F_s = −μ|F_n| ξ̂_s and |ξ_s| = μ|F_n|/k_s, i.e.
   // both scaled by μ|F_n|/|F_s| (and by exactly 1 when sticking)
   const Mask<T> slip = f2 > cap * cap;
-  const T scale = select(slip, cap / lane_sqrt(select(slip, f2, T(1.0))), T(1.0));
+  // (the division and the root only where some lane slips: the others take 1 either way)
+  const T scale = lane_any<T>(slip) ? select(slip, cap / lane_sqrt(select(slip, f2, T(1.0))), T(1.0)) : T(1.0);
   spring = spring * scale;
   return {force * scale, slip};
 }
