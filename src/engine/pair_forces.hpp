@@ -124,10 +124,12 @@ class ParticleForceSum {
   struct Sums {
     Two f01 = {}, f2 = {}, u01 = {}, u2 = {};
     inline __attribute__((always_inline)) void add(const SlotResult& r) {
-      f01 += pair_at(r.force);
-      f2 += pair_at(r.force + 2);
-      u01 += pair_at(r.moment);
-      u2 += pair_at(r.moment + 2);
+      // (records are 64-byte aligned: the loads fold into the adds)
+      const double* p = static_cast<const double*>(__builtin_assume_aligned(&r, alignof(SlotResult)));
+      f01 += pair_at(p);
+      f2 += pair_at(p + 2);
+      u01 += pair_at(p + 4);
+      u2 += pair_at(p + 6);
     }
     double force(int d) const { return d < 2 ? f01[d] : f2[0]; }
     double moment(int d) const { return d < 2 ? u01[d] : u2[0]; }

@@ -34,6 +34,14 @@ struct Gather8 {
     return {Lanes8(_mm512_i32gather_pd(i3, a, 8)), Lanes8(_mm512_i32gather_pd(i3, a + 1, 8)),
             Lanes8(_mm512_i32gather_pd(i3, a + 2, 8))};
   }
+  // The 8 contact flags as bytes from a mask register (vpmovqb), not lane
+  // by lane through the stack (the mask type has no public bit access: it
+  // goes through a select and a compare).
+  IMPACTDEM_LANES_INLINE static void store_flags(const Lanes8::mask_type& m, std::uint8_t* p) {
+    const Lanes8 flag = select(m, Lanes8(1.0), Lanes8(0.0));
+    const __mmask8 k = _mm512_cmpneq_pd_mask(static_cast<__m512d>(flag), _mm512_setzero_pd());
+    _mm512_mask_cvtepi64_storeu_epi8(p, 0xFF, _mm512_maskz_set1_epi64(k, 1));
+  }
   // The 8 records from the six component vectors: a transpose of the 8×8
   // block [F_x F_y F_z 0 u_x u_y u_z 0] in 24 shuffles, then one aligned
   // 64-byte store per slot (a whole cache line).

@@ -55,13 +55,15 @@ template <class V> struct LaneIO<Twin<V>> {
 // specialise it (hardware gathers and compares, pair_kernel_avx*.cpp); it
 // only moves and compares indices. store_results writes lane l's F and u
 // into record r[l] (pair_kernel.hpp; a kernel may specialise it with a
-// register transpose): it only moves values.
+// register transpose), store_flags the contact flags as bytes: they only
+// move values.
 template <class T> struct SlotGather;
 template <> struct SlotGather<double> {
   static double row_sign(const std::int32_t* i, const std::int32_t* j) { return i[0] > j[0] ? -1.0 : 1.0; }
   static void store_results(const V3<double>& f, const V3<double>& u, SlotResult* r) {
     *r = SlotResult{{f.x, f.y, f.z, 0.0}, {u.x, u.y, u.z, 0.0}};
   }
+  static void store_flags(bool m, std::uint8_t* p) { LaneIO<double>::store_flags(m, p); }
   static double one(const double* a, const std::int32_t* idx) { return a[idx[0]]; }
   static V3<double> three(const double* a, const std::int32_t* idx) {
     const double* p = a + 3 * static_cast<std::int64_t>(idx[0]);
@@ -76,6 +78,9 @@ template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
   IMPACTDEM_LANES_INLINE static void store_results(const V3<T>& f, const V3<T>& u, SlotResult* r) {
     for (int l = 0; l < static_cast<int>(T::size()); ++l)
       r[l] = SlotResult{{f.x[l], f.y[l], f.z[l], 0.0}, {u.x[l], u.y[l], u.z[l], 0.0}};
+  }
+  IMPACTDEM_LANES_INLINE static void store_flags(const typename T::mask_type& m, std::uint8_t* p) {
+    LaneIO<T>::store_flags(m, p);
   }
   IMPACTDEM_LANES_INLINE static T one(const double* a, const std::int32_t* idx) {
     return T([&](auto l) { return a[idx[l]]; });
@@ -103,6 +108,10 @@ template <class V, class G> struct TwinGather {
   IMPACTDEM_LANES_INLINE static void store_results(const V3<T>& f, const V3<T>& u, SlotResult* r) {
     G::store_results({f.x.a, f.y.a, f.z.a}, {u.x.a, u.y.a, u.z.a}, r);
     G::store_results({f.x.b, f.y.b, f.z.b}, {u.x.b, u.y.b, u.z.b}, r + half);
+  }
+  template <class M> IMPACTDEM_LANES_INLINE static void store_flags(const TwinMask<M>& m, std::uint8_t* p) {
+    G::store_flags(m.a, p);
+    G::store_flags(m.b, p + half);
   }
 };
 
@@ -141,7 +150,7 @@ IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64
     const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
     store3(select(in, spring, none), s.spring, c);
     G::store_results(select(in, G::row_sign(i, j) * f.force_i, none), select(in, f.n_cross_fs, none), s.result + c);
-    IO::store_flags(in, s.touching + c);
+    G::store_flags(in, s.touching + c);
     deepest = lane_max(deepest, select(in, k.overlap, T(0.0)));
   }
   return lane_hmax(deepest);
