@@ -15,7 +15,8 @@
 //   base     native_simd<double> of the baseline build (SSE2 on x86-64: 2 lanes)
 //   avx2     4 lanes, a translation unit built with -mavx2 (x86-64 only)
 //   avx512   8 lanes, -mavx512f -mfma (x86-64 only; no FMA is emitted:
-//            -ffp-contract=off), hardware gathers
+//            -ffp-contract=off), hardware gathers, two 8-lane chains
+//            interleaved (Twin, physics/lanes_twin.hpp): 16 slots per iteration
 // The engine takes the kernel named in its configuration
 // (EngineConfig::pair_kernel, the command line's --pair-kernel); "auto" is
 // the environment variable IMPACTDEM_PAIR_KERNEL if set, else the widest
