@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/particle_closing.hpp"
 #include "engine/thread_share.hpp"
 
 namespace impactdem::bed {
@@ -77,6 +78,7 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     const ParticleForceSum sum = shared_sum;
     const KickDrift kd(s, field, closing.dt, closing.new_radius);
     const bool drift = closing.drift;
+    const CloseParticles closer = particle_closer();
     DriftExtremes e;
     // this thread's particles and the slots they own (block-aligned, as
     // evaluate_pairs cuts them: the ranges tile [0, slots))
@@ -88,15 +90,9 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     static thread_local std::vector<Index> after_barrier, after_lower_tails;
     after_barrier.clear();
     after_lower_tails.clear();
-    // (always inlined: called out of line it reloads every array pointer per particle)
-    const auto close = [&](Index i) __attribute__((always_inline)) {
-      if (drift) {  // closing kick of this step, opening kick and drift of the next
-        const ParticleForceSum::Totals total = sum.total(i);
-        kd.kick_kick_drift(i, total.force, total.torque, e);
-      } else {  // closing kick only: F and τ stay
-        sum.add(i);
-        kd.kick(i);
-      }
+    // particles [from, to), or listed[from..to), closed (particle_closing.hpp)
+    const auto close = [&](const Index* listed, Index from, Index to) {
+      if (to > from) closer(sum, kd, drift, listed, from, to, e);
     };
     const auto evaluate = [&](Index from, Index to) {
       if (to > from) deepest = std::max(deepest, kernel(view, from, to, field.contact, dt_spring));
@@ -118,18 +114,27 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     // sweep has passed its row.
     // (from mine.begin + max_span on, every such slot is in this thread's rows)
     const Index checked_below = static_cast<Index>(std::min<long>(mine.end, static_cast<long>(mine.begin) + list.max_span()));
-    const auto close_ready = [&]() __attribute__((always_inline)) {
-      for (; next < mine.end; ++next) {
-        const Index row_end = list.offset[next + 1];
+    const Index* offset = list.offset.data();
+    const auto close_ready = [&]() {
+      while (next < mine.end) {
+        if (next >= checked_below && next != padding_reads) {
+          // past the head: the run of particles whose rows are evaluated (row_end ≤ done ≤ se)
+          const Index stop = static_cast<Index>(std::upper_bound(offset + next + 1, offset + mine.end + 1, done) - offset) - 1;
+          close(nullptr, next, stop);
+          next = stop;
+          if (next == mine.end || offset[next + 1] <= se) break;  // the rest waits for more slots
+        }
+        const Index row_end = offset[next + 1];
         if (row_end > se || next == padding_reads) {
           after_barrier.push_back(next);  // a slot of it is another thread's to evaluate
         } else if (next < checked_below && first_incoming(list, next, sb) < sb) {
           (handoff ? after_lower_tails : after_barrier).push_back(next);  // a slot of it is in a lower thread's row
         } else if (row_end <= done) {
-          close(next);
+          close(nullptr, next, next + 1);
         } else {
           break;
         }
+        ++next;
       }
     };
     // the particles set aside for the lower threads' tails, once those are
@@ -142,11 +147,10 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
       } else if (!tails.below_ready(me)) {
         return;
       }
-      for (; waiting < after_lower_tails.size(); ++waiting) {
-        const Index i = after_lower_tails[waiting];
-        if (list.offset[i + 1] > done) break;
-        close(i);
-      }
+      std::size_t ready = waiting;
+      while (ready < after_lower_tails.size() && offset[after_lower_tails[ready] + 1] <= done) ++ready;
+      close(after_lower_tails.data(), static_cast<Index>(waiting), static_cast<Index>(ready));
+      waiting = ready;
     };
     for (Index c = mine.begin; c < mine.end;) {
       c = std::min<Index>(mine.end, c + chunk);
@@ -158,7 +162,7 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     }
     close_handed_over(true);
 #pragma omp barrier
-    for (const Index i : after_barrier) close(i);
+    close(after_barrier.data(), 0, static_cast<Index>(after_barrier.size()));
     extremes = e;
   }
   FusedResult r;

@@ -26,6 +26,9 @@
 // particle 0 (the padding's self-pairs), wait for the barrier that ends
 // the sweep.
 //
+// The closing itself is particle_closing.hpp's (a baseline and an AVX-512
+// version of the same loop), called for runs of particles.
+//
 // Every particle is closed by the same expressions as the two-pass form
 // (evaluate_pairs, then sum_and_kick or sum_kick_kick_drift) from the same
 // slot results and state, so the bits are the same for any chunk size,

@@ -66,6 +66,28 @@ PairSlots pair_slots(const BedState& s, NeighborList& list, const ForceField& fi
 double evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& field, double dt_spring,
                       PairKernel kernel, PairForces& out, int threads);
 
+// The sum of records, as four pairs (GCC's vector extension: the baseline's
+// SSE2 registers, one packed add per pair; the second element of f2 and u2
+// is the padding). Records are 64-byte aligned: the loads fold into the adds.
+struct RecordSums {
+  using Two = double __attribute__((vector_size(16)));
+  Two f01 = {}, f2 = {}, u01 = {}, u2 = {};
+  static inline __attribute__((always_inline)) Two pair_at(const double* p) {
+    Two v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  inline __attribute__((always_inline)) void add(const SlotResult& r) {
+    const double* p = static_cast<const double*>(__builtin_assume_aligned(&r, alignof(SlotResult)));
+    f01 += pair_at(p);
+    f2 += pair_at(p + 2);
+    u01 += pair_at(p + 4);
+    u2 += pair_at(p + 6);
+  }
+  double force(int d) const { return d < 2 ? f01[d] : f2[0]; }
+  double moment(int d) const { return d < 2 ? u01[d] : u2[0]; }
+};
+
 // Pass 2 for one particle: its walls and its slots' results added to F_i,
 // τ_i (written into `s`; each add(i) touches particle i only, so threads may
 // share one object). Built once per pass and held by value: raw pointers
@@ -87,6 +109,9 @@ class ParticleForceSum {
   };
   // F_i and τ_i complete — what add(i) stores — without storing them (a
   // closing that drifts starts them over at once, engine/verlet_step.hpp).
+  // Sums: how a record is added (RecordSums above; particle_closing.cpp has
+  // a 512-bit one: the same additions, so the same bits).
+  template <class Sums = RecordSums>
   inline __attribute__((always_inline)) Totals total(Index i) const {
     Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
     const Vec3& xi = x_[i];
@@ -105,35 +130,14 @@ class ParticleForceSum {
             t_[i] + (tw + lever * Vec3(own.moment(0) + other.moment(0), own.moment(1) + other.moment(1),
                                        own.moment(2) + other.moment(2)))};
   }
+  template <class Sums = RecordSums>
   inline __attribute__((always_inline)) void add(Index i) const {
-    const Totals s = total(i);
+    const Totals s = total<Sums>(i);
     f_[i] = s.force;
     t_[i] = s.torque;
   }
 
  private:
-  // A record as four pairs (GCC's vector extension: the baseline's SSE2
-  // registers, one packed add per pair; the second element of f2 and u2 is
-  // the padding)
-  using Two = double __attribute__((vector_size(16)));
-  static inline __attribute__((always_inline)) Two pair_at(const double* p) {
-    Two v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  struct Sums {
-    Two f01 = {}, f2 = {}, u01 = {}, u2 = {};
-    inline __attribute__((always_inline)) void add(const SlotResult& r) {
-      // (records are 64-byte aligned: the loads fold into the adds)
-      const double* p = static_cast<const double*>(__builtin_assume_aligned(&r, alignof(SlotResult)));
-      f01 += pair_at(p);
-      f2 += pair_at(p + 2);
-      u01 += pair_at(p + 4);
-      u2 += pair_at(p + 6);
-    }
-    double force(int d) const { return d < 2 ? f01[d] : f2[0]; }
-    double moment(int d) const { return d < 2 ? u01[d] : u2[0]; }
-  };
   const Vec3 *x_, *v_, *w_;
   Vec3 *f_, *t_;
   const double* radius_;
