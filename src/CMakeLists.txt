@@ -56,8 +56,13 @@ endforeach()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx2.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx2")
+  # (-fschedule-insns -fsched-pressure: GCC's register-pressure-aware
+  # scheduling before allocation, off by default on x86; on the two
+  # interleaved chains it gave +5 %, docs/performance.md. Scheduling moves
+  # instructions, never changes an operation: same bits.)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx512.cpp
-    PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-Wno-maybe-uninitialized")
+    PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mfma;-Wno-maybe-uninitialized;$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns>;$<$<CXX_COMPILER_ID:GNU>:-fsched-pressure>")
   target_compile_definitions(impactdem_engine PRIVATE IMPACTDEM_X86_KERNELS=1)
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel.cpp
