@@ -62,7 +62,10 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   const Index slots = list.padded_slots();
   out.resize(slots);
   const PairSlots view = pair_slots(s, list, field, out);
-  const ParticleForceSum shared_sum(s, list, out, field, dt_spring);
+  // what closing a particle needs (particle_closing.hpp copies it into registers per run)
+  const ParticleForceSum sum(s, list, out, field, dt_spring);
+  const KickDrift kd(s, field, closing.dt, closing.new_radius);
+  const CloseParticles closer = particle_closer();
   chunk = std::max<Index>(1, chunk);
   // the padding slots are self-pairs of particle 0 (neighbor_list.hpp): it
   // is read by the last block, so it is closed after the barrier
@@ -74,11 +77,6 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   // min and max are exact: none of the reductions depends on the order
 #pragma omp parallel num_threads(threads) reduction(extremes : extremes) reduction(max : deepest)
   {
-    // this thread's own copies, held by value: their pointers stay in registers (verlet_step.hpp)
-    const ParticleForceSum sum = shared_sum;
-    const KickDrift kd(s, field, closing.dt, closing.new_radius);
-    const bool drift = closing.drift;
-    const CloseParticles closer = particle_closer();
     DriftExtremes e;
     // this thread's particles and the slots they own (block-aligned, as
     // evaluate_pairs cuts them: the ranges tile [0, slots))
@@ -92,7 +90,7 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
     after_lower_tails.clear();
     // particles [from, to), or listed[from..to), closed (particle_closing.hpp)
     const auto close = [&](const Index* listed, Index from, Index to) {
-      if (to > from) closer(sum, kd, drift, listed, from, to, e);
+      if (to > from) closer(sum, kd, closing.drift, listed, from, to, e);
     };
     const auto evaluate = [&](Index from, Index to) {
       if (to > from) deepest = std::max(deepest, kernel(view, from, to, field.contact, dt_spring));

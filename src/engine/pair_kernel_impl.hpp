@@ -41,10 +41,6 @@ template <class V> struct LaneIO<Twin<V>> {
     Half::store(v.a, p);
     Half::store(v.b, p + Half::lanes);
   }
-  template <class M> IMPACTDEM_LANES_INLINE static void store_flags(const TwinMask<M>& m, std::uint8_t* p) {
-    Half::store_flags(m.a, p);
-    Half::store_flags(m.b, p + Half::lanes);
-  }
 };
 
 // Indexed loads: lane l gets a[idx[l]] (stride 1) or component d of the

@@ -51,11 +51,14 @@ __attribute__((target("avx512f"))) void close_avx512(const ParticleForceSum& sum
 }  // namespace
 
 CloseParticles particle_closer() {
+  static const CloseParticles chosen = [] {
 #if defined(IMPACTDEM_X86_KERNELS)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return close_avx512;
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f")) return close_avx512;
 #endif
-  return close_baseline;
+    return close_baseline;
+  }();
+  return chosen;
 }
 
 }  // namespace impactdem::bed

@@ -8,7 +8,7 @@
 // three square roots and three divisions (≈ 150 cycles of latency); the
 // out-of-order core cannot hold the next chain's instructions while the
 // first waits, so the divider and the gathers idle half the time
-// (docs/performance.md, "Two chains at once"). Lane by lane the operations
+// (docs/performance.md, "Issue 10, fifth session"). Lane by lane the operations
 // are those of V, hence of double: the bits are the same as every other
 // kernel's.
 #include "physics/lanes.hpp"
