@@ -146,7 +146,7 @@ void BedEngine::advance(std::int64_t steps) {
     // the pair pass and the closing pass in one sweep (fused_pass.hpp)
     const bool last = k + 1 == steps;
     const FusedResult r = fused_pass(state_, list_, field, dt, kernel_.run, pair_forces_,
-                                     FusedClosing{!last, dt, growth_.radius_at(s + 1)}, nt);
+                                     FusedClosing{!last, dt, growth_.radius_at(s + 1)}, nt, 512, &balance_);
     pass.grains = r.deepest_overlap;
     check_overlaps(s, DriftResult{}, pass);
     if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s

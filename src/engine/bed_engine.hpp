@@ -35,6 +35,7 @@
 #include "engine/pair_forces.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/projectile.hpp"
+#include "engine/team_balance.hpp"
 
 namespace impactdem::bed {
 
@@ -132,6 +133,7 @@ class BedEngine {
   CellGrid grid_;
   NeighborList list_;
   PairForces pair_forces_;
+  TeamBalance balance_;  // the fused pass's split of the particles (team_balance.hpp)
   bool force_rebuild_ = false;
   Projectile* projectile_ = nullptr;
 };

@@ -57,7 +57,7 @@ struct TailFlags {
 }  // namespace
 
 FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
-                       PairForces& out, const FusedClosing& closing, int threads, Index chunk) {
+                       PairForces& out, const FusedClosing& closing, int threads, Index chunk, TeamBalance* balance) {
   const Index n = s.size();
   const Index slots = list.padded_slots();
   out.resize(slots);
@@ -74,14 +74,17 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   const bool handoff = tails.on;
   DriftExtremes extremes;
   double deepest = 0.0;
+  if (balance) balance->begin_pass(threads, n);
+  bool balanced = false;  // the team had the threads the balance splits for
   // min and max are exact: none of the reductions depends on the order
 #pragma omp parallel num_threads(threads) reduction(extremes : extremes) reduction(max : deepest)
   {
+    const double start = omp_get_wtime();
     DriftExtremes e;
-    // this thread's particles and the slots they own (block-aligned, as
-    // evaluate_pairs cuts them: the ranges tile [0, slots))
-    const IndexRange mine = thread_share(n);
+    // this thread's particles (team_balance.hpp) and the slots they own
+    // (block-aligned, as evaluate_pairs cuts them: the ranges tile [0, slots))
     const int me = omp_get_thread_num(), team = omp_get_num_threads();
+    const IndexRange mine = balance ? balance->range(me, team, n) : thread_share(n);
     const Index sb = mine.begin == 0 ? 0 : block_start(list, mine.begin);
     const Index se = mine.end == n ? slots : block_start(list, mine.end);
     // kept between calls: no allocation per step
@@ -159,10 +162,13 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
       close_handed_over(false);
     }
     close_handed_over(true);
+    if (balance && team == threads) balance->record(me, omp_get_wtime() - start);
+    if (me == 0) balanced = team == threads;
 #pragma omp barrier
     close(after_barrier.data(), 0, static_cast<Index>(after_barrier.size()));
     extremes = e;
   }
+  if (balance && balanced) balance->end_pass();
   FusedResult r;
   if (closing.drift) r.drift = drift_result(extremes);
   r.deepest_overlap = deepest;

@@ -33,10 +33,13 @@
 // (evaluate_pairs, then sum_and_kick or sum_kick_kick_drift) from the same
 // slot results and state, so the bits are the same for any chunk size,
 // thread count and team split (tests/unit_fused_pass.cpp); only the
-// moment each particle is closed differs.
+// moment each particle is closed differs. The split is thread_share's
+// equal counts, or a TeamBalance's (team_balance.hpp), which follows the
+// threads' busy times.
 #include "engine/neighbor_list.hpp"
 #include "engine/pair_forces.hpp"
 #include "engine/pair_kernel.hpp"
+#include "engine/team_balance.hpp"
 #include "engine/verlet_step.hpp"
 
 namespace impactdem::bed {
@@ -55,8 +58,10 @@ struct FusedResult {
 // Evaluates every slot of `list` into `out` (resized to it) with Δt_spring
 // = dt_spring, and closes every particle as `closing` says. F and τ must
 // hold what comes before the pair sums (m g or 0, projectile reactions).
-// `chunk`: particles per kernel call.
+// `chunk`: particles per kernel call. `balance`: the threads' split of the
+// particles, adjusted from the pass's timing (null: equal counts).
 FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
-                       PairForces& out, const FusedClosing& closing, int threads, Index chunk = 512);
+                       PairForces& out, const FusedClosing& closing, int threads, Index chunk = 512,
+                       TeamBalance* balance = nullptr);
 
 }  // namespace impactdem::bed

@@ -38,10 +38,12 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, c
                                                               const V3<T>& vi, const V3<T>& vj,
                                                               const V3<T>& wi, const V3<T>& wj) {
   Kinematics<T> k;
-  k.distance = lane_sqrt(squared_norm(dx));
-  // n̂ = x_ij · (1/|x_ij|): one division, not three (the divider is the bed
-  // kernel's narrowest unit, docs/performance.md)
-  const T inverse_distance = T(1.0) / k.distance;
+  const T r2 = squared_norm(dx);
+  k.distance = lane_sqrt(r2);
+  // n̂ = x_ij · (1/|x_ij|), 1/|x_ij| = |x_ij| · (1/|x_ij|²): the division
+  // runs beside the root instead of after it (one division, not three:
+  // the divider's latency bounds the bed kernel, docs/performance.md)
+  const T inverse_distance = k.distance * (T(1.0) / r2);
   k.normal = dx * inverse_distance;
   k.overlap = ri + rj - k.distance;
   const V3<T> v_ij = vi - vj;

@@ -56,16 +56,20 @@ IMPACTDEM_LANES_INLINE TangentialStep<T> tangential_force_step(const ContactPara
   // ξ_s += v_s Δt
   spring = spring + v_slip * dt;
   // trial F_s = −k_s ξ_s
-  const V3<T> force = T(-p.ks) * spring;
+  V3<T> force = T(-p.ks) * spring;
   const T cap = coulomb_cap(p, normal_force_abs);
   const T f2 = squared_norm(force);
   // slip if |F_s| > μ|F_n|: F_s = −μ|F_n| ξ̂_s and |ξ_s| = μ|F_n|/k_s, i.e.
   // both scaled by μ|F_n|/|F_s| (and by exactly 1 when sticking)
   const Mask<T> slip = f2 > cap * cap;
-  // (the division and the root only where some lane slips: the others take 1 either way)
-  const T scale = lane_any<T>(slip) ? select(slip, cap / lane_sqrt(select(slip, f2, T(1.0))), T(1.0)) : T(1.0);
-  spring = spring * scale;
-  return {force * scale, slip};
+  // (the division, the root and the scaling only where some lane of the
+  // vector slips: the others take ×1, exact, either way)
+  if (lane_any<T>(slip)) {
+    const T scale = select(slip, cap / lane_sqrt(select(slip, f2, T(1.0))), T(1.0));
+    spring = spring * scale;
+    force = force * scale;
+  }
+  return {force, slip};
 }
 
 // The same two functions on Eigen vectors (T = double), for the few-body paths.
