@@ -9,12 +9,10 @@
 #include <cstring>
 #include <vector>
 
-#include "bed/bed_protocol.hpp"
-#include "engine/bed_engine.hpp"
 #include "engine/fused_pass.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/team_balance.hpp"
-#include "engine/verlet_step.hpp"
+#include "opened_step.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;
@@ -93,29 +91,14 @@ TEST(TeamBalance, AnotherTeamOrBedStartsFromEqualCounts) {
 
 // A fused pass on a split far from equal: the same bits as on equal counts.
 TEST(TeamBalance, AFusedPassOnAnySplitGivesTheSameBits) {
-  BedSettings s;
-  s.count = 1500;
-  s.radius = 1e-3;
-  s.density = 200.0;
-  s.size = Vec3(0.02, 0.02, 0.03);
-  s.seed = 5;
-  BedEngine e(random_bed(s), engine_config(s, ContactParams{}, Vec3(0, 0, -9.8), 5e-6, 2));
-  for (const BedPhase& ph : bed_phases(s, 300, 300)) {
-    enter_phase(e, ph, s);
-    e.start_phase();
-    e.advance(ph.end - ph.begin);
-  }
-  BedState base = e.state();
-  NeighborList list = e.list();
-  kick_and_drift(base, e.field(), e.config().dt, -1.0, 1);
+  const test::Opened start = test::opened_step();
   const PairKernel kernel = resolve_pair_kernel("auto").run;
-  const Index n = base.size();
+  const Index n = start.state.size();
   const auto pass = [&](int threads, TeamBalance* balance) {
-    BedState st = base;
-    NeighborList l = list;
+    BedState st = start.state;
+    NeighborList l = start.list;
     PairForces f;
-    fused_pass(st, l, e.field(), e.config().dt, kernel, f, FusedClosing{true, e.config().dt, -1.0}, threads, 64,
-               balance);
+    fused_pass(st, l, start.field, start.dt, kernel, f, FusedClosing{true, start.dt, -1.0}, threads, 64, balance);
     return std::make_pair(st, f);
   };
   const auto [equal_state, equal_forces] = pass(1, nullptr);
