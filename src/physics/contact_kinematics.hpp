@@ -40,9 +40,9 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, c
   Kinematics<T> k;
   const T r2 = squared_norm(dx);
   k.distance = lane_sqrt(r2);
-  // n̂ = x_ij · (1/|x_ij|), 1/|x_ij| = |x_ij| · (1/|x_ij|²): the division
-  // runs beside the root instead of after it (one division, not three:
-  // the divider's latency bounds the bed kernel, docs/performance.md)
+  // n̂ = x_ij · (1/|x_ij|), 1/|x_ij| = |x_ij| · (1/|x_ij|²): one division,
+  // not three, and it runs beside the root instead of after it (a shorter
+  // chain: +1.5 % in the bed, docs/performance.md, "Issue 10, sixth session")
   const T inverse_distance = k.distance * (T(1.0) / r2);
   k.normal = dx * inverse_distance;
   k.overlap = ri + rj - k.distance;
