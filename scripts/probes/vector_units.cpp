@@ -84,9 +84,28 @@ __attribute__((noinline)) double gathers(const std::vector<double>& a, const std
   return _mm512_reduce_add_pd(_mm512_add_pd(_mm512_add_pd(s0, s1), _mm512_add_pd(s2, s3)));
 }
 
+// One chain of dependent scalar adds: its time per add is 2 cycles on a
+// core whose fast adder has that latency (how the clock is estimated where
+// the VM shows no cycle counter).
+__attribute__((noinline)) double add_chain(long n) {
+  double x = 1.0;
+  const double y = 1e-9;
+  for (long i = 0; i < n; ++i) asm volatile("vaddsd %1, %0, %0" : "+x"(x) : "x"(y));
+  return x;
+}
+
 }  // namespace
 
 int main() {
+  {
+    const long k = 400000000;
+    const double t0 = now();
+    volatile double x = add_chain(k);
+    (void)x;
+    const double per_add = (now() - t0) / k;
+    std::printf("%-28s latency %6.3f ns (a clock of %.2f GHz if that is 2 cycles)\n", "vaddsd chain", per_add * 1e9,
+                2.0 / per_add / 1e9);
+  }
   const long n = 20000000;
   const __m512d one = _mm512_set1_pd(1.0000001);
   report("vsqrtpd (8 doubles)", [](__m512d x) { return _mm512_sqrt_pd(x); }, n);
