@@ -18,6 +18,8 @@ void TeamBalance::begin_pass(int team, std::int32_t n) {
   n_ = n;
   share_.assign(static_cast<std::size_t>(team), 1.0 / team);
   busy_.assign(static_cast<std::size_t>(team), 0.0);
+  target_.assign(static_cast<std::size_t>(team), 0.0);
+  pinned_.assign(static_cast<std::size_t>(team), 0);
   passes_ = 0;
   bounds_.resize(static_cast<std::size_t>(team) + 1);  // thread_share's equal counts
   for (int t = 0; t <= team; ++t) bounds_[static_cast<std::size_t>(t)] = static_cast<std::int32_t>(long{n} * t / team);
@@ -26,7 +28,7 @@ void TeamBalance::begin_pass(int team, std::int32_t n) {
 void TeamBalance::end_pass() {
   if (++passes_ < kPasses) return;
   const std::size_t team = share_.size();
-  std::vector<double> target(team);
+  std::vector<double>& target = target_;
   double total = 0.0;
   bool measured = true;
   for (std::size_t t = 0; t < team; ++t) {
@@ -50,14 +52,16 @@ void TeamBalance::end_pass() {
 void TeamBalance::clamp_shares() {
   const double team = static_cast<double>(share_.size());
   const double lo = 0.5 / team, hi = 1.5 / team;
-  std::vector<bool> pinned(share_.size(), false);
+  std::vector<char>& pinned = pinned_;
+  pinned.assign(share_.size(), 0);
   for (std::size_t round = 0; round < share_.size(); ++round) {
     double pinned_sum = 0.0, free_sum = 0.0;
     bool changed = false;
     for (std::size_t t = 0; t < share_.size(); ++t) {
       if (!pinned[t] && (share_[t] < lo || share_[t] > hi)) {
         share_[t] = std::clamp(share_[t], lo, hi);
-        pinned[t] = changed = true;
+        pinned[t] = 1;
+        changed = true;
       }
       (pinned[t] ? pinned_sum : free_sum) += share_[t];
     }

@@ -46,6 +46,8 @@ class TeamBalance {
   std::vector<double> share_;         // fraction of the particles per thread (sum 1)
   std::vector<std::int32_t> bounds_;  // thread t: [bounds_[t], bounds_[t+1])
   std::vector<double> busy_;          // seconds per thread since the last adjustment
+  std::vector<double> target_;        // scratch of end_pass (no allocation per adjustment)
+  std::vector<char> pinned_;          // scratch of clamp_shares
   int passes_ = 0;
 };
 

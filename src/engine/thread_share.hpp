@@ -1,13 +1,14 @@
 #pragma once
 // The particles a thread works on inside a parallel region: the t-th of T
-// contiguous, nearly equal ranges of [0, n). Every per-step pass of the
-// engine uses this one partition (and the pair pass the slots these
-// particles own), so a thread keeps touching the same particles, slots and
-// cache lines from pass to pass and step to step; a dynamic or differently
-// chunked schedule moves every line between the cores' caches each pass and
-// costs more than the whole second core gains (docs/performance.md). The
-// partition never changes a result: no particle's update depends on
-// another's in these passes.
+// contiguous, nearly equal ranges of [0, n). The engine's passes use this
+// partition (and the pair pass the slots these particles own), so a thread
+// keeps touching the same particles, slots and cache lines from pass to
+// pass and step to step; a dynamic or differently chunked schedule moves
+// every line between the cores' caches each pass and costs more than the
+// whole second core gains (docs/performance.md). The step's sweep, the
+// fused pass, starts from it and moves its cut points slowly towards equal
+// busy times (team_balance.hpp). The partition never changes a result: no
+// particle's update depends on another's in these passes.
 #include <omp.h>
 
 #include <cstdint>
