@@ -8,7 +8,8 @@
 // /sys/kernel/mm/transparent_hugepage/enabled is `madvise` or `always`)
 // *before* its first touch, so new buffers are reserved, advised, then
 // filled. Memory placement only: no result depends on it
-// (docs/performance.md, "Huge pages").
+// (docs/performance.md, "Issue 10 session", "What changed, and what each
+// change measured", item 4).
 #include <cstddef>
 #include <vector>
 

@@ -23,7 +23,6 @@
 // The caller initialises F (gravity) and τ (zero) before the sum — the
 // drift pass does it — and may add other forces in between (the
 // projectile's reactions, engine/projectile.hpp).
-#include <array>
 #include <cstring>
 #include <vector>
 

@@ -5,10 +5,10 @@
 // independent dependency chains instruction by instruction.
 //
 // Why: one 8-lane evaluation is a single chain of ≈ 400 instructions through
-// three square roots and three divisions (≈ 150 cycles of latency); the
-// out-of-order core cannot hold the next chain's instructions while the
-// first waits, so the divider and the gathers idle half the time
-// (docs/performance.md, "Issue 10, fifth session"). Lane by lane the operations
+// square roots and divisions (≈ 150 cycles of latency); alone it left the
+// core idle while it waited. Two chains gave +8 % and brought the kernel to
+// ≈ 94 % of its two 512-bit ports (docs/performance.md, "Issue 10, fifth
+// session" and "sixth session"). Lane by lane the operations
 // are those of V, hence of double: the bits are the same as every other
 // kernel's.
 #include "physics/lanes.hpp"
