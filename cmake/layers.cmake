@@ -4,20 +4,24 @@
 # layering: src/CMakeLists.txt builds the targets from it, and
 # cmake/check_layers.cmake (run by every build and by the CTest test
 # `layering`) fails when a source includes a header of a layer it may not use.
-set(IMPACTDEM_LAYERS physics scene schemes engine output bed fewbody runs validation study cli)
+set(IMPACTDEM_LAYERS physics schemes scene engine provenance io checkpoint bed fewbody runs bench validation
+    integrators study cli)
 set(IMPACTDEM_LAYER_DEPS_physics "")
-set(IMPACTDEM_LAYER_DEPS_scene physics)
-set(IMPACTDEM_LAYER_DEPS_schemes scene)
+set(IMPACTDEM_LAYER_DEPS_schemes "")
+set(IMPACTDEM_LAYER_DEPS_scene physics schemes)
 set(IMPACTDEM_LAYER_DEPS_engine physics)
-set(IMPACTDEM_LAYER_DEPS_output engine scene)
-set(IMPACTDEM_LAYER_DEPS_bed engine scene output)
+set(IMPACTDEM_LAYER_DEPS_provenance "")
+set(IMPACTDEM_LAYER_DEPS_io engine scene provenance)
+set(IMPACTDEM_LAYER_DEPS_checkpoint engine io provenance)
+set(IMPACTDEM_LAYER_DEPS_bed engine scene io)
 set(IMPACTDEM_LAYER_DEPS_fewbody physics scene schemes)
-set(IMPACTDEM_LAYER_DEPS_runs bed fewbody output)
-set(IMPACTDEM_LAYER_DEPS_validation fewbody output)
+set(IMPACTDEM_LAYER_DEPS_runs bed fewbody checkpoint)
+set(IMPACTDEM_LAYER_DEPS_bench runs)
+set(IMPACTDEM_LAYER_DEPS_validation fewbody io)
+set(IMPACTDEM_LAYER_DEPS_integrators validation)
 set(IMPACTDEM_LAYER_DEPS_study runs)
-set(IMPACTDEM_LAYER_DEPS_cli study validation)
+set(IMPACTDEM_LAYER_DEPS_cli study bench integrators)
 
-# IMPACTDEM_LAYER_CLOSURE_<layer>: every layer <layer> may include, itself first.
 foreach(layer IN LISTS IMPACTDEM_LAYERS)
   set(closure ${layer})
   set(todo ${IMPACTDEM_LAYER_DEPS_${layer}})

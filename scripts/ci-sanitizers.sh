@@ -79,7 +79,7 @@ asan | asan-gcc)
 tsan)
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 "${launcher[@]}" \
     -DIMPACTDEM_TSAN=ON >/dev/null
-  cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor unit_fused_pass
+  cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_neighbor_search unit_fused_pass
   export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
   export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
   # the scalar pair kernel: the stage was validated with it, when clang-14's

@@ -4,14 +4,18 @@
 include(${PROJECT_SOURCE_DIR}/cmake/layers.cmake)
 
 set(IMPACTDEM_LIBS_physics Eigen3::Eigen)
-set(IMPACTDEM_LIBS_scene tomlplusplus::tomlplusplus)
 set(IMPACTDEM_LIBS_schemes "")
+set(IMPACTDEM_LIBS_scene tomlplusplus::tomlplusplus)
 set(IMPACTDEM_LIBS_engine OpenMP::OpenMP_CXX)
-set(IMPACTDEM_LIBS_output nlohmann_json::nlohmann_json)
+set(IMPACTDEM_LIBS_provenance "")
+set(IMPACTDEM_LIBS_io nlohmann_json::nlohmann_json)
+set(IMPACTDEM_LIBS_checkpoint nlohmann_json::nlohmann_json)
 set(IMPACTDEM_LIBS_bed nlohmann_json::nlohmann_json)
 set(IMPACTDEM_LIBS_fewbody SUNDIALS::arkode SUNDIALS::nvecserial)
 set(IMPACTDEM_LIBS_runs OpenMP::OpenMP_CXX)
+set(IMPACTDEM_LIBS_bench OpenMP::OpenMP_CXX)
 set(IMPACTDEM_LIBS_validation GSL::gsl)
+set(IMPACTDEM_LIBS_integrators "")
 set(IMPACTDEM_LIBS_study GSL::gsl)
 set(IMPACTDEM_LIBS_cli CLI11::CLI11)
 
@@ -68,20 +72,20 @@ endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")  # the same, with IMPACTDEM_NATIVE
 
-# Build identity (provenance.json, checkpoints, bench.json): output/ owns it.
-target_compile_definitions(impactdem_output PUBLIC
+# Build identity (provenance.json, checkpoints, bench.json): provenance/ owns it.
+target_compile_definitions(impactdem_provenance PUBLIC
   IMPACTDEM_VERSION="${PROJECT_VERSION}"
   IMPACTDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACTDEM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
   IMPACTDEM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 
 # The commit, at every build (cmake/git_describe.cmake): a generated source
-# of the output layer, rewritten only when `git describe` changes.
+# of the provenance layer, rewritten only when `git describe` changes.
 set(IMPACTDEM_GIT_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/git_describe.cpp)
 add_custom_target(git_describe
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${IMPACTDEM_GIT_SOURCE}
           -P ${PROJECT_SOURCE_DIR}/cmake/git_describe.cmake
   BYPRODUCTS ${IMPACTDEM_GIT_SOURCE}
   COMMENT "Reading the commit (git describe)" VERBATIM)
-target_sources(impactdem_output PRIVATE ${IMPACTDEM_GIT_SOURCE})
-add_dependencies(impactdem_output git_describe)
+target_sources(impactdem_provenance PRIVATE ${IMPACTDEM_GIT_SOURCE})
+add_dependencies(impactdem_provenance git_describe)

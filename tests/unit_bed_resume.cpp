@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runs/bed_run.hpp"
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 #include "scene/scene.hpp"
 
 #include "test_support.hpp"

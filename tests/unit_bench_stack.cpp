@@ -1,4 +1,4 @@
-// The geometry of the bench's stacked bed (runs/bench_stack.hpp): the lift
+// The geometry of the bench's stacked bed (bench/bench_stack.hpp): the lift
 // that makes two sets of spheres just touch, the mean gap it leaves, and a
 // stack of copies of a small tile — no overlap anywhere, every id once, the
 // velocities that close each interface at the same speed.
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "runs/bench_stack.hpp"
+#include "bench/bench_stack.hpp"
 
 namespace impactdem::bed {
 namespace {

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "output/output_dir.hpp"
+#include "io/output_dir.hpp"
 
 #include "test_support.hpp"
 

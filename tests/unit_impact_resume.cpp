@@ -20,8 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "output/checkpoint.hpp"
-#include "output/exit_codes.hpp"
+#include "checkpoint/checkpoint.hpp"
+#include "io/exit_codes.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "scene/scene.hpp"

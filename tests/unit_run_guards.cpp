@@ -14,7 +14,7 @@
 #include <string>
 
 #include "engine/bed_engine.hpp"
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 #include "physics/run_guards.hpp"
 #include "runs/impact_guards.hpp"
 #include "test_support.hpp"

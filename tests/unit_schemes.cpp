@@ -12,7 +12,7 @@
 #include "fewbody/integrate.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/stability.hpp"
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 #include "scene/scene_error.hpp"
 #include "schemes/scheme.hpp"
 
@@ -76,7 +76,7 @@ TEST(SchemeNames, UnknownArkodeSchemeIsRefusedNamingTheValidOnes) {
     EXPECT_NE(msg.find(name), std::string::npos) << name << " missing from: " << msg;
 }
 
-// The list in scene/integrator_names.cpp against SUNDIALS: every name loads
+// The list in schemes/integrator_names.cpp against SUNDIALS: every name loads
 // as the kind of table it is said to be, with the order it is said to have,
 // and an embedding (adaptive steps need one).
 TEST(SchemeNames, EveryArkodeTableNameIsASundialsTableOfItsOrder) {

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "scene/scene_error.hpp"
 #include "study/sweep_spec.hpp"

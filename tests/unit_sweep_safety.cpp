@@ -18,7 +18,7 @@
 #include <sstream>
 #include <thread>
 
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "test_support.hpp"
 

@@ -10,10 +10,10 @@
 
 #include "fewbody/integrate.hpp"
 #include "physics/closed_forms.hpp"
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 #include "schemes/scheme.hpp"
-#include "validation/integrator_cases.hpp"
-#include "validation/stability_scan.hpp"
+#include "integrators/integrator_cases.hpp"
+#include "integrators/stability_scan.hpp"
 
 using namespace impactdem;
 
@@ -49,7 +49,7 @@ double expected_elastic_order(IntegratorMethod m) {
 
 }  // namespace
 
-// K_crit by bisection (validation/stability_scan.hpp) within 2% of the
+// K_crit by bisection (integrators/stability_scan.hpp) within 2% of the
 // linear-stability value where one is known (Verlet 2, RK4 2√2, ...), and 0
 // for explicit Euler.
 TEST(SchemeStability, MeasuredKCriticalMatchesTheory) {

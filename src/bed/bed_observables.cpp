@@ -1,5 +1,5 @@
 #include "bed/bed_observables.hpp"
-#include "output/fnv1a.hpp"
+#include "provenance/fnv1a.hpp"
 #include "physics/contact_energy.hpp"
 
 #include <algorithm>

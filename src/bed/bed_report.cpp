@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "output/number_format.hpp"
+#include "io/number_format.hpp"
 
 namespace impactdem::bed {
 namespace {

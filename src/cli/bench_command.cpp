@@ -1,7 +1,7 @@
 // impactdem bench --grains N --steps S --threads T -o DIR
 // Times the bed engine on a dense settled bed and writes the same bed for
-// the LAMMPS peer benchmark (src/runs/bench.hpp, docs/performance.md).
-#include "runs/bench.hpp"
+// the LAMMPS peer benchmark (src/bench/bench.hpp, docs/performance.md).
+#include "bench/bench.hpp"
 #include "cli/commands.hpp"
 
 namespace impactdem::cli {

@@ -1,14 +1,14 @@
 // impactdem export-lammps RUN_DIR -o FILE
 // A settled bed (RUN_DIR/checkpoint.bin of a bed run) as a LAMMPS data file
-// (atom_style sphere, SI units; format in src/output/lammps_export.hpp).
+// (atom_style sphere, SI units; format in src/io/lammps_export.hpp).
 #include <cmath>
 #include <iostream>
 #include <numbers>
 
-#include "output/checkpoint.hpp"
-#include "output/lammps_export.hpp"
+#include "checkpoint/checkpoint.hpp"
+#include "io/lammps_export.hpp"
 #include "cli/commands.hpp"
-#include "output/output_dir.hpp"
+#include "io/output_dir.hpp"
 #include "physics/sphere.hpp"
 
 namespace impactdem::cli {

@@ -1,7 +1,7 @@
 // impactdem integrators [-o DIR] [--fast] [--schemes a,b,…] [--cases …]:
 // the integrator comparison (docs/integrators.md).
 #include "cli/commands.hpp"
-#include "validation/integrator_study.hpp"
+#include "integrators/integrator_study.hpp"
 
 namespace impactdem::cli {
 

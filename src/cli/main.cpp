@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "output/exit_codes.hpp"
+#include "io/exit_codes.hpp"
 
 namespace impactdem::cli {
 std::string join_command_line(int argc, char** argv) {

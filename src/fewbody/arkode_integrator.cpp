@@ -21,7 +21,7 @@
 #include "fewbody/arkode_model.hpp"
 #include "fewbody/arkode_stepper.hpp"
 #include "fewbody/sundials_check.hpp"
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 
 namespace impactdem {
 namespace {

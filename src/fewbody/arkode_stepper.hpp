@@ -53,7 +53,7 @@ class Stepper {
   // Right-hand-side evaluations over all restarts (difference-quotient
   // Jacobian evaluations of the implicit scheme included).
   long rhs_evals() const { return rhs_evals_; }
-  // A SUNDIALS Butcher table by name (scene/integrator_names.hpp) instead of
+  // A SUNDIALS Butcher table by name (schemes/integrator_names.hpp) instead of
   // the default of the scheme; call before the first restart().
   void use_table(std::string name) { table_ = std::move(name); }
 

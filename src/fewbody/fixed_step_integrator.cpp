@@ -14,7 +14,7 @@
 #include "fewbody/integrate.hpp"
 #include "physics/run_guards.hpp"
 #include "physics/stability.hpp"
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 #include "schemes/scheme.hpp"
 
 namespace impactdem {

@@ -7,7 +7,7 @@
 // Per lane, a simd evaluation performs exactly the IEEE operations of the
 // double one, in the same order (+ − × ÷ and √ are correctly rounded in SIMD
 // too, and the project builds with -ffp-contract=off), so both give bitwise
-// the same forces and springs (tests/unit_contact_simd.cpp).
+// the same forces and springs (tests/unit_pair_kernels.cpp).
 //
 // This header has no Eigen and every helper is always_inline: the bed compiles
 // it into translation units with ISA flags (-mavx2, -mavx512f), and no

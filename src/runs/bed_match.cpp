@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "output/json_file.hpp"
+#include "io/json_file.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {

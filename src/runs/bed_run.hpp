@@ -2,7 +2,7 @@
 // The bed run driver: growth and settling of a bed scene, with samples, snapshots, checkpoints and the report.
 #include <cstdint>
 
-#include "output/exit_codes.hpp"
+#include "io/exit_codes.hpp"
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
@@ -15,7 +15,7 @@ namespace bed {
 
 // Test hooks: stop as if killed right after step `kill_after_step` has been
 // completed and its outputs (row, snapshot, checkpoint) written; run_bed
-// then returns kExitKilled (output/exit_codes.hpp).
+// then returns kExitKilled (io/exit_codes.hpp).
 struct BedRunHooks {
   std::int64_t kill_after_step = -1;
 };

@@ -14,9 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "fewbody/integrate.hpp"
-#include "scene/integrator_names.hpp"
-#include "output/output_dir.hpp"
-#include "output/exit_codes.hpp"
+#include "schemes/integrator_names.hpp"
+#include "io/output_dir.hpp"
+#include "io/exit_codes.hpp"
 
 namespace impactdem {
 namespace {

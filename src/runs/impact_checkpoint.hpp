@@ -1,6 +1,6 @@
 #pragma once
 // The impact phase's checkpoint (docs/impact.md "Checkpoints and resume"):
-// a bed checkpoint (output/checkpoint.hpp) of kind "impact" — the grains,
+// a bed checkpoint (checkpoint/checkpoint.hpp) of kind "impact" — the grains,
 // their contact history and the engine's counters, as a bed run writes them
 // — whose phase section holds everything else the impact loop needs to
 // continue bit for bit: the projectile whole (its state, the forces of its
@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "engine/bed_engine.hpp"
-#include "output/checkpoint.hpp"
-#include "output/vtk_writer.hpp"
+#include "checkpoint/checkpoint.hpp"
+#include "io/vtk_writer.hpp"
 #include "runs/rest_rule.hpp"
 
 namespace impactdem {

@@ -19,7 +19,7 @@ bool bed_ready(const std::filesystem::path& bed_dir);
 
 // Test hook: stop as if killed right after impact step `kill_after_step`
 // has been completed and its outputs (row, snapshot, checkpoint) written;
-// run_impact_from_bed then returns kExitKilled (output/exit_codes.hpp).
+// run_impact_from_bed then returns kExitKilled (io/exit_codes.hpp).
 struct ImpactRunHooks {
   std::int64_t kill_after_step = -1;
 };

@@ -11,7 +11,7 @@ struct RunOptions {
   int threads = 0;           // 0 = all cores
   bool resume = false;       // continue from DIR's last checkpoint
   // Resume a checkpoint of other physics-relevant build options too
-  // (output/checkpoint.hpp; --resume-any-build): with a warning, never silently.
+  // (checkpoint/checkpoint.hpp; --resume-any-build): with a warning, never silently.
   bool resume_any_build = false;
   bool progress = true;      // progress lines on stderr for long runs
   std::string pair_kernel = "auto";  // bed engine's pair kernel (engine/pair_kernel.hpp); same bits for every one

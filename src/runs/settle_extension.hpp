@@ -7,11 +7,12 @@
 // its length, so the resumed run passes through the same states as a run
 // made with the new settle.steps from the start: the same bits, where the
 // old end falls on the sample grid and on vtk_every (the end of a phase
-// adds a sample and a snapshot; tests/unit_settle_extension.cpp).
+// adds a sample and a snapshot; tests/unit_bed_resume.cpp,
+// BedResume.SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart).
 #include <cstdint>
 #include <optional>
 
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem::bed {

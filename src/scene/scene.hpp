@@ -9,26 +9,9 @@
 
 #include "physics/contact_params.hpp"
 #include "physics/vec3.hpp"
+#include "schemes/integrator_method.hpp"
 
 namespace impactdem {
-
-// Few-body integrators (docs/integrators.md). verlet is the default and the
-// only one the bed engine runs; arkode is the adaptive reference; the others
-// are the fixed-step schemes of src/schemes/. Names: scene/integrator_names.hpp.
-enum class IntegratorMethod {
-  verlet,
-  arkode,
-  euler,
-  symplectic_euler,
-  position_verlet,
-  beeman,
-  gear3,
-  gear4,
-  gear5,
-  rk4,
-  forest_ruth,
-  omelyan
-};
 
 struct IntegratorSettings {
   IntegratorMethod method = IntegratorMethod::verlet;
@@ -37,7 +20,7 @@ struct IntegratorSettings {
   double atol = 1e-8;                // ARKODE absolute tolerance, dimensionless: scaled per component by
                                      // the contact length and time scales (docs/arkode.md)
   std::string scheme = "explicit";   // ARKODE: "explicit" (ERKStep), "implicit" (ARKStep DIRK), or a
-                                     // SUNDIALS Butcher table name (scene/integrator_names.hpp)
+                                     // SUNDIALS Butcher table name (schemes/integrator_names.hpp)
   bool allow_unstable_dt = false;    // override of the stability refusal
 };
 

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 #include "scene/scene.hpp"
 #include "scene/toml_section.hpp"
 

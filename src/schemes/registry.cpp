@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 #include "schemes/factories.hpp"
 
 namespace impactdem::schemes {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string_view>
 
-#include "scene/scene.hpp"
+#include "schemes/integrator_method.hpp"
 #include "schemes/second_order_system.hpp"
 
 namespace impactdem::schemes {

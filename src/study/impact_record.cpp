@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "output/json_file.hpp"
+#include "io/json_file.hpp"
 
 namespace impactdem {
 namespace {

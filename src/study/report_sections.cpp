@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <map>
 
-#include "output/gnuplot.hpp"
+#include "io/gnuplot.hpp"
 #include "study/dt_study.hpp"
 
 namespace impactdem {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "output/output_dir.hpp"
+#include "io/output_dir.hpp"
 #include "study/impact_record.hpp"
 #include "study/study_fits.hpp"
 

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <tuple>
 
-#include "output/gnuplot.hpp"
-#include "output/number_format.hpp"
-#include "output/output_dir.hpp"
+#include "io/gnuplot.hpp"
+#include "io/number_format.hpp"
+#include "io/output_dir.hpp"
 #include "study/report_sections.hpp"
 
 namespace impactdem {

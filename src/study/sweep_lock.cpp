@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "output/output_dir.hpp"
+#include "io/output_dir.hpp"
 
 namespace impactdem {
 namespace fs = std::filesystem;

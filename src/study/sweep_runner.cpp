@@ -21,12 +21,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 #include "runs/bed_match.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
-#include "output/json_file.hpp"
-#include "output/output_dir.hpp"
+#include "io/json_file.hpp"
+#include "io/output_dir.hpp"
 #include "study/sweep_lock.hpp"
 #include "study/sweep_worker.hpp"
 

@@ -11,7 +11,7 @@
 #include <toml++/toml.h>
 
 #include "bed/bed_protocol.hpp"
-#include "output/number_format.hpp"
+#include "io/number_format.hpp"
 #include "physics/sphere.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/toml_section.hpp"

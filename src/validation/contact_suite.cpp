@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "fewbody/integrate.hpp"
-#include "output/exit_codes.hpp"
-#include "output/gnuplot.hpp"
-#include "output/number_format.hpp"
-#include "output/output_dir.hpp"
+#include "io/exit_codes.hpp"
+#include "io/gnuplot.hpp"
+#include "io/number_format.hpp"
+#include "io/output_dir.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/stability.hpp"
 #include "validation/contact_cases.hpp"

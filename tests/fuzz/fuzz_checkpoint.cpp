@@ -10,8 +10,8 @@
 #include <cstring>
 #include <string>
 
-#include "output/checkpoint.hpp"
-#include "output/fnv1a.hpp"
+#include "checkpoint/checkpoint.hpp"
+#include "provenance/fnv1a.hpp"
 #include "runs/impact_checkpoint.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 // The one JSON file reader (json_file.hpp).
-#include "output/json_file.hpp"
+#include "io/json_file.hpp"
 
 #include <fstream>
 #include <stdexcept>

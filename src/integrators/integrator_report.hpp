@@ -3,8 +3,8 @@
 // `impactdem integrators` (docs/integrators.md §3).
 #include <vector>
 
-#include "validation/integrator_cases.hpp"
-#include "validation/integrator_study.hpp"
+#include "integrators/integrator_cases.hpp"
+#include "integrators/integrator_study.hpp"
 
 namespace impactdem {
 

@@ -1,4 +1,4 @@
-#include "output/lammps_export.hpp"
+#include "io/lammps_export.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -5,7 +5,7 @@
 
 #include "physics/closed_forms.hpp"
 #include "validation/contact_cases.hpp"
-#include "validation/integrator_cases_detail.hpp"
+#include "integrators/integrator_cases_detail.hpp"
 
 namespace impactdem::study_cases {
 namespace {

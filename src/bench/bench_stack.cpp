@@ -1,4 +1,4 @@
-#include "runs/bench_stack.hpp"
+#include "bench/bench_stack.hpp"
 
 #include <algorithm>
 #include <cmath>

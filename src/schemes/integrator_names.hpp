@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/scene.hpp"
+#include "schemes/integrator_method.hpp"
 
 namespace impactdem {
 

@@ -1,4 +1,4 @@
-#include "validation/stability_scan.hpp"
+#include "integrators/stability_scan.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "output/progress.hpp"
+#include "io/progress.hpp"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "runs/bench.hpp"
+#include "bench/bench.hpp"
 
 #include <sys/resource.h>
 
@@ -17,14 +17,14 @@
 #include "bed/bed_protocol.hpp"
 #include "bed/bed_report.hpp"
 #include "engine/bed_engine.hpp"
-#include "output/checkpoint.hpp"
-#include "output/lammps_export.hpp"
-#include "output/output_dir.hpp"
-#include "output/progress.hpp"
+#include "checkpoint/checkpoint.hpp"
+#include "io/lammps_export.hpp"
+#include "io/output_dir.hpp"
+#include "io/progress.hpp"
 #include "runs/bed_run.hpp"
-#include "runs/bench_stack.hpp"
+#include "bench/bench_stack.hpp"
 #include "scene/scene.hpp"
-#include "output/build_identity.hpp"
+#include "provenance/build_identity.hpp"
 
 namespace impactdem::bed {
 
@@ -134,7 +134,7 @@ BenchBed grown_bed(const BenchOptions& o, std::int64_t n, int threads) {
 // a reference velocity u applied after every step,
 //   v ← u + (1 − Δt/τ)(v − u),   ω ← (1 − Δt/τ) ω      (a force m (u − v)/τ),
 //   1. closing, `stack_close` steps: part p of the stack has u = −D_p/(T + τ) ẑ
-//      (D_p its closing distance, runs/bench_stack.hpp; T the stage's
+//      (D_p its closing distance, bench/bench_stack.hpp; T the stage's
 //      duration; it starts at v = u, and the lag τ of the drag adds u τ), so
 //      all the interfaces close together, at a speed the drag holds — not
 //      by collisions whose energy the column would then ring with;

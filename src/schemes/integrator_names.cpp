@@ -1,4 +1,4 @@
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 
 namespace impactdem {
 

@@ -10,7 +10,7 @@
 //
 // Layout (docs/bed.md): magic "IMPACTDEM-BED-CHECKPOINT\n", u32 format
 // version, u32 byte-order tag, the kind ("bed" or "impact"), the build
-// identity, the physics-relevant build options (output/build_identity.hpp),
+// identity, the physics-relevant build options (provenance/build_identity.hpp),
 // the scene hash (FNV-1a 64 of the resolved scene TOML), the scene path,
 // payload size and FNV-1a 64 checksum, then the payload.
 // Resume refuses a checkpoint of another format, kind or scene, and one of
@@ -24,9 +24,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/bed_engine.hpp"
-#include "output/build_identity.hpp"
-#include "output/checkpoint_codec.hpp"
-#include "output/vtk_writer.hpp"
+#include "provenance/build_identity.hpp"
+#include "checkpoint/checkpoint_codec.hpp"
+#include "io/vtk_writer.hpp"
 
 namespace impactdem::bed {
 

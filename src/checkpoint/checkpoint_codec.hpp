@@ -2,7 +2,7 @@
 // The byte codec of checkpoints (docs/bed.md "Checkpoints and resume"): one
 // visitor per section writes (Writer) or reads (Reader) the fields in file
 // order, so every field list exists once. The bed payload's visitor lives
-// in output/checkpoint.cpp; the impact phase's section in
+// in checkpoint/checkpoint.cpp; the impact phase's section in
 // runs/impact_checkpoint.cpp.
 //
 // The kinds of field:
@@ -23,7 +23,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "output/fnv1a.hpp"
+#include "provenance/fnv1a.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem::bed {
@@ -38,7 +38,7 @@ class CheckpointError : public std::runtime_error {
 // checkpoint is never held in memory whole (docs/performance.md, memory).
 struct HashSink {
   std::uint64_t size = 0;
-  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis (output/fnv1a.hpp)
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis (provenance/fnv1a.hpp)
   void put(const char* p, std::size_t n) {
     hash = fnv1a(p, n, hash);
     size += n;

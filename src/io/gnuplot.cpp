@@ -1,9 +1,9 @@
-#include "output/gnuplot.hpp"
+#include "io/gnuplot.hpp"
 
 #include <cstdlib>
 #include <iostream>
 
-#include "output/output_dir.hpp"
+#include "io/output_dir.hpp"
 
 namespace impactdem {
 

@@ -1,6 +1,6 @@
 // impactdem integrators: the runs, the references, the fits
 // (docs/integrators.md §3). The report is integrator_report.cpp's.
-#include "validation/integrator_study.hpp"
+#include "integrators/integrator_study.hpp"
 
 #include <gsl/gsl_fit.h>
 
@@ -11,11 +11,11 @@
 #include <stdexcept>
 
 #include "fewbody/integrate.hpp"
-#include "scene/integrator_names.hpp"
+#include "schemes/integrator_names.hpp"
 #include "schemes/scheme.hpp"
-#include "validation/integrator_cases.hpp"
-#include "validation/integrator_report.hpp"
-#include "validation/stability_scan.hpp"
+#include "integrators/integrator_cases.hpp"
+#include "integrators/integrator_report.hpp"
+#include "integrators/stability_scan.hpp"
 
 namespace impactdem {
 namespace {

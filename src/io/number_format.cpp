@@ -1,5 +1,5 @@
 // The one number formatter of the outputs (number_format.hpp).
-#include "output/number_format.hpp"
+#include "io/number_format.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "runs/stop_note.hpp"
+#include "runs/resume_note.hpp"
 
 namespace impactdem {
 

@@ -1,10 +1,10 @@
-#include "output/vtk_writer.hpp"
+#include "io/vtk_writer.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "output/number_format.hpp"
-#include "output/output_dir.hpp"
+#include "io/number_format.hpp"
+#include "io/output_dir.hpp"
 
 namespace impactdem::bed {
 namespace {

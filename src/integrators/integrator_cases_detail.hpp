@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "validation/integrator_cases.hpp"
+#include "integrators/integrator_cases.hpp"
 
 namespace impactdem::study_cases {
 

@@ -1,6 +1,6 @@
 // The build identity and the physics-relevant build options
 // (docs/reliability.md, "Checkpoints across builds").
-#include "output/build_identity.hpp"
+#include "provenance/build_identity.hpp"
 
 #include <cfloat>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The geometry of the bench's stacked bed (runs/bench.hpp, docs/performance.md
+// The geometry of the bench's stacked bed (bench/bench.hpp, docs/performance.md
 // "The stacked bench bed"): k copies of one settled tile of n grains, one on
 // top of the other, without overlap, and with the velocities that close the
 // gaps between them in a known number of steps.
@@ -22,7 +22,7 @@
 //     interface has D = Δz − that height to close (the cap its own D_cap,
 //     counted from the cut plane of its bottom, a bulk cut), and part p of
 //     the stack must come down by p D (the cap by (k − 1) D + D_cap) —
-//     the relaxation (runs/bench.cpp) drives every part down by its
+//     the relaxation (bench/bench.cpp) drives every part down by its
 //     distance at once, so the k interfaces close together instead of in a
 //     cascade of free falls (copy i would land at √(2 g i gap), the top one
 //     after 3× the first one's fall time: ≈ 8600 steps of 5 µs at 1 mm).

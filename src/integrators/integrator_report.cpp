@@ -1,12 +1,12 @@
-#include "validation/integrator_report.hpp"
+#include "integrators/integrator_report.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
-#include "output/gnuplot.hpp"
-#include "output/output_dir.hpp"
+#include "io/gnuplot.hpp"
+#include "io/output_dir.hpp"
 
 namespace impactdem {
 namespace {

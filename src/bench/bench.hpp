@@ -10,7 +10,7 @@
 //      grain) instead of bursting when the lid goes (docs/bed.md). A bed of
 //      k × `tile` grains (k ≥ 2, e.g. 207,360 = 10 × 20,736) is k copies of
 //      the settled tile stacked without overlap under a cap made of the
-//      tile's own surface (runs/bench_stack.hpp), driven together and
+//      tile's own surface (bench/bench_stack.hpp), driven together and
 //      relaxed under gravity with a drag for `relax` steps: the paper's
 //      25 cm bed (5.35 contacts per grain, φ = 0.614) in minutes instead of
 //      a 20-minute growth. Beds are cached in DIR; `--bed` takes a run's
@@ -41,7 +41,7 @@ struct BenchOptions {
   std::int64_t prep_settle = 30000;
   std::int64_t tile = 20736;           // beds of k × tile grains (k ≥ 2) are stacked copies of the tile
   std::int64_t relax = 3000;           // relaxation steps of the stacked bed (closing, then damped)
-  double stack_quantile = 0.97;        // tile grains above this quantile of z: its crust (runs/bench_stack.hpp)
+  double stack_quantile = 0.97;        // tile grains above this quantile of z: its crust (bench/bench_stack.hpp)
   std::int64_t stack_close = 1000;     // of which the first steps drive the copies together
   double relax_damping = 1e-3;         // τ [s] of the relaxation's drag
   std::uint64_t seed = 1;

@@ -1,10 +1,10 @@
-#include "output/checkpoint.hpp"
+#include "checkpoint/checkpoint.hpp"
 
 #include <fstream>
 #include <sstream>
 
-#include "output/fnv1a.hpp"
-#include "output/output_dir.hpp"
+#include "provenance/fnv1a.hpp"
+#include "io/output_dir.hpp"
 
 namespace impactdem::bed {
 namespace {

@@ -2,7 +2,7 @@
 // systems from contact_cases() (validation/contact_cases.cpp); their closed
 // forms are those of physics/closed_forms.hpp. Conventions: n̂ from j to i,
 // SI units, Table 1 contact parameters unless said.
-#include "validation/integrator_cases.hpp"
+#include "integrators/integrator_cases.hpp"
 
 #include <cmath>
 #include <limits>
@@ -11,7 +11,7 @@
 
 #include "physics/closed_forms.hpp"
 #include "validation/contact_cases.hpp"
-#include "validation/integrator_cases_detail.hpp"
+#include "integrators/integrator_cases_detail.hpp"
 
 namespace impactdem::study_cases {
 

@@ -1,4 +1,4 @@
-#include "output/output_dir.hpp"
+#include "io/output_dir.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "output/build_identity.hpp"
+#include "provenance/build_identity.hpp"
 
 namespace impactdem {
 
