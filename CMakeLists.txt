@@ -19,8 +19,9 @@ if(IMPACTDEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   # -O1, as the AddressSanitizer documentation advises: with the sanitizers
-  # GCC's -O3 compiles about 5x slower (106 s against 20 s for
-  # tests/unit_impact_resume.cpp), which was most of CI's time
+  # GCC's -O3 takes several times as long to compile the large test files
+  # (tests/unit_impact_resume.cpp the longest), and compiling is most of
+  # CI's time (docs/reliability.md)
   set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
 endif()
 option(IMPACTDEM_TSAN "Build with the thread sanitizer (clang + libomp; docs/reliability.md)" OFF)

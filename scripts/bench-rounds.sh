@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Alternating benchmark rounds, impactdem against LAMMPS on the same beds, in
-# one session (docs/performance.md). Absolute figures drift with the load of
-# this shared machine: quote the medians and the same-round ratios.
+# one sitting (docs/performance.md, "Rounds against LAMMPS"). Absolute figures
+# drift with the load of this shared machine: quote the medians and the
+# same-round ratios.
 # usage: scripts/bench-rounds.sh [ROUNDS=3] [ROUNDS_207K=2] [STEPS=1000]
 #   the 20k bed is prepared (then cached) in $BENCH_DIR/b20k, the 207k bed
 #   (10 stacked copies of the 20k bed, `bench --grains 207360`) in

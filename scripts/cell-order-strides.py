@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """How far apart in memory the engine's cell orders put neighbouring cells
-(docs/performance.md, "The cell order").
+(docs/performance.md, "Cell order").
 
 For a grid of NX x NY x NZ cells (periodic in x and y, as engine/cell_grid.cpp)
 and each candidate order, counts the pairs of neighbouring cells (the 13

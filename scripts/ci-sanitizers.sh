@@ -8,10 +8,10 @@
 #                                   stages), less its multi-minute end-to-end runs (below).
 #                                   .ci/run runs this stage.
 #   scripts/ci-sanitizers.sh asan-gcc  the same tier with GCC -O1 + ASan/UBSan (build-asan);
-#                                   not in CI (its own library build added ≈ 4 min).
+#                                   not in CI (a second sanitized library build).
 #   scripts/ci-sanitizers.sh tsan   clang-14 + TSan + libomp with Archer (build-tsan): the
-#                                   determinism tests, on the scalar pair kernel (as validated;
-#                                   the clang-14 SIMD bug is worked around: docs/reliability.md).
+#                                   determinism tests, on the scalar pair kernel (the threads
+#                                   and their data are the same for every kernel).
 #                                   .ci/run runs this stage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -52,9 +52,8 @@ asan | asan-gcc)
   # and the end-to-end runs below: whole bed and impact runs of a minute or
   # more each under ASan, which repeat code paths the tier's smaller tests
   # run under ASan too (the checkpoint codecs, the resume and sweep logic);
-  # all of them run in the Release stage. Measured 16 Dec 2026 (load ≈ 4):
-  # without the first nine the tier's tests took 885 CPU-s, 465 of
-  # them in the last six (docs/reliability.md).
+  # all of them run in the Release stage (their cost under ASan:
+  # docs/reliability.md, "Sanitizers and fuzzing").
   heavy=(
     BedResume.SigkillAtAnyMomentResumesIdentically
     BedResume.KilledRunsResumeToIdenticalOutputs
@@ -82,9 +81,9 @@ tsan)
   cmake --build build-tsan -j "$jobs" --target unit_bed_determinism unit_bed_neighbor unit_fused_pass
   export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
   export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"
-  # the scalar pair kernel: the stage was validated with it, when clang-14's
-  # SIMD kernels were still wrong (NaN; worked around since, docs/reliability.md);
-  # the thread structure (what TSan checks) is the same for every kernel
+  # the scalar pair kernel, the one this stage is validated with: the thread
+  # structure (what TSan checks) is the same for every kernel
+  # (docs/reliability.md, "Sanitizers and fuzzing")
   export IMPACTDEM_PAIR_KERNEL=scalar
   OMP_WAIT_POLICY=passive ctest --test-dir build-tsan --output-on-failure -j 1 -R 'BedDeterminism|NeighborSearch|FusedPass' \
     -E 'SameBitsForEveryPairKernel'

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The settling study at the paper's scale (issue 11 item 5, docs/validation.md
+# The settling study at the paper's scale (docs/validation.md
 # "How long to settle the paper bed"): the paper bed of scripts/paper-fig5.sh
 # (WORK_DIR/bed; the study's was made with SETTLE_STEPS=30000, the paper's
 # settling) settled on to K × 3·10⁴ steps for each K given (ascending), each

@@ -1,4 +1,4 @@
-// STREAM-like triad a = b + 3 c on arrays far larger than the cache (docs/performance.md, roofline).
+// STREAM-like triad a = b + 3 c on arrays far larger than the cache (docs/performance.md, "Memory bandwidth").
 // g++ -O3 -march=native -fopenmp scripts/triad.cpp -o triad && OMP_NUM_THREADS=2 ./triad [N=25e6 doubles per array] [REPEATS=10]
 #include <omp.h>
 #include <chrono>

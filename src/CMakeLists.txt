@@ -51,15 +51,16 @@ endforeach()
 # so the build stays portable. Bitwise the same results on every path. (-mfma
 # only because Eigen's headers refuse -mavx512f without it; with
 # -ffp-contract=off GCC emits no FMA for our expressions — checked with
-# objdump, docs/performance.md; GCC 12's simd header warns spuriously there
-# about its masked sqrt.)
+# objdump, docs/performance.md, "Pair kernels"; GCC 12's simd header warns
+# spuriously there about its masked sqrt.)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx2.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx2")
   # (-fschedule-insns -fsched-pressure: GCC's register-pressure-aware
-  # scheduling before allocation, off by default on x86; on the two
-  # interleaved chains it gave +5 %, docs/performance.md. Scheduling moves
-  # instructions, never changes an operation: same bits.)
+  # scheduling before allocation, off by default on x86, which spreads the
+  # two interleaved chains' instructions without spilling registers,
+  # docs/performance.md, "Pair kernels". Scheduling moves instructions,
+  # never changes an operation: same bits.)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx512.cpp
     PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-mfma;-Wno-maybe-uninitialized;$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns>;$<$<CXX_COMPILER_ID:GNU>:-fsched-pressure>")

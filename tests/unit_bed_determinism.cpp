@@ -1,4 +1,4 @@
-// Bitwise reproducibility (issue 3 §4): the state after a few hundred steps
+// Bitwise reproducibility (docs/bed.md, "Determinism"): the state after a few hundred steps
 // of growth and settling hashes the same for 1, 2, 3 and 4 threads, and the
 // fused step equals the split one.
 #include <gtest/gtest.h>

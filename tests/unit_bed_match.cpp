@@ -118,8 +118,8 @@ TEST(BedMatch, RunRefusesAStaleBedAndNamesTheKey) {
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_EQ(slurp(dir / "out" / "bed" / "summary.json"), bed_summary);
   const std::string summary = slurp(dir / "out" / "summary.json");
-  // the fields the old check missed (settle steps, skin, gravity, box
-  // height, growth steps, Δt), each a clear refusal
+  // every field the bed depends on beyond the grains (settle steps, skin,
+  // gravity, box height, growth steps, Δt), each a clear refusal
   const std::vector<std::pair<std::string, std::string>> stale = {
       {"settle.steps=601", "settle.steps = 600, this scene has 601"},
       {"bed.skin=0.3e-3", "bed.skin = 0.00020000000000000001, this scene has 0.00029999999999999997"},

@@ -1,4 +1,4 @@
-// Checkpoint and resume (issue 3 §5): a run killed at any moment resumes
+// Checkpoint and resume (docs/bed.md, "Checkpoints and resume"): a run killed at any moment resumes
 // from its last checkpoint and ends with files identical to an
 // uninterrupted run — also across thread counts — and a checkpoint of
 // another scene, format, physics-relevant build options or a damaged file is

@@ -52,7 +52,7 @@ TEST(RestRule, ProjectileThatTrulyStopsEndsByTheSpeedRuleWhereItStopped) {
 
 // A bed that still creeps at c = 3 mm/s carries the projectile (its speed
 // tends to c): the relative-speed rule ends the run; the depth rule does not
-// (c · 20 ms = 60 µm > 1e-3 × 3.1 cm), and neither did the old absolute rule
+// (c · 20 ms = 60 µm > 1e-3 × 3.1 cm), and neither would an absolute rule
 // (|v| < 1.8 mm/s). Were the grains around it at rest, it would not be at rest.
 TEST(RestRule, ProjectileRidingACreepingBedEndsByItself) {
   const double c = 3e-3, u0 = 1.0, a = 16.0, t1 = (u0 - c) / a;  // decelerates to c at t1 = 0.0623 s

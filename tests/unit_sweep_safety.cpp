@@ -139,8 +139,8 @@ class SweepSafety : public ::testing::Test {
 
 // Killed before the bed's first checkpoint (checkpoints are off by default:
 // only the final one), the bed directory holds vtk/ and nothing to resume
-// from. It used to be "resumed" ("no checkpoint to resume from") and every
-// case on it skipped on every retry.
+// from. It must start afresh: "resuming" it fails ("no checkpoint to resume
+// from"), and every case on it would be skipped on every retry.
 TEST_F(SweepSafety, BedKilledBeforeItsFirstCheckpointStartsAfresh) {
   const fs::path out = dir_ / "s";
   const pid_t pid = start(sweep(out) + " --quiet --bed rho0200 >/dev/null 2>&1");

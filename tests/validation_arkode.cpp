@@ -454,7 +454,7 @@ TEST(arkodeFriction, ObliqueImpactSticking) {
   const double jn = m * (vn + s.v[0].z());
   EXPECT_LT(jt, c.scene.contact.mu * jn);
   EXPECT_GT(jt, 0.0);
-  // the normal motion does not feel the tangential force: e as before
+  // the normal motion does not feel the tangential force: e is the normal law's closed form
   EXPECT_LT(rel(ep.restitution(), closed_form::restitution(c.scene.contact)), 1e-6);
 }
 

@@ -1,4 +1,4 @@
-// Stiff and extreme single contacts (issue 2 §7): each either runs with a
+// Stiff and extreme single contacts (docs/model.md, "Validity"): each either runs with a
 // bounded error (restitution inside the band derived for its Δt) or stops
 // with the guard's message. Verlet runs at the recommended Δt_safe.
 #include <gtest/gtest.h>

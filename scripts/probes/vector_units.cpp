@@ -1,5 +1,5 @@
 // Throughput and latency of the AVX-512 operations the bed kernel is made
-// of, on this machine (docs/performance.md, "Issue 10, sixth session").
+// of, on this machine (docs/performance.md, "Probes of the machine").
 // Not part of the build; needs a CPU with AVX-512F:
 //   g++ -O2 -march=native -ffp-contract=off scripts/probes/vector_units.cpp -o /tmp/vector_units && /tmp/vector_units
 // Throughput: several independent chains, time per operation; latency:
@@ -15,7 +15,8 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// 1/√x by a bit-level guess and four Newton steps (the probe that was not kept).
+// 1/√x by a bit-level guess and four Newton steps (the division-free
+// alternative to vsqrtpd + vdivpd: docs/performance.md, "Tried and not kept").
 inline __m512d rsqrt_newton(__m512d x) {
   const __m512i guess = _mm512_sub_epi64(_mm512_set1_epi64(0x5fe6eb50c7b537a9LL), _mm512_srli_epi64(_mm512_castpd_si512(x), 1));
   __m512d y = _mm512_castsi512_pd(guess);

@@ -88,8 +88,8 @@ nlohmann::json summary_json(const BedAssessment& a, const BedRunFacts& f) {
   j["neighbor_builds"] = f.builds;
   j["spatial_sorts"] = f.sorts;
   j["failure"] = f.failure ? nlohmann::json(f.failure->message) : nlohmann::json(nullptr);
-  // The two fields that measure the machine, not the bed:
-  // (this session: a resumed run reports the steps it ran itself)
+  // The two fields that measure the machine, not the bed, over this
+  // process's own steps (a resumed run counts from its checkpoint):
   j["wall_seconds"] = f.wall_seconds;
   j["particle_steps_per_second"] =
       f.wall_seconds > 0.0 ? static_cast<double>(f.grains) * static_cast<double>(f.session_steps) / f.wall_seconds

@@ -1,6 +1,7 @@
 // impactdem bench --grains N --steps S --threads T -o DIR
 // Times the bed engine on a dense settled bed and writes the same bed for
-// the LAMMPS peer benchmark (src/runs/bench.hpp, docs/performance.md).
+// the LAMMPS peer benchmark (src/runs/bench.hpp, docs/performance.md,
+// "The bench").
 #include "runs/bench.hpp"
 #include "cli/commands.hpp"
 

@@ -22,7 +22,7 @@
 // EngineError naming the step. The extremes come from the passes that
 // already touch the data (a max per W slots in the pair kernel, a min and a
 // max of z per grain in the drift), so the guard costs a few instructions
-// per grain-step (docs/performance.md, "Issue 13").
+// per grain-step (docs/performance.md, "Per-step guards").
 // Everything is a pure function of the state and the list, so results are
 // bitwise independent of the thread count.
 #include <cstdint>

@@ -29,11 +29,11 @@ void CellGrid::build(const std::vector<Vec3>& x, const PeriodicBox& box, double 
   // from the floor up, each layer row by row. A particle's neighbours lie
   // within one layer (nx·ny cells, ≈ 1800 grains on the paper's box) of it
   // in memory at any bed height, so the partner window of the pair pass and
-  // the sums stays inside the L2 cache; the two-row tiles that spanned the
-  // bed's whole height put every neighbour across a tile edge a whole tile
-  // away (≈ 13,000 grains at 207k) and cost 3.9 L2 misses per grain-step
-  // there (docs/performance.md, "The cell order"). The spatial sort follows
-  // this order.
+  // the sums stays inside the L2 cache (2 MiB ≈ 3,000 grains of state,
+  // slots and records). An order of tiles spanning the bed's whole height
+  // would put every neighbour across a tile edge a whole tile away in
+  // memory (≈ 13,000 grains at 207k), beyond L2 (docs/performance.md,
+  // "Cell order"). The spatial sort follows this order.
   const int nc = cell_count();
 
   // Stable counting sort of the particle indices by cell.

@@ -19,9 +19,9 @@
 // thread's range share slots with the tail of the range below (the rows
 // of its last max_span particles): each thread evaluates that tail first
 // and flags it (release/acquire), and the thread above closes its head as
-// soon as every lower tail is flagged, early in its own sweep — instead of
-// after the barrier, which had left the lower thread idle while the upper
-// one closed a whole cell layer (≈ 10 % of a thread's particles at 20k).
+// soon as every lower tail is flagged, early in its own sweep, so the lower
+// thread does not sit idle at the barrier while the upper one closes a
+// whole cell layer (at 20k grains, a tenth of a thread's particles).
 // Only a particle whose row runs into the next thread's slots, and
 // particle 0 (the padding's self-pairs), wait for the barrier that ends
 // the sweep.

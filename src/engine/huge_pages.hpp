@@ -8,8 +8,7 @@
 // /sys/kernel/mm/transparent_hugepage/enabled is `madvise` or `always`)
 // *before* its first touch, so new buffers are reserved, advised, then
 // filled. Memory placement only: no result depends on it
-// (docs/performance.md, "Issue 10 session", "What changed, and what each
-// change measured", item 4).
+// (docs/performance.md, "Huge pages").
 #include <cstddef>
 #include <vector>
 

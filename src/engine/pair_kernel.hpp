@@ -32,7 +32,7 @@ namespace impactdem::bed {
 // A slot's results, one cache line per slot, so a particle's force sum
 // adds whole records — one 512-bit add, or four 128-bit ones on the
 // baseline — instead of six scalar loads and adds from six arrays
-// (docs/performance.md, "Issue 10, fifth session"):
+// (docs/performance.md, "Slot records"):
 //   force   F, the force on the lower-index one of i, j — F_i if i < j,
 //           else −F_i (F_i on i, −F_i on j) [N]
 //   moment  u = n̂ × F_s [N]: τ_i = −R_i u, τ_j = −R_j u

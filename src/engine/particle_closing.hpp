@@ -5,12 +5,12 @@
 // loop is compiled twice: for the baseline, and with
 // __attribute__((target("avx512f"))) for CPUs that have it, where a slot's
 // 64-byte record is added as one 512-bit vector instead of four 128-bit
-// ones (the sums are half of the closing's instructions, and the closing
-// runs at ≈ 3.3 instructions per cycle: docs/performance.md). Lane by lane
-// the additions are the same, in the same order, so both give the same
-// bits. Everything else the loop calls is inlined into each version or is
-// the baseline's own out-of-line code (the rare wall contact): no code
-// compiled for AVX-512 can be reached from elsewhere.
+// ones (the sums are half of the closing's instructions, and the closing is
+// bound by its instruction count: docs/performance.md, "The fused pass").
+// Lane by lane the additions are the same, in the same order, so both give
+// the same bits. Everything else the loop calls is inlined into each
+// version or is the baseline's own out-of-line code (the rare wall
+// contact): no code compiled for AVX-512 can be reached from elsewhere.
 #include "engine/pair_forces.hpp"
 #include "engine/verlet_step.hpp"
 

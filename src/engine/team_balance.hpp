@@ -4,10 +4,9 @@
 // work when the bed is not uniform along the memory order — the cell order
 // runs from the floor up (cell_grid.cpp), so the first thread has the
 // floor's grains, each with a wall contact, and full coordination, and the
-// last one the free surface, where grains have fewer neighbours. On the
-// 20k bench bed (about four grain layers) the second thread waited ≈ 10 %
-// of each step at the barrier (docs/performance.md, "Issue 10, sixth
-// session").
+// last one the free surface, where grains have fewer neighbours, and the
+// thread with less work waits at the barrier that ends the pass
+// (docs/performance.md, "Team balance").
 //
 // Every kPasses passes the shares are set half-way towards those that would
 // have made the threads' busy times equal, taking each thread's particles to

@@ -5,10 +5,11 @@
 // keeps touching the same particles, slots and cache lines from pass to
 // pass and step to step; a dynamic or differently chunked schedule moves
 // every line between the cores' caches each pass and costs more than the
-// whole second core gains (docs/performance.md). The step's sweep, the
-// fused pass, starts from it and moves its cut points slowly towards equal
-// busy times (team_balance.hpp). The partition never changes a result: no
-// particle's update depends on another's in these passes.
+// whole second core gains (docs/performance.md, "Thread ranges"). The
+// step's sweep, the fused pass, starts from it and moves its cut points
+// slowly towards equal busy times (team_balance.hpp). The partition never
+// changes a result: no particle's update depends on another's in these
+// passes.
 #include <omp.h>
 
 #include <cstdint>

@@ -56,7 +56,7 @@ struct DriftExtremes {
 // settings, taken once per pass and held by value in each thread: through
 // BedState's vectors every store, and the rare out-of-line wall contact,
 // makes the compiler reload each array's address (docs/performance.md,
-// "Issue 10, fifth session").
+// "The fused pass").
 struct KickDrift {
   KickDrift(BedState& s, const ForceField& field, double dt, double new_radius)
       : x(s.x.data()), v(s.v.data()), w(s.w.data()), f(s.f.data()), t(s.t.data()), radius(s.radius.data()),

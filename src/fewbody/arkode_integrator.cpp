@@ -65,10 +65,9 @@ double kinetic_energy(const FewBodySystem& sys, const FewBodyState& s) {
 // The growth of E above E(0) an ARKODE run of a dissipative scene may show,
 // as a fraction of its energy scale (docs/arkode.md "Energy guard"): the
 // reference path must be accurate, so one part per million, whatever the
-// tolerances. Measured: Dormand–Prince (the default) never above 10⁻¹⁵ (every
-// contact-suite case at rtol 10⁻³…10⁻¹², every validation scene at rtol up
-// to 1); Heun–Euler 2(1) on an undamped bounce 3·10⁻⁸ at rtol 10⁻³,
-// 6·10⁻⁵ at 0.1.
+// tolerances: far above the default scheme's growth at any tolerance, and
+// below a loose low-order pair's (the measurements: docs/arkode.md, "5.
+// Step-size cap and guards").
 constexpr double kArkodeEnergyGrowthTolerance = 1e-6;
 
 bool all_finite(const std::vector<double>& y) {

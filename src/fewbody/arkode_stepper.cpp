@@ -60,15 +60,13 @@ void Stepper::create(double t, int n) {
   // y_ already holds the initial state (restart copied it)
   if (scheme_ == Scheme::explicit_rk) {
     mem_ = sundials_check_ptr(ERKStepCreate(rhs_callback, t, y_, ctx_), "ERKStepCreate");
-    // Dormand–Prince 5(4). Measured on the binary contacts of
-    // tests/validation_arkode.cpp, it gives a global error of about rtol
-    // with the fewest RHS evaluations of ARKODE 6.4's tables: at rtol 1e-10,
-    // 96 steps and 1e-10 restitution error, against 298 steps and 4e-8 for
-    // Verner 6(5) and 61 steps (13 stages each) and 2e-10 for Fehlberg 7(8),
-    // which however lost accuracy in gross sliding (8e-6 on v_t') and
-    // failed on the spinning pair, where the slip direction is stiff.
-    // Its degree-4 Hermite dense output (ARKODE caps the degree at q−1)
-    // locates the events.
+    // Dormand–Prince 5(4): on the binary contacts of
+    // tests/validation_arkode.cpp, a global error of about rtol with the
+    // fewest RHS evaluations of ARKODE 6.4's tables that stay accurate in
+    // gross sliding and on the spinning pair, where the slip direction is
+    // stiff (the comparison: docs/arkode.md, "3. Schemes"). Its degree-4
+    // Hermite dense output (ARKODE caps the degree at q−1) locates the
+    // events.
     if (table_.empty())
       sundials_check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
     else

@@ -10,9 +10,9 @@ namespace {
 
 // What the compiler predefines for this translation unit, which gets the
 // flags every other file gets (CMAKE_CXX_FLAGS and add_compile_options; only
-// the two pair-kernel files add ISA flags, docs/performance.md). GCC defines
-// each macro when the option of the same name is in effect; -ffast-math
-// turns them all on. (-frounding-math is not here: in the default
+// the two pair-kernel files add ISA flags, docs/performance.md, "Pair
+// kernels"). GCC defines each macro when the option of the same name is in
+// effect; -ffast-math turns them all on. (-frounding-math is not here: in the default
 // round-to-nearest mode, which this code never changes, it only forbids
 // optimisations and changes no result. -fno-trapping-math and
 // -fno-math-errno change no value either.)

@@ -43,7 +43,7 @@ struct RunRecord {
   double energy_reference = 0.0;         // settle-phase energy guard reference [J]
   bool has_energy_reference = false;
   // No wall-clock time here: a checkpoint is a pure function of the scene,
-  // so its bytes are the same for every thread count and every session.
+  // so its bytes are the same for every thread count and every run.
 };
 
 // A checkpoint's fields by reference: what a running engine writes without

@@ -35,7 +35,8 @@ class CheckpointError : public std::runtime_error {
 
 // Byte sinks of the Writer. A payload is encoded twice — once into a
 // HashSink (its size and FNV-1a for the header), once into the file — so a
-// checkpoint is never held in memory whole (docs/performance.md, memory).
+// checkpoint is never held in memory whole (docs/performance.md, "Memory
+// per grain").
 struct HashSink {
   std::uint64_t size = 0;
   std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis (output/fnv1a.hpp)

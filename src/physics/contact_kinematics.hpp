@@ -41,8 +41,9 @@ IMPACTDEM_LANES_INLINE Kinematics<T> sphere_sphere_kinematics(const V3<T>& dx, c
   const T r2 = squared_norm(dx);
   k.distance = lane_sqrt(r2);
   // n̂ = x_ij · (1/|x_ij|), 1/|x_ij| = |x_ij| · (1/|x_ij|²): one division,
-  // not three, and it runs beside the root instead of after it (a shorter
-  // chain: +1.5 % in the bed, docs/performance.md, "Issue 10, sixth session")
+  // not three, and it runs beside the root instead of after it: the
+  // dependency chain through the divider is shorter (docs/performance.md,
+  // "Pair kernels")
   const T inverse_distance = k.distance * (T(1.0) / r2);
   k.normal = dx * inverse_distance;
   k.overlap = ri + rj - k.distance;

@@ -5,12 +5,11 @@
 // independent dependency chains instruction by instruction.
 //
 // Why: one 8-lane evaluation is a single chain of ≈ 400 instructions through
-// square roots and divisions (≈ 150 cycles of latency); alone it left the
-// core idle while it waited. Two chains gave +8 % and brought the kernel to
-// ≈ 94 % of its two 512-bit ports (docs/performance.md, "Issue 10, fifth
-// session" and "sixth session"). Lane by lane the operations
-// are those of V, hence of double: the bits are the same as every other
-// kernel's.
+// square roots and divisions (≈ 150 cycles of latency), more than the core
+// can hold in flight while it waits; a second, independent chain fills
+// those cycles (docs/performance.md, "Pair kernels"). Lane by lane the
+// operations are those of V, hence of double: the bits are the same as
+// every other kernel's.
 #include "physics/lanes.hpp"
 
 namespace impactdem {

@@ -129,7 +129,7 @@ BenchBed grown_bed(const BenchOptions& o, std::int64_t n, int threads) {
   return r;
 }
 
-// The stack's relaxation (docs/performance.md "The stacked bench bed"):
+// The stack's relaxation (docs/performance.md, "The bench beds"):
 // gravity on, no lid, the scene's contact law untouched, and a drag towards
 // a reference velocity u applied after every step,
 //   v ← u + (1 − Δt/τ)(v − u),   ω ← (1 − Δt/τ) ω      (a force m (u − v)/τ),
@@ -142,9 +142,11 @@ BenchBed grown_bed(const BenchOptions& o, std::int64_t n, int threads) {
 //      the load of the upper copies travels down and compresses the lower
 //      ones. τ = 1 ms is about critical for the lowest mode of a 25 cm column.
 // The drag is part of the preparation only: the timed run is plain dynamics
-// from rest, as LAMMPS's. (Measured, docs/performance.md: copies started at
-// i V and left to collide ring for thousands of steps; a column quenched
-// grain by grain, v_i = 0 where F_i·v_i < 0, loses nine in ten contacts.)
+// from rest, as LAMMPS's. (Not collisions: copies left to collide store
+// their approach energy in the column, which rings for thousands of steps;
+// not a quench grain by grain, v_i = 0 where F_i·v_i < 0: it stops a grain
+// while its neighbours still move, and the compressed contacts throw the
+// column apart. docs/performance.md, "The bench beds".)
 struct Relaxation {
   double contacts_per_grain = 0.0, kinetic_to_potential = 0.0;
 };

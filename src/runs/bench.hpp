@@ -1,7 +1,8 @@
 #pragma once
 // `impactdem bench`: the engine's speed on a dense settled bed, in a form
 // the peer benchmark (/work/shared/bench/peer-bench.sh, LAMMPS
-// gran/hooke/history) runs on the very same bed (docs/performance.md):
+// gran/hooke/history) runs on the very same bed (docs/performance.md,
+// "The bench"):
 //   1. the bed: the scene's grain, contact law, gravity, Δt and box
 //      (scenes/paper.toml by default), N grains grown and settled by the
 //      bed run itself (runs/bed_run.hpp) in a lid box of height
@@ -11,9 +12,10 @@
 //      k × `tile` grains (k ≥ 2, e.g. 207,360 = 10 × 20,736) is k copies of
 //      the settled tile stacked without overlap under a cap made of the
 //      tile's own surface (runs/bench_stack.hpp), driven together and
-//      relaxed under gravity with a drag for `relax` steps: the paper's
-//      25 cm bed (5.35 contacts per grain, φ = 0.614) in minutes instead of
-//      a 20-minute growth. Beds are cached in DIR; `--bed` takes a run's
+//      relaxed under gravity with a drag for `relax` steps: a bed of the
+//      paper's 25 cm depth and density (docs/performance.md, "The bench
+//      beds") for a few thousand steps of the whole column, not a growth
+//      and settling of it. Beds are cached in DIR; `--bed` takes a run's
 //      settled checkpoint instead;
 //   2. write it as bed.lammps.data;
 //   3. start from those positions at rest with no contact history (what

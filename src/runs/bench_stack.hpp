@@ -1,6 +1,6 @@
 #pragma once
-// The geometry of the bench's stacked bed (runs/bench.hpp, docs/performance.md
-// "The stacked bench bed"): k copies of one settled tile of n grains, one on
+// The geometry of the bench's stacked bed (runs/bench.hpp, docs/performance.md,
+// "The bench beds"): k copies of one settled tile of n grains, one on
 // top of the other, without overlap, and with the velocities that close the
 // gaps between them in a known number of steps.
 //

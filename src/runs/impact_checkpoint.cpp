@@ -44,7 +44,7 @@ void visit_impact(Io& io, R& r) {
     io.field(v.depth);
     io.field(v.rule);
   });
-  io.field(r.energy_reference);  // the energy guard's E₀ and scale: a resumed run guards as before
+  io.field(r.energy_reference);  // the energy guard's E₀ and scale: a resumed run guards as if never stopped
   io.optional(r.energy_scale, [](Io& io, auto& x) { io.field(x); });
 }
 

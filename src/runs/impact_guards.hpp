@@ -20,11 +20,9 @@
 namespace impactdem {
 
 // Allowed growth of E above its value at the start of the impact, as a
-// fraction of the energy scale (below). From measurement (docs/impact.md
-// "Impact guards"): on stable impacts E never exceeded E₀ at any step, and
-// Verlet's oscillation (the largest rise above the lowest E so far) was
-// 2·10⁻⁵ of the scale at Δt = 5 µs and 6.4·10⁻³ at 0.98 Δt_crit; unstable
-// Δt (1.1–2.3 Δt_crit) passed 1 % within 2–2400 steps.
+// fraction of the energy scale (below): above Verlet's own oscillation on
+// stable impacts up to Δt_crit, below what an unstable Δt reaches within
+// a few thousand steps (the measurements: docs/impact.md "Impact guards").
 inline constexpr double kImpactEnergyGrowthTolerance = 1e-2;
 
 // E of the state, split as the guard reports it [J]; `grains` are the bed's

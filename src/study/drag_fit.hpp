@@ -1,6 +1,6 @@
 #pragma once
-// The depth-linear drag model of issue 11 / docs/validation.md, fitted to the
-// final depths D(u₀) of one projectile at several impact speeds. SI units.
+// The depth-linear drag model (docs/validation.md, "Fig. 5 at the paper's
+// scale"), fitted to the final depths D(u₀) of one projectile at several impact speeds. SI units.
 //
 //   m z̈ = m g − k z,   z(0) = 0, ż(0) = u₀   (z: depth, positive downward)
 //

@@ -1,5 +1,6 @@
 #pragma once
-// impactdem reproduce: the whole study end to end (issue 4 §5).
+// impactdem reproduce: the whole study end to end (docs/impact.md, "The
+// whole study").
 //   1. three sweeps as one pool of runs (beds and common cases once), in DIR/study/:
 //      INPUTS/<scale>-mass-speed.toml  the mass × speed grid
 //      INPUTS/<scale>-density.toml     the grain-density series

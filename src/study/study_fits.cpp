@@ -143,7 +143,7 @@ nlohmann::json fits_to_json(const StudyFits& f) {
                                  {"intercept", num(m.fit.intercept)},
                                  {"intercept_stderr", num(m.fit.intercept_stderr)}, {"r2", num(m.fit.r2)},
                                  {"n", m.fit.n}, {"residuals", m.fit.residuals}};
-    nlohmann::json e = unweighted;  // the top-level fields: the unweighted fit, as before ensembles
+    nlohmann::json e = unweighted;  // the top-level fields: the unweighted fit (docs/impact.md, "Fits and report")
     e["grain_density"] = m.grain_density;
     e["speed"] = m.speed;
     e["mass"] = m.points.x;

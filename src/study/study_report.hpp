@@ -1,5 +1,5 @@
 #pragma once
-// The study report (issue 4 §4): Markdown with PNG plots beside it.
+// The study report (docs/impact.md, "Fits and report"): Markdown with PNG plots beside it.
 #include <filesystem>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Running a sweep (issue 4 §2). Layout of the sweep directory DIR:
+// Running a sweep (docs/impact.md, "Sweeps"). Layout of the sweep directory DIR:
 //   DIR/sweep-<file stem>.json     the cases (ids, parameters, overrides)
 //   DIR/beds/<bed_id>/             one settled bed per grain density (a bed
 //                                  run: checkpoint, summary, provenance)

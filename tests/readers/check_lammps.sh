@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Read an impactdem LAMMPS data file with LAMMPS itself (Debian's lammps:
-# read_data, then run 0 with the granular pair style of docs/performance.md)
+# read_data, then run 0 with the granular pair style of docs/performance.md,
+# "Machine and build")
 # and check the atom count and the periodic box against the scene's own
 # values. usage: check_lammps.sh DATA GRAINS LX LY    exit 0 ok, 1 mismatch, 77 no LAMMPS
 set -euo pipefail
