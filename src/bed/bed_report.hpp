@@ -44,8 +44,8 @@ struct BedRunFacts {
   std::int64_t grains = 0, steps = 0, growth_steps = 0, settle_steps = 0;
   double dt = 0.0, dt_critical = 0.0;
   std::int64_t builds = 0, sorts = 0;
-  double wall_seconds = 0.0;       // this session (a resumed run counts from its checkpoint)
-  std::int64_t session_steps = 0;  // steps this session ran
+  double wall_seconds = 0.0;       // of this process (a resumed run counts from its checkpoint)
+  std::int64_t session_steps = 0;  // steps this process ran
   std::optional<RunFailure> failure;  // the run stopped early (empty: it ran to the end)
 };
 

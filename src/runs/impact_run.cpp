@@ -430,8 +430,8 @@ struct ImpactFacts {
   const nlohmann::json& bed_summary;
   const ImpactProgress& record;
   double dt, final_depth;
-  double wall_seconds;          // this session's (a resumed run: since the resume)
-  std::int64_t session_steps;   // impact steps this session
+  double wall_seconds;          // of this process (a resumed run: since the resume)
+  std::int64_t session_steps;   // impact steps this process ran
   const ImpactOutcome& outcome;
   const RestDetector& rest;
 };
