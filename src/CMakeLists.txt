@@ -57,10 +57,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx2.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx2")
   # (-fschedule-insns -fsched-pressure: GCC's register-pressure-aware
-  # scheduling before allocation, off by default on x86, which spreads the
-  # two interleaved chains' instructions without spilling registers,
-  # docs/performance.md, "Pair kernels". Scheduling moves instructions,
-  # never changes an operation: same bits.)
+  # scheduling before allocation, off by default on x86, which orders the
+  # two interleaved chains' instructions with their register pressure in
+  # view, docs/performance.md, "Pair kernels". Scheduling moves
+  # instructions, never changes an operation: same bits.)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/pair_kernel_avx512.cpp
     PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-mfma;-Wno-maybe-uninitialized;$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns>;$<$<CXX_COMPILER_ID:GNU>:-fsched-pressure>")
