@@ -43,6 +43,15 @@ add_test(NAME layering_catches_engine_including_scene
           -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_probe.cmake)
 set_tests_properties(layering layering_catches_engine_including_scene PROPERTIES LABELS unit TIMEOUT 60)
 
+# Every doc heading and file that code and docs cite exists
+# (cmake/check_doc_citations.cmake), and the check fails on one that does not.
+add_test(NAME doc_citations
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_citations.cmake)
+add_test(NAME doc_citations_catch_a_missing_heading
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/citation_probe
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_citations_probe.cmake)
+set_tests_properties(doc_citations doc_citations_catch_a_missing_heading PROPERTIES LABELS unit TIMEOUT 60)
+
 # The OpenMP dynamic-team test interposes libgomp's GOMP_parallel (dlsym RTLD_NEXT).
 if(TARGET unit_omp_dynamic)
   target_link_libraries(unit_omp_dynamic PRIVATE ${CMAKE_DL_LIBS})

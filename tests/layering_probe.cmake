@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-# Copies src/ to WORK, plants `#include "scene/scene.hpp"` (and one of io/)
+# Copies src/ to WORK, plants `#include "scene/scene.hpp"`
 # in an engine file, and requires cmake/check_layers.cmake to fail naming it.
 file(REMOVE_RECURSE ${WORK})
 file(COPY ${SRC}/ DESTINATION ${WORK}/src)
