@@ -1,4 +1,4 @@
-// The rest rule (docs/impact.md, "Rest") on synthetic histories with known
+// The rest rule (docs/impact.md, "Choices the paper leaves open", Rest) on synthetic histories with known
 // answers: a projectile that truly stops, one that rides a creeping bed, one
 // that keeps moving, and the measured paper-scale impact replayed with the
 // creep that followed it; the shell velocity on a hand-made bed; the scene

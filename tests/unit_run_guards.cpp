@@ -1,4 +1,4 @@
-// Run guards (docs/bed.md "Run guards", docs/impact.md "Impact guards",
+// Run guards (docs/bed.md "Protocol", docs/impact.md "Impact guards",
 // docs/arkode.md): the bed engine's overlap guard at every step, not only at
 // samples; what a stopped run says is left to resume from; the impact
 // phase's energy guard.

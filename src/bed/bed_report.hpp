@@ -17,7 +17,7 @@
 
 namespace impactdem::bed {
 
-// At rest (docs/bed.md "At rest"): kinetic energy (translation + rotation)
+// At rest (docs/bed.md "Protocol"): kinetic energy (translation + rotation)
 // ≤ this × the bed's potential energy Σ m |g| z above the floor.
 inline constexpr double kRestRatio = 1e-6;
 // kRestRatio as the reports print it ("1e-6").

@@ -15,7 +15,7 @@
 // Step 4 and step 1 of the next step run in one pass unless a sample falls
 // between.
 //
-// Guards at every step (docs/bed.md "Run guards"): after step 1 the
+// Guards at every step (docs/bed.md "Protocol"): after step 1 the
 // positions must be finite, and after step 3 no overlap — grain–grain,
 // grain–floor, grain–lid, projectile–grain — may exceed kMaxOverlapFraction
 // (physics/run_guards.hpp) of the grain radius; otherwise advance() throws

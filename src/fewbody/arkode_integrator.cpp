@@ -63,7 +63,7 @@ double kinetic_energy(const FewBodySystem& sys, const FewBodyState& s) {
 }
 
 // The growth of E above E(0) an ARKODE run of a dissipative scene may show,
-// as a fraction of its energy scale (docs/arkode.md "Energy guard"): the
+// as a fraction of its energy scale (docs/arkode.md "5. Step-size cap and guards"): the
 // reference path must be accurate, so one part per million, whatever the
 // tolerances: far above the default scheme's growth at any tolerance, and
 // below a loose low-order pair's (the measurements: docs/arkode.md, "5.
@@ -125,7 +125,7 @@ class ArkodeDriver {
     if (res_.samples.empty() || res_.samples.back().t < t_) res_.samples.push_back({t_, model_.particles(e_)});
   }
   void finish();
-  // The energy guard (docs/arkode.md "Energy guard"): the stop, if the state
+  // The energy guard (docs/arkode.md "5. Step-size cap and guards"): the stop, if the state
   // in e_ at t has more energy than the run started with, past the bound.
   std::optional<RunFailure> energy_growth(double t);
 

@@ -44,7 +44,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Energy guard in settling (docs/bed.md "Run guards"): E = KE + PE + elastic
+// Energy guard in settling (docs/bed.md "Protocol"): E = KE + PE + elastic
 // may not rise above its value at the start of settling by more than this
 // fraction of that energy's scale.
 constexpr double kEnergyGrowthTolerance = 1e-2;
@@ -75,7 +75,7 @@ void validate(const Scene& scene) {
   if (b.count > 2000000000) throw SceneError(f + ": [bed] count: at most 2e9 grains");
 }
 
-// The run guards of a bed sample (docs/bed.md "Run guards"): finite
+// The run guards of a bed sample (docs/bed.md "Protocol"): finite
 // energies, the overlap guard (physics/run_guards.hpp) and, under gravity,
 // the energy guard against the reference taken when the phase began.
 std::optional<RunFailure> check_bed_guards(const BedObservables& o, std::int64_t step, double t, const BedPhase& phase,

@@ -436,7 +436,7 @@ struct ImpactFacts {
   const RestDetector& rest;
 };
 
-// summary.json of an impact (its fields: docs/scenes.md "Outputs").
+// summary.json of an impact (its fields: docs/impact.md "Outputs of an impact run").
 nlohmann::json impact_summary(const ImpactFacts& f) {
   const BedSettings& b = *f.scene.bed;
   const ProjectileSettings& ps = *f.scene.projectile;

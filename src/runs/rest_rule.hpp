@@ -1,5 +1,5 @@
 #pragma once
-// When is the projectile at rest? (docs/impact.md, "Rest"). Pure functions on
+// When is the projectile at rest? (docs/impact.md, "Choices the paper leaves open", Rest). Pure functions on
 // a short history of samples, so the rule is testable without a bed:
 //
 //   (a) relative speed: |v_p| < speed  and  |v_p − v̄_shell| < relative_speed

@@ -1,6 +1,6 @@
 #pragma once
 // What a run stopped by a guard leaves to resume from, said truthfully in its
-// last message (docs/bed.md "Run guards"): the checkpoint it wrote last, or
+// last message (docs/bed.md "Protocol"): the checkpoint it wrote last, or
 // that there is none and why.
 #include <cstdint>
 #include <filesystem>

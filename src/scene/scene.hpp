@@ -62,7 +62,7 @@ struct PhaseSettings {
   std::int64_t steps = 0;
 };
 
-// The rule that says the projectile is at rest (docs/impact.md, "Rest"):
+// The rule that says the projectile is at rest (docs/impact.md, "Choices the paper leaves open", Rest):
 // (a) |v_p| < speed and |v_p − v̄_shell| < relative_speed, both for `window`
 //     (v̄_shell: mean velocity of the grains whose centres lie within
 //     (1 + shell)·R_p of the projectile's centre), or

@@ -264,7 +264,7 @@ void apply_override(toml::table& root, const std::string& text, const std::strin
   sec->as_table()->insert_or_assign(key, *parsed.get("v"));
 }
 
-// [impact] rest_* keys: the constants of the rest rule (docs/impact.md, "Rest").
+// [impact] rest_* keys: the constants of the rest rule (docs/impact.md, "Choices the paper leaves open", Rest).
 void read_rest(TomlSection& s, RestSettings& r) {
   if (s.read("rest_speed", r.speed)) s.check_positive("rest_speed", r.speed);
   if (s.read("rest_relative_speed", r.relative_speed)) s.check_positive("rest_relative_speed", r.relative_speed);
