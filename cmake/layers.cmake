@@ -4,14 +4,15 @@
 # layering: src/CMakeLists.txt builds the targets from it, and
 # cmake/check_layers.cmake (run by every build and by the CTest test
 # `layering`) fails when a source includes a header of a layer it may not use.
-set(IMPACTDEM_LAYERS physics scene schemes engine output bed fewbody runs validation study cli)
+set(IMPACTDEM_LAYERS physics guards scene schemes engine output bed fewbody runs validation study cli)
 set(IMPACTDEM_LAYER_DEPS_physics "")
+set(IMPACTDEM_LAYER_DEPS_guards physics)
 set(IMPACTDEM_LAYER_DEPS_scene physics)
 set(IMPACTDEM_LAYER_DEPS_schemes scene)
-set(IMPACTDEM_LAYER_DEPS_engine physics)
+set(IMPACTDEM_LAYER_DEPS_engine physics guards)
 set(IMPACTDEM_LAYER_DEPS_output engine scene)
 set(IMPACTDEM_LAYER_DEPS_bed engine scene output)
-set(IMPACTDEM_LAYER_DEPS_fewbody physics scene schemes)
+set(IMPACTDEM_LAYER_DEPS_fewbody physics guards scene schemes)
 set(IMPACTDEM_LAYER_DEPS_runs bed fewbody output)
 set(IMPACTDEM_LAYER_DEPS_validation fewbody output)
 set(IMPACTDEM_LAYER_DEPS_study runs)

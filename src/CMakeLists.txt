@@ -4,6 +4,7 @@
 include(${PROJECT_SOURCE_DIR}/cmake/layers.cmake)
 
 set(IMPACTDEM_LIBS_physics Eigen3::Eigen)
+set(IMPACTDEM_LIBS_guards "")
 set(IMPACTDEM_LIBS_scene tomlplusplus::tomlplusplus)
 set(IMPACTDEM_LIBS_schemes "")
 set(IMPACTDEM_LIBS_engine OpenMP::OpenMP_CXX)

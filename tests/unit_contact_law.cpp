@@ -5,6 +5,7 @@
 
 #include "physics/closed_forms.hpp"
 #include "physics/contact_force.hpp"
+#include "physics/sphere.hpp"
 #include "physics/stability.hpp"
 
 using namespace impactdem;
@@ -35,7 +36,7 @@ TEST(ClosedForms, PaperValues) {
   EXPECT_NEAR(closed_form::restitution(p), 0.5, 1e-15);
   // Derived numbers (docs/model.md "Stability"): grain mass 8.38e-7 kg, m* = 4.19e-7 kg, loading
   // half-period (π/2) sqrt(m*/(1.6 k)) ≈ 25 µs (given to 2 digits).
-  const double m = 4.0 / 3.0 * M_PI * 1e-9 * 200.0;
+  const double m = sphere_mass(1e-3, 200.0);
   EXPECT_NEAR(m, 8.38e-7, 0.005e-7);
   const double m_eff = closed_form::effective_mass(m, m);
   EXPECT_NEAR(0.5 * M_PI / closed_form::loading_frequency(p, m_eff), 25e-6, 0.5e-6);

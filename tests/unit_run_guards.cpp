@@ -1,7 +1,8 @@
-// Run guards (docs/bed.md "Run guards", docs/impact.md "Impact guards",
-// docs/arkode.md): the bed engine's overlap guard at every step, not only at
-// samples; what a stopped run says is left to resume from; the impact
-// phase's energy guard.
+// Run guards (docs/model.md "Validity", docs/bed.md "Run guards",
+// docs/impact.md "Impact guards", docs/arkode.md): the guard module
+// (src/guards/) against hand computations; the bed engine's overlap guard at
+// every step, not only at samples; what a stopped run says is left to resume
+// from; the impact phase's energy guard.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,8 +15,10 @@
 #include <string>
 
 #include "engine/bed_engine.hpp"
+#include "fewbody/system.hpp"
+#include "guards/run_guards.hpp"
 #include "output/checkpoint.hpp"
-#include "physics/run_guards.hpp"
+#include "physics/sphere.hpp"
 #include "runs/impact_guards.hpp"
 #include "test_support.hpp"
 
@@ -25,6 +28,83 @@ using impactdem::test::slurp;
 
 using namespace impactdem;
 using namespace impactdem::bed;
+
+// ---- The guard module (src/guards/) ----
+
+// kMaxOverlapFraction = 0.5: against R = 1 mm the limit is 0.5 mm, and the
+// guard trips only past it.
+TEST(GuardModule, OverlapLimitIsTheFractionOfTheRadius) {
+  EXPECT_EQ(kMaxOverlapFraction, 0.5);
+  EXPECT_EQ(overlap_limit(1e-3), 5e-4);
+  EXPECT_FALSE(overlap_too_deep(5e-4, 1e-3));
+  EXPECT_TRUE(overlap_too_deep(5.0001e-4, 1e-3));
+  EXPECT_EQ(overlap_past_grain_limit(6e-4, 1e-3), "of 0.0006 m exceeds 0.5 of the grain radius (0.001 m)");
+}
+
+TEST(GuardModule, DissipativeMeansDampedOrFrictional) {
+  ContactParams c;
+  c.gamma_n = 0.0;
+  c.mu = 0.0;
+  EXPECT_FALSE(is_dissipative(c));
+  c.gamma_n = 0.6;
+  EXPECT_TRUE(is_dissipative(c));
+  c.gamma_n = 0.0;
+  c.mu = 0.1;
+  EXPECT_TRUE(is_dissipative(c));
+}
+
+// E_ref = 2 J, S = 10 J, tolerance 0.1: E up to 3 J holds, past it not; a
+// NaN or infinite E never holds; the scale widens only upwards; rebase
+// moves the reference.
+TEST(GuardModule, EnergyGuardAllowsToleranceTimesScale) {
+  EnergyGuard g(2.0, 10.0);
+  EXPECT_EQ(g.allowed_growth(0.1), 1.0);
+  EXPECT_TRUE(g.holds(3.0, 0.1));
+  EXPECT_FALSE(g.holds(3.0 + 1e-12, 0.1));
+  EXPECT_TRUE(g.holds(-5.0, 0.1));
+  EXPECT_FALSE(g.holds(std::nan(""), 0.1));
+  EXPECT_FALSE(g.holds(INFINITY, 0.1));
+  g.widen_scale(4.0);
+  EXPECT_EQ(g.scale(), 10.0);
+  g.widen_scale(20.0);
+  EXPECT_EQ(g.scale(), 20.0);
+  EXPECT_TRUE(g.holds(4.0, 0.1));
+  g.rebase(4.0);
+  EXPECT_EQ(g.reference(), 4.0);
+  EXPECT_FALSE(g.holds(6.0 + 1e-12, 0.1));
+}
+
+// A 1 mm sphere of 200 kg/m³ moving at 1 m/s and spinning at 1000 rad/s:
+// m = 8.3776e-7 kg, I = (2/5) m R² = 3.3510e-13 kg m², ½ m v² = 4.1888e-7 J,
+// ½ I ω² = 1.6755e-7 J. The kinetic energy every guard counts has both, and
+// so does the scale the few-body guards widen by: a growth of 5·10⁻⁸ J
+// holds at tolerance 0.1 only because the rotation counts
+// (0.1 · 4.1888e-7 = 4.19e-8 J < 5e-8 J < 0.1 · 5.8643e-7 = 5.86e-8 J).
+TEST(GuardModule, RotationEnergyCounts) {
+  const double m = sphere_mass(1e-3, 200.0), inertia = sphere_inertia(m, 1e-3);
+  EXPECT_NEAR(m, 8.37758e-7, 1e-12);
+  EXPECT_NEAR(inertia, 3.35103e-13, 1e-18);
+  const Vec3 v(1.0, 0, 0), w(0, 0, 1000.0);
+  EXPECT_NEAR(body_kinetic_energy(m, inertia, v, Vec3::Zero()), 4.18879e-7, 1e-12);
+  EXPECT_NEAR(body_kinetic_energy(m, inertia, Vec3::Zero(), w), 1.67552e-7, 1e-12);
+  EXPECT_NEAR(body_kinetic_energy(m, inertia, v, w), 5.86431e-7, 1e-12);
+
+  FewBodySystem sys;
+  sys.radius = {1e-3};
+  sys.mass = {m};
+  sys.inertia = {inertia};
+  FewBodyState s;
+  s.x = {Vec3::Zero()};
+  s.v = {v};
+  s.w = {w};
+  EXPECT_EQ(kinetic_energy(sys, s), body_kinetic_energy(m, inertia, v, w));
+  EnergyGuard g(0.0, 0.0);
+  g.widen_scale(kinetic_energy(sys, s));
+  EXPECT_TRUE(g.holds(5e-8, kContactEnergyTolerance));
+  EnergyGuard translation_only(0.0, 0.0);
+  translation_only.widen_scale(body_kinetic_energy(m, inertia, v, Vec3::Zero()));
+  EXPECT_FALSE(translation_only.holds(5e-8, kContactEnergyTolerance));
+}
 
 namespace {
 
@@ -117,7 +197,7 @@ std::optional<std::string> advance_error(BedEngine& e, std::int64_t steps) {
 TEST(StepGuards, OverlapIsCaughtAtTheStepItHappensBetweenSamples) {
   for (const Kind kind : {Kind::grains, Kind::floor, Kind::projectile}) {
     SCOPED_TRACE(name(kind));
-    const double limit = kMaxOverlapFraction * kR;
+    const double limit = overlap_limit(kR);
     Collision one = collision(kind);
     std::int64_t caught = -1;
     for (std::int64_t step = 1; step <= 1000 && caught < 0; ++step) {

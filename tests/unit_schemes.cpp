@@ -11,6 +11,7 @@
 
 #include "fewbody/integrate.hpp"
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 #include "physics/stability.hpp"
 #include "scene/integrator_names.hpp"
 #include "scene/scene_error.hpp"
@@ -98,7 +99,7 @@ TEST(SchemeNames, ArkodeTableRunsWithEventLocation) {
   // separation events still give e to 1e-6.
   FewBodySystem sys;
   sys.gravity = Vec3::Zero();
-  const double r = 1e-3, m = 4.0 / 3.0 * M_PI * r * r * r * 200.0;
+  const double r = 1e-3, m = sphere_mass(r, 200.0);
   for (int k = 0; k < 2; ++k) {
     sys.radius.push_back(r);
     sys.mass.push_back(m);
@@ -128,7 +129,7 @@ TEST(SchemeNames, ArkodeTableRunsWithEventLocation) {
 // message naming its own limit; explicit Euler is refused at any Δt.
 TEST(SchemeStability, RunTimeCheckUsesTheSchemesOwnLimit) {
   FewBodySystem sys;
-  const double r = 1e-3, m = 4.0 / 3.0 * M_PI * r * r * r * 200.0;
+  const double r = 1e-3, m = sphere_mass(r, 200.0);
   sys.radius = {r};
   sys.mass = {m};
   sys.inertia = {0.4 * m * r * r};

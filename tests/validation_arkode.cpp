@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -18,6 +17,7 @@
 #include "fewbody/integrate.hpp"
 #include "fewbody/system.hpp"
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem {
@@ -27,8 +27,6 @@ constexpr double grain_radius = 1e-3;
 constexpr double grain_density = 200.0;
 constexpr double projectile_radius = 0.0075;  // diameter 1.5 cm
 constexpr double projectile_density = 6394.0; // 11.3 g
-
-double sphere_mass(double r, double rho) { return 4.0 / 3.0 * std::numbers::pi * r * r * r * rho; }
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 

@@ -4,10 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "fewbody/integrate.hpp"
+#include "guards/overlap_guard.hpp"
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 #include "physics/stability.hpp"
 #include "validation/verlet_band.hpp"
 
@@ -27,12 +28,12 @@ FewBodySystem binary_system(const Extreme& x) {
   sys.contact.gamma_n = x.gamma_n;
   sys.contact.mu = x.mu;
   sys.gravity = Vec3::Zero();
-  const double r = 1e-3, m = 4.0 / 3.0 * std::numbers::pi * r * r * r * 200.0;
+  const double r = 1e-3, m = sphere_mass(r, 200.0);
   for (double mass : {m, m * x.mass_ratio}) {
     // the heavy partner keeps R = 1 mm (its density carries the ratio)
     sys.radius.push_back(r);
     sys.mass.push_back(mass);
-    sys.inertia.push_back(0.4 * mass * r * r);
+    sys.inertia.push_back(sphere_inertia(mass, r));
   }
   if (x.tangential > 0.0) {  // one grain against a wall instead
     sys.radius.pop_back();
@@ -75,7 +76,7 @@ TEST_P(ExtremeCase, RunsWithBoundedErrorOrStopsWithAMessage) {
   io.record_samples = false;
   const FewBodyResult r = integrate_verlet(sys, init, s, io);
   const double xi_max = closed_form::max_overlap(sys.contact, x.speed, m_eff);
-  if (xi_max > kMaxOverlapFraction * 1e-3) {
+  if (overlap_too_deep(xi_max, 1e-3)) {
     // Too deep for the linear law: the guard must stop it, naming the overlap.
     ASSERT_TRUE(r.failure) << x.name;
     EXPECT_NE(r.failure->message.find("overlap"), std::string::npos) << r.failure->message;

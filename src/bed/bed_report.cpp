@@ -8,7 +8,6 @@
 namespace impactdem::bed {
 namespace {
 
-std::string g17(double v) { return format_number(v, "%.17g"); }
 
 const char* kSurfaceMethod =
     "height where the laterally averaged packing fraction phi(z) (exact sphere-slab volumes, slabs of R/2) "
@@ -101,15 +100,15 @@ std::string report_markdown(const BedAssessment& a, const BedRunFacts& f) {
   std::ostringstream s;
   s << "# Bed report\n\n"
     << "- grains: " << f.grains << "; steps: " << f.steps << " (growth " << f.growth_steps << ", settling "
-    << f.settle_steps << "), dt = " << g17(f.dt) << " s\n"
-    << "- free-surface height h_s = " << g17(a.surface.height) << " m\n"
+    << f.settle_steps << "), dt = " << format_number(f.dt) << " s\n"
+    << "- free-surface height h_s = " << format_number(a.surface.height) << " m\n"
     << "  - method: " << kSurfaceMethod << "\n"
-    << "- packing fraction: bulk " << g17(a.surface.bulk_fraction) << " over [" << g17(a.surface.bulk_lo) << ", "
-    << g17(a.surface.bulk_hi) << "] m; global N V_grain/(Lx Ly h_s) = " << g17(a.surface.global_fraction) << "\n"
-    << "- contacts per grain: " << g17(a.contacts_per_grain) << "; largest overlap "
-    << g17(a.observables.max_overlap) << " m\n"
-    << "- kinetic energy at the end: " << g17(a.observables.kinetic()) << " J; potential energy "
-    << g17(a.observables.potential) << " J; ratio " << g17(a.kinetic_to_potential) << "\n"
+    << "- packing fraction: bulk " << format_number(a.surface.bulk_fraction) << " over [" << format_number(a.surface.bulk_lo) << ", "
+    << format_number(a.surface.bulk_hi) << "] m; global N V_grain/(Lx Ly h_s) = " << format_number(a.surface.global_fraction) << "\n"
+    << "- contacts per grain: " << format_number(a.contacts_per_grain) << "; largest overlap "
+    << format_number(a.observables.max_overlap) << " m\n"
+    << "- kinetic energy at the end: " << format_number(a.observables.kinetic()) << " J; potential energy "
+    << format_number(a.observables.potential) << " J; ratio " << format_number(a.kinetic_to_potential) << "\n"
     << "- **" << (a.at_rest ? "at rest" : "NOT at rest")
     << "** (criterion: kinetic energy <= " << rest_ratio_text() << " x potential energy)\n";
   if (f.failure) s << "- **run stopped early:** " << f.failure->message << "\n";

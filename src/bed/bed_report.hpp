@@ -13,7 +13,7 @@
 #include "engine/bed_engine.hpp"
 #include "bed/bed_observables.hpp"
 #include "bed/surface_profile.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/run_guards.hpp"
 
 namespace impactdem::bed {
 

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 
 #include "engine/fused_pass.hpp"
 #include "engine/verlet_step.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/overlap_guard.hpp"
 
 namespace impactdem::bed {
 
@@ -73,12 +72,12 @@ double BedEngine::deepest_wall_overlap(bool floor) const {
 
 void BedEngine::check_overlaps(std::int64_t step, const DriftResult& drift, const PassOverlaps& pass) const {
   // ξ_floor = R_i − z_i (floor at z = 0), ξ_lid = z_i + R_i − H; the limit
-  // is the sample guard's: kMaxOverlapFraction × the grain radius R
+  // is the sample guard's: overlap_limit(R), R the grain radius
   // (bed_run.cpp). The drift's extremes bound them (R_i ≤ R): ξ_floor ≤
   // R − z_min, ξ_lid ≤ z_max + R − H; only when a bound passes the limit is
   // the exact value scanned — in settling and impact never (the lowest grain
   // rests at z ≈ R), in growth while grains still sit below R/2.
-  const double limit = kMaxOverlapFraction * config_.max_radius;
+  const double limit = overlap_limit(config_.max_radius);
   const ForceField& f = config_.field;
   const double r = config_.max_radius, h = f.box.height;
   const bool floor_may = f.floor_on && r - drift.lowest > limit, lid_may = f.lid_on && drift.highest + r - h > limit;
@@ -90,10 +89,8 @@ void BedEngine::check_overlaps(std::int64_t step, const DriftResult& drift, cons
   };
   for (const auto& [kind, xi] : overlaps) {
     if (xi <= limit) continue;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "step %lld: a %s overlap of %.3g m exceeds %.2g of the grain radius (%.3g m)",
-                  static_cast<long long>(step), kind, xi, kMaxOverlapFraction, config_.max_radius);
-    throw EngineError(buf);
+    throw EngineError("step " + std::to_string(step) + ": a " + kind + " overlap " +
+                      overlap_past_grain_limit(xi, config_.max_radius));
   }
 }
 

@@ -18,7 +18,7 @@
 // Guards at every step (docs/bed.md "Run guards"): after step 1 the
 // positions must be finite, and after step 3 no overlap — grain–grain,
 // grain–floor, grain–lid, projectile–grain — may exceed kMaxOverlapFraction
-// (physics/run_guards.hpp) of the grain radius; otherwise advance() throws
+// (guards/overlap_guard.hpp) of the grain radius; otherwise advance() throws
 // EngineError naming the step. The extremes come from the passes that
 // already touch the data (a max per W slots in the pair kernel, a min and a
 // max of z per grain in the drift), so the guard costs a few instructions

@@ -44,7 +44,7 @@
 
 #include "fewbody/arkode_integrator.hpp"
 #include "fewbody/arkode_model.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/run_guards.hpp"
 
 namespace impactdem::arkode {
 

@@ -54,23 +54,6 @@ double max_step(const FewBodySystem& sys, const Model& model, const Evaluation& 
   return std::isfinite(h) ? 0.25 * h : 0.0;
 }
 
-// Σ ½ m v² + ½ I ω² [J]
-double kinetic_energy(const FewBodySystem& sys, const FewBodyState& s) {
-  double k = 0.0;
-  for (std::size_t p = 0; p < sys.size(); ++p)
-    k += 0.5 * sys.mass[p] * s.v[p].squaredNorm() + 0.5 * sys.inertia[p] * s.w[p].squaredNorm();
-  return k;
-}
-
-// The growth of E above E(0) an ARKODE run of a dissipative scene may show,
-// as a fraction of its energy scale (docs/arkode.md "Energy guard"): the
-// reference path must be accurate, so one part per million, whatever the
-// tolerances. Measured: Dormand–Prince (the default) never above 10⁻¹⁵ (every
-// contact-suite case at rtol 10⁻³…10⁻¹², every validation scene at rtol up
-// to 1); Heun–Euler 2(1) on an undamped bounce 3·10⁻⁸ at rtol 10⁻³,
-// 6·10⁻⁵ at 0.1.
-constexpr double kArkodeEnergyGrowthTolerance = 1e-6;
-
 bool all_finite(const std::vector<double>& y) {
   for (const double q : y)
     if (!std::isfinite(q)) return false;
@@ -150,7 +133,8 @@ class ArkodeDriver {
   std::vector<double> y_good_;
   double t_last_event_ = -1.0;
   int events_at_same_time_ = 0;
-  double energy_scale_ = 0.0;  // max(|E₀|, the largest kinetic energy seen) [J]
+  // E_ref = E₀; S = max(|E₀|, the largest kinetic energy seen) (guards/energy_guard.hpp)
+  EnergyGuard energy_guard_{0.0, 0.0};
 };
 
 bool ArkodeDriver::start(const FewBodyState& initial) {
@@ -158,7 +142,7 @@ bool ArkodeDriver::start(const FewBodyState& initial) {
   const auto initial_failure = arkode::initialise_modes(model_, t_, e_, sink_);
   model_.encode(e_, y_);
   res_.energy_initial = mechanical_energy(sys_, initial, model_.springs(e_));
-  energy_scale_ = std::max(std::abs(res_.energy_initial), kinetic_energy(sys_, initial));
+  energy_guard_ = EnergyGuard(res_.energy_initial, std::max(std::abs(res_.energy_initial), kinetic_energy(sys_, initial)));
   res_.samples.push_back({t_, initial});
   if (initial_failure) {
     res_.failure = *initial_failure;
@@ -263,13 +247,12 @@ bool ArkodeDriver::on_roots() {
 }
 
 std::optional<RunFailure> ArkodeDriver::energy_growth(double t) {
-  const bool dissipative = sys_.contact.gamma_n > 0.0 || sys_.contact.mu > 0.0;
-  if (!options_.energy_guard || !dissipative) return std::nullopt;
+  if (!options_.energy_guard || !is_dissipative(sys_.contact)) return std::nullopt;
   const FewBodyState now = model_.particles(e_);
   const double e = mechanical_energy(sys_, now, model_.springs(e_));
-  energy_scale_ = std::max(energy_scale_, kinetic_energy(sys_, now));
-  const double bound = kArkodeEnergyGrowthTolerance * energy_scale_;
-  if (e - res_.energy_initial <= bound) return std::nullopt;
+  energy_guard_.widen_scale(kinetic_energy(sys_, now));
+  if (energy_guard_.holds(e, kArkodeEnergyGrowthTolerance)) return std::nullopt;
+  const double bound = energy_guard_.allowed_growth(kArkodeEnergyGrowthTolerance);
   std::ostringstream msg;
   msg.precision(10);
   msg << "energy grew in a dissipative scene: E = " << e << " J at t = " << t << " s > E(0) = " << res_.energy_initial

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "guards/overlap_guard.hpp"
 #include "physics/normal_law.hpp"
 #include "physics/stability.hpp"
 #include "physics/tangential_law.hpp"
@@ -17,14 +18,14 @@ Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(sys.contact.mu > 0
     for (int j = i + 1; j < n; ++j) {
       Contact c;
       c.id = ContactId{i, j, -1};
-      c.guard_overlap = kMaxOverlapFraction * std::min(sys.radius[i], sys.radius[j]);
+      c.guard_overlap = overlap_limit(std::min(sys.radius[i], sys.radius[j]));
       contacts_.push_back(c);
     }
   for (int i = 0; i < n; ++i)
     for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) {
       Contact c;
       c.id = ContactId{i, -1, w};
-      c.guard_overlap = kMaxOverlapFraction * sys.radius[i];
+      c.guard_overlap = overlap_limit(sys.radius[i]);
       contacts_.push_back(c);
     }
   // τ = 1/ω_max of the stiffest mode (normal loading or tangential spring).

@@ -54,7 +54,7 @@ enum class TangentialMode { none, stick, slip };  // none: open contact or μ = 
 // and its current mode. Modes change only at events.
 struct Contact {
   ContactId id;
-  double guard_overlap = 0.0;  // kMaxOverlapFraction × smaller radius [m]
+  double guard_overlap = 0.0;  // overlap_limit(smaller radius) [m]
   NormalMode normal = NormalMode::open;
   TangentialMode tangential = TangentialMode::none;
   int spring = -1;             // offset of ξ_s in y, −1: none

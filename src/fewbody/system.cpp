@@ -47,6 +47,12 @@ double FewBodySystem::lightest_effective_mass() const {
   return m_eff;
 }
 
+double kinetic_energy(const FewBodySystem& sys, const FewBodyState& s) {
+  double k = 0.0;
+  for (std::size_t i = 0; i < sys.size(); ++i) k += body_kinetic_energy(sys.mass[i], sys.inertia[i], s.v[i], s.w[i]);
+  return k;
+}
+
 double mechanical_energy(const FewBodySystem& sys, const FewBodyState& s,
                          const std::vector<std::pair<ContactId, Vec3>>& springs) {
   const ContactParams& p = sys.contact;

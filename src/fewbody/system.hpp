@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "physics/contact_params.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/run_guards.hpp"
 #include "physics/vec3.hpp"
 #include "scene/scene.hpp"
 
@@ -69,6 +69,10 @@ struct FewBodyResult {
   FewBodyState final_state;
   double final_time = 0.0;
 };
+
+// Kinetic energy Σ ½ m v² + ½ I ω² [J] (guards/energy_guard.hpp's
+// body_kinetic_energy per particle): what widens the energy guard's scale.
+double kinetic_energy(const FewBodySystem& sys, const FewBodyState& s);
 
 // Mechanical energy [J], non-increasing in the continuous dissipative model:
 //   E = Σ ½ m v² + ½ I ω² − m g·x + Σ_contacts ½ (1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²

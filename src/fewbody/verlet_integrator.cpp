@@ -10,13 +10,11 @@
 // Velocity-dependent forces from the half step are what LAMMPS and most DEM
 // codes do; docs/verlet.md derives what it costs the restitution.
 // All particle pairs and particle–wall pairs are candidates (brute force): a
-// few-particle scene needs no neighbour grid.
-#include <chrono>
-#include <cmath>
-#include <optional>
+// few-particle scene needs no neighbour grid. The run loop and its guards
+// are fewbody/fixed_step_loop.hpp's.
 #include <sstream>
 
-#include "fewbody/contact_tracker.hpp"
+#include "fewbody/fixed_step_loop.hpp"
 #include "fewbody/integrate.hpp"
 #include "physics/contact_force.hpp"
 #include "physics/stability.hpp"
@@ -52,7 +50,7 @@ std::vector<Candidate> enumerate_candidates(const FewBodySystem& sys) {
   return c;
 }
 
-ContactKinematics kinematics(const FewBodySystem& sys, const FewBodyState& s, const ContactId& id) {
+ContactKinematics candidate_kinematics(const FewBodySystem& sys, const FewBodyState& s, const ContactId& id) {
   const int i = id.i;
   if (id.wall >= 0) {
     const WallSpec& w = sys.walls[id.wall];
@@ -76,7 +74,7 @@ void compute_forces(const FewBodySystem& sys, const FewBodyState& s, std::vector
   out.t.assign(n, Vec3::Zero());
   for (std::size_t i = 0; i < n; ++i) out.f[i] = sys.mass[i] * sys.gravity;
   for (Candidate& c : cand) {
-    const ContactKinematics k = kinematics(sys, s, c.id);
+    const ContactKinematics k = candidate_kinematics(sys, s, c.id);
     if (k.overlap <= 0.0) {
       c.spring.setZero();  // the contact ended: its history is deleted
       continue;
@@ -121,136 +119,42 @@ void verlet_step(const FewBodySystem& sys, FewBodyState& s, std::vector<Candidat
   }
 }
 
-// Energy guard (dissipative scenes). Between contacts the energy may not
-// rise above its value at the previous contact-free step by more than
-// rounding (1e-9 of the energy scale: free flight under constant gravity
-// is exact in Verlet); inside contacts it may not rise above the energy
-// the contacts started with by more than 10% of the scale (Verlet's
-// bounded O((ωΔt)²) oscillation of the discrete energy; an instability
-// grows past that within a few steps). Scale: the largest kinetic energy
-// seen and |E| itself.
-class EnergyGuard {
+// Velocity Verlet as the fixed-step loop's stepper: the particles, the
+// candidates with their springs and the forces of the current state. The
+// roll-back restores the particles only (the springs and forces of the
+// failed step stay, as the stop's final energy reads them).
+class VerletStepper final : public FixedStepper {
  public:
-  EnergyGuard(const FewBodySystem& sys, const FewBodyState& s, double e_initial)
-      : e_free_(e_initial), e_scale_(std::abs(e_initial)) {
-    for (std::size_t i = 0; i < sys.size(); ++i)
-      e_scale_ = std::max(e_scale_, 0.5 * sys.mass[i] * s.v[i].squaredNorm() +
-                                        0.5 * sys.inertia[i] * s.w[i].squaredNorm());
-  }
-  // The failure, if E = `e` (after a step) broke the guard.
-  std::optional<std::string> check(const FewBodySystem& sys, const FewBodyState& s, double e, bool any_contact,
-                                   double dt) {
-    for (std::size_t i = 0; i < sys.size(); ++i) e_scale_ = std::max(e_scale_, 0.5 * sys.mass[i] * s.v[i].squaredNorm());
-    const double tol = (any_contact ? 0.1 : 1e-9) * e_scale_;
-    std::optional<std::string> failure;
-    if (e > e_free_ + tol) {
-      std::ostringstream m;
-      m << "energy grew in a dissipative scene: E = " << e << " J > " << e_free_ << " J (+" << tol << " J tolerance) "
-        << (any_contact ? "during a contact" : "between contacts") << "; Δt = " << dt
-        << " s is too large for this scene";
-      failure = m.str();
-    }
-    if (!any_contact) e_free_ = e;
-    return failure;
-  }
+  VerletStepper(const FewBodySystem& sys, const FewBodyState& initial)
+      : sys_(sys), s_(initial), cand_(enumerate_candidates(sys)) {}
+  std::string_view name() const override { return "Verlet"; }
+  bool exact_free_flight() const override { return true; }
+  void start(double) override { compute_forces(sys_, s_, cand_, 0.0, F_); }
+  void step(double dt) override { verlet_step(sys_, s_, cand_, F_, dt); }
+  std::size_t candidate_count() const override { return cand_.size(); }
+  ContactId candidate(std::size_t c) const override { return cand_[c].id; }
+  ContactKinematics kinematics(std::size_t c) const override { return candidate_kinematics(sys_, s_, cand_[c].id); }
+  bool finite() const override { return finite_state(s_); }
+  const FewBodyState& state() override { return s_; }
+  std::vector<std::pair<ContactId, Vec3>> springs() const override { return springs_of(cand_); }
+  void keep_as_good() override { last_good_ = s_; }
+  void restore_good() override { s_ = last_good_; }
+  std::int64_t force_evals(std::int64_t steps) const override { return steps + 1; }  // the start's and one per step
 
  private:
-  double e_free_, e_scale_;
+  const FewBodySystem& sys_;
+  FewBodyState s_, last_good_;
+  std::vector<Candidate> cand_;
+  Forces F_;
 };
 
 }  // namespace
 
-// ~85 lines: one loop of step, observe, guards (finite, overlap, energy) and
-// sample, kept together because a failed guard rolls the state, time and
-// step count back to the last good step in one place.
 FewBodyResult integrate_verlet(const FewBodySystem& sys, const FewBodyState& initial,
                                const IntegratorSettings& settings, const IntegrateOptions& options) {
   check_time_step(sys, settings);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double dt = settings.dt;
-  const bool dissipative = sys.contact.gamma_n > 0.0 || sys.contact.mu > 0.0;
-  double min_radius = sys.radius.empty() ? 0.0 : sys.radius[0];
-  for (double r : sys.radius) min_radius = std::min(min_radius, r);
-
-  FewBodyResult result;
-  FewBodyState s = initial;
-  std::vector<Candidate> cand = enumerate_candidates(sys);
-  ContactTracker tracker;
-  Forces F;
-  compute_forces(sys, s, cand, 0.0, F);
-
-  const std::int64_t steps = static_cast<std::int64_t>(std::ceil(options.duration / dt - 1e-9));
-  double next_output = 0.0;
-
-  auto observe = [&](double t, bool& any_contact, double& deepest) {
-    any_contact = false;
-    deepest = 0.0;
-    for (std::size_t c = 0; c < cand.size(); ++c) {
-      const ContactKinematics k = kinematics(sys, s, cand[c].id);
-      tracker.observe(c, cand[c].id, t, k.overlap, k.overlap_rate);
-      if (k.overlap > 0.0) any_contact = true;
-      deepest = std::max(deepest, k.overlap);
-    }
-  };
-  auto sample = [&](double t) { result.samples.push_back({t, s}); };
-
-  bool any_contact = false;
-  double deepest = 0.0;
-  observe(0.0, any_contact, deepest);
-  result.energy_initial = mechanical_energy(sys, s, springs_of(cand));
-  EnergyGuard energy_guard(sys, s, result.energy_initial);
-  sample(0.0);
-  next_output = options.output_interval;
-
-  FewBodyState last_good = s;
-  double t = 0.0;
-  std::int64_t step = 0;
-  for (step = 1; step <= steps; ++step) {
-    verlet_step(sys, s, cand, F, dt);
-    t = static_cast<double>(step) * dt;
-    observe(t, any_contact, deepest);
-
-    // Run guards: stop with a message and keep the last good state.
-    std::optional<std::string> failure;
-    if (!finite_state(s)) {
-      failure = "state became NaN/Inf";
-    } else if (deepest > kMaxOverlapFraction * min_radius) {
-      std::ostringstream m;
-      m << "overlap " << deepest << " m exceeds " << kMaxOverlapFraction
-        << " of the smallest radius (" << min_radius << " m): the contact is too soft for this "
-        << "impact (raise kn or lower the speed)";
-      failure = m.str();
-    } else if (dissipative && options.energy_guard) {
-      failure = energy_guard.check(sys, s, mechanical_energy(sys, s, springs_of(cand)), any_contact, dt);
-    }
-    if (failure) {
-      std::ostringstream m;
-      m << "Verlet stopped at t = " << t << " s (step " << step << "): " << *failure;
-      result.failure = RunFailure{m.str(), t};
-      s = last_good;
-      t -= dt;
-      --step;
-      break;
-    }
-    last_good = s;
-    if (options.record_samples && t >= next_output - 1e-9 * dt) {
-      sample(t);
-      next_output = options.output_interval > 0.0
-                        ? options.output_interval * std::floor(t / options.output_interval + 1.0 + 1e-9)
-                        : 0.0;
-    }
-  }
-  if (step > steps) step = steps;
-  if (result.samples.back().t != t) sample(t);
-  result.steps = step;
-  result.force_evals = step + 1;  // one per step and the initial one
-  result.contacts = tracker.episodes();
-  result.energy_final = mechanical_energy(sys, s, springs_of(cand));
-  result.final_state = s;
-  result.final_time = t;
-  result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return result;
+  VerletStepper stepper(sys, initial);
+  return run_fixed_steps(sys, initial, stepper, settings.dt, options);
 }
 
 }  // namespace impactdem

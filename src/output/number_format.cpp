@@ -1,6 +1,7 @@
 // The one number formatter of the outputs (number_format.hpp).
 #include "output/number_format.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -11,6 +12,8 @@ std::string format_number(double v, const char* format) {
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
+
+std::string format_finite(double v, const char* format) { return std::isfinite(v) ? format_number(v, format) : "—"; }
 
 std::string short_number(double v) {
   std::string s = format_number(v, "%g");

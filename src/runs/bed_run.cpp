@@ -22,7 +22,7 @@
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
 #include "physics/closed_forms.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/run_guards.hpp"
 #include "physics/stability.hpp"
 #include "output/exit_codes.hpp"
 #include "runs/impact_run.hpp"
@@ -43,11 +43,6 @@ namespace bed {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Energy guard in settling (docs/bed.md "Run guards"): E = KE + PE + elastic
-// may not rise above its value at the start of settling by more than this
-// fraction of that energy's scale.
-constexpr double kEnergyGrowthTolerance = 1e-2;
 
 std::int64_t next_multiple(std::int64_t step, std::int64_t every) { return (step / every + 1) * every; }
 
@@ -76,7 +71,7 @@ void validate(const Scene& scene) {
 }
 
 // The run guards of a bed sample (docs/bed.md "Run guards"): finite
-// energies, the overlap guard (physics/run_guards.hpp) and, under gravity,
+// energies, the overlap guard (guards/overlap_guard.hpp) and, under gravity,
 // the energy guard against the reference taken when the phase began.
 std::optional<RunFailure> check_bed_guards(const BedObservables& o, std::int64_t step, double t, const BedPhase& phase,
                                            const RunRecord& record, double grain_radius) {
@@ -85,19 +80,16 @@ std::optional<RunFailure> check_bed_guards(const BedObservables& o, std::int64_t
     std::snprintf(buf, sizeof buf, "step %lld: the kinetic or potential energy is NaN/Inf", static_cast<long long>(step));
     return RunFailure{buf, t};
   }
-  if (o.max_overlap > kMaxOverlapFraction * grain_radius) {
-    std::snprintf(buf, sizeof buf, "step %lld: an overlap of %.3g m exceeds %.2g of the grain radius (%.3g m)",
-                  static_cast<long long>(step), o.max_overlap, kMaxOverlapFraction, grain_radius);
-    return RunFailure{buf, t};
-  }
+  if (overlap_too_deep(o.max_overlap, grain_radius))
+    return RunFailure{"step " + std::to_string(step) + ": an overlap " + overlap_past_grain_limit(o.max_overlap, grain_radius), t};
   if (phase.gravity && record.has_energy_reference) {
     const double e = o.kinetic() + o.potential + o.elastic;
-    const double scale = std::abs(record.energy_reference);
-    if (e - record.energy_reference > kEnergyGrowthTolerance * scale) {
+    const EnergyGuard guard(record.energy_reference, std::abs(record.energy_reference));
+    if (!guard.holds(e, kSettlingEnergyGrowthTolerance)) {
       std::snprintf(buf, sizeof buf,
                     "step %lld: energy grew from %.6g J to %.6g J during settling (tolerance %.0g of its scale): "
                     "unstable time step?",
-                    static_cast<long long>(step), record.energy_reference, e, kEnergyGrowthTolerance);
+                    static_cast<long long>(step), record.energy_reference, e, kSettlingEnergyGrowthTolerance);
       return RunFailure{buf, t};
     }
   }

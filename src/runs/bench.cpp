@@ -19,6 +19,7 @@
 #include "engine/bed_engine.hpp"
 #include "output/checkpoint.hpp"
 #include "output/lammps_export.hpp"
+#include "output/number_format.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "runs/bed_run.hpp"
@@ -37,11 +38,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // A bed as the bench uses it, and where it came from.
 struct BenchBed {
@@ -64,19 +60,19 @@ Scene bench_scene(const BenchOptions& o, std::int64_t n) {
   const double volume = static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
   const double h = volume / (o.fill * b.size.x() * b.size.y());
   if (h < 4.0 * b.radius)
-    throw std::runtime_error("bench: " + std::to_string(n) + " grains fill the " + number(b.size.x()) + " x " +
-                             number(b.size.y()) + " m box only " + number(h) + " m high at fill " + number(o.fill) +
+    throw std::runtime_error("bench: " + std::to_string(n) + " grains fill the " + format_number(b.size.x()) + " x " +
+                             format_number(b.size.y()) + " m box only " + format_number(h) + " m high at fill " + format_number(o.fill) +
                              "; use more grains (a lid box of >= 4 grain radii)");
   std::vector<std::string> sets = {
       "bed.count=" + std::to_string(n),
-      "bed.size=[" + number(b.size.x()) + "," + number(b.size.y()) + "," + number(h) + "]",
+      "bed.size=[" + format_number(b.size.x()) + "," + format_number(b.size.y()) + "," + format_number(h) + "]",
       "bed.seed=" + std::to_string(o.seed),
       "bed.sort_every=" + std::to_string(o.sort_every),
       "growth.steps=" + std::to_string(o.prep_growth),
       "settle.steps=" + std::to_string(o.prep_settle),
       "output.vtk_every=0",
       "output.checkpoint_every=0"};
-  if (o.skin > 0.0) sets.push_back("bed.skin=" + number(o.skin));
+  if (o.skin > 0.0) sets.push_back("bed.skin=" + format_number(o.skin));
   return load_scene(o.scene.string(), sets);
 }
 
@@ -195,8 +191,8 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const std::string key = "bench stacked bed (capped, driven closing, then damped): tile scene " +
                           std::to_string(tile.bed.scene_hash) + ", " + std::to_string(copies) + " copies, " +
                           std::to_string(o.relax) + " relaxation steps of which " + std::to_string(o.stack_close) +
-                          " closing, crust above quantile " + number(o.stack_quantile) + ", tau = " +
-                          number(o.relax_damping) + " s";
+                          " closing, crust above quantile " + format_number(o.stack_quantile) + ", tau = " +
+                          format_number(o.relax_damping) + " s";
   const fs::path cached = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".ckpt");
   const fs::path sidecar = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".json");
   BenchBed r;

@@ -29,13 +29,13 @@ ImpactEnergy impact_energy(const bed::BedObservables& grains, const bed::Project
 }
 
 std::optional<RunFailure> ImpactEnergyGuard::check(std::int64_t k, double t, const ImpactEnergy& e) const {
-  const double growth = e.total() - reference_;
-  if (std::isfinite(e.total()) && growth <= kImpactEnergyGrowthTolerance * scale_) return std::nullopt;
+  if (guard_.holds(e.total(), kImpactEnergyGrowthTolerance)) return std::nullopt;
+  const double growth = e.total() - guard_.reference();
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "impact step %lld: the energy of projectile + bed grew from %.6g J to %.6g J (by %.3g of its "
                 "movable scale %.3g J; tolerance %.2g): unstable time step or contact stiffness?",
-                static_cast<long long>(k), reference_, e.total(), growth / scale_, scale_,
+                static_cast<long long>(k), guard_.reference(), e.total(), growth / guard_.scale(), guard_.scale(),
                 kImpactEnergyGrowthTolerance);
   return RunFailure{buf, t};
 }

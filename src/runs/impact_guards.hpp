@@ -8,24 +8,18 @@
 //                              grain–wall, projectile–grain, projectile–floor)
 // cannot grow; velocity Verlet's discrete energy only oscillates by
 // O((ω Δt)²) of what the contacts exchange. A growth past the tolerance
-// means an instability (a Δt or k_n the bed cannot take), and the run stops.
+// means an instability (a Δt or k_n the bed cannot take), and the run stops
+// (the guard and its tolerance kImpactEnergyGrowthTolerance:
+// guards/energy_guard.hpp).
 // (The overlap guard runs in the engine at every step: engine/bed_engine.hpp.)
 #include <cstdint>
 #include <optional>
 
 #include "bed/bed_observables.hpp"
 #include "engine/bed_engine.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/run_guards.hpp"
 
 namespace impactdem {
-
-// Allowed growth of E above its value at the start of the impact, as a
-// fraction of the energy scale (below). From measurement (docs/impact.md
-// "Impact guards"): on stable impacts E never exceeded E₀ at any step, and
-// Verlet's oscillation (the largest rise above the lowest E so far) was
-// 2·10⁻⁵ of the scale at Δt = 5 µs and 6.4·10⁻³ at 0.98 Δt_crit; unstable
-// Δt (1.1–2.3 Δt_crit) passed 1 % within 2–2400 steps.
-inline constexpr double kImpactEnergyGrowthTolerance = 1e-2;
 
 // E of the state, split as the guard reports it [J]; `grains` are the bed's
 // observables of the same state (bed/bed_observables.hpp).
@@ -44,17 +38,16 @@ ImpactEnergy impact_energy(const bed::BedObservables& grains, const bed::Project
 // and would blunt the guard on deep beds.
 class ImpactEnergyGuard {
  public:
-  explicit ImpactEnergyGuard(const ImpactEnergy& e0)
-      : reference_(e0.total()), scale_(std::abs(e0.total() - e0.bed_potential)) {}
+  explicit ImpactEnergyGuard(const ImpactEnergy& e0) : guard_(e0.total(), std::abs(e0.total() - e0.bed_potential)) {}
   // The guard of a resumed impact, from the E₀ and scale its checkpoint kept.
-  ImpactEnergyGuard(double reference, double scale) : reference_(reference), scale_(scale) {}
+  ImpactEnergyGuard(double reference, double scale) : guard_(reference, scale) {}
   // The stop, if E at step k (time t) grew past the tolerance.
   std::optional<RunFailure> check(std::int64_t k, double t, const ImpactEnergy& e) const;
-  double reference() const { return reference_; }
-  double scale() const { return scale_; }
+  double reference() const { return guard_.reference(); }
+  double scale() const { return guard_.scale(); }
 
  private:
-  double reference_, scale_;
+  EnergyGuard guard_;
 };
 
 }  // namespace impactdem

@@ -46,7 +46,7 @@
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_guards.hpp"
 #include "output/exit_codes.hpp"
-#include "physics/run_guards.hpp"
+#include "guards/run_guards.hpp"
 #include "physics/sphere.hpp"
 #include "runs/rest_rule.hpp"
 #include "scene/scene_error.hpp"
@@ -271,7 +271,7 @@ std::int64_t next_stop(std::int64_t k, const ImpactLoop& l) {
 // Steps the engine through the impact from record.impact_step (0, or where
 // a resumed checkpoint left it), sampling, snapshotting, checkpointing and
 // feeding the rest detector; stops at the end, at rest (if asked) or on a
-// failure (the overlap guard of physics/run_guards.hpp, the energy guard of
+// failure (the overlap guard of guards/overlap_guard.hpp, the energy guard of
 // runs/impact_guards.hpp, or an EngineError — the engine's per-step guards).
 ImpactOutcome run_impact_phase(ImpactLoop& l) {
   BedEngine& engine = l.engine;
@@ -293,8 +293,10 @@ ImpactOutcome run_impact_phase(ImpactLoop& l) {
       r.energy_reference = energy->reference();
       r.energy_scale = energy->scale();
     }
-    if (o.max_overlap > kMaxOverlapFraction * grain_radius)
-      out.failure = RunFailure{"impact step " + std::to_string(k) + ": an overlap exceeds half a grain radius", k * dt};
+    if (overlap_too_deep(o.max_overlap, grain_radius))
+      out.failure = RunFailure{
+          "impact step " + std::to_string(k) + ": an overlap " + overlap_past_grain_limit(o.max_overlap, grain_radius),
+          k * dt};
     else
       out.failure = energy->check(k, k * dt, e);
   };

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "study/gsl_nlinear.hpp"
+
 namespace impactdem {
 namespace {
 
@@ -71,8 +73,8 @@ DepthLinearDragFit fit_depth_linear_drag(double mass, double g, const std::vecto
   fdf.n = u0.size();
   fdf.p = 1;
   fdf.params = &data;
-  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, fdf.n, 1);
+  const NlinearWorkspace workspace = trust_region_workspace(fdf);
+  gsl_multifit_nlinear_workspace* w = workspace.get();
   double p0 = std::log(initial_k(mass, g, u0, depth));
   gsl_vector_view pv = gsl_vector_view_array(&p0, 1);
   int info = 0;
@@ -83,11 +85,9 @@ DepthLinearDragFit fit_depth_linear_drag(double mass, double g, const std::vecto
   const double p = gsl_vector_get(gsl_multifit_nlinear_position(w), 0);
   double chi2 = 0.0;
   gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chi2);
-  gsl_matrix* covar = gsl_matrix_alloc(1, 1);
-  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
-  const double var_p = gsl_matrix_get(covar, 0, 0);
-  gsl_matrix_free(covar);
-  gsl_multifit_nlinear_free(w);
+  const GslMatrix covar = gsl_matrix_of(1, 1);
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar.get());
+  const double var_p = gsl_matrix_get(covar.get(), 0, 0);
   if (!out.converged) throw std::runtime_error(std::string("fit_depth_linear_drag: ") + gsl_strerror(status));
   out.k = std::exp(p);
   // σ_k = k σ_p (first order in p = ln k); unweighted: σ_p² = s² (JᵀJ)⁻¹, s² = SSR/(n − 1)

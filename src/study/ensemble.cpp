@@ -9,14 +9,18 @@
 
 namespace impactdem {
 
+double sample_mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(v.size());
+}
+
 EnsembleStats ensemble_stats(const std::vector<double>& v) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   EnsembleStats e;
   e.n = static_cast<int>(v.size());
   if (v.empty()) return {0, nan, nan, nan};
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  e.mean = sum / e.n;
+  e.mean = sample_mean(v);
   if (e.n < 2) {
     e.sd = e.se = nan;
     return e;

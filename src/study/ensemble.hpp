@@ -5,7 +5,10 @@
 //   mean  x̄ = Σ x_i / N
 //   sd    s = √(Σ (x_i − x̄)² / (N − 1))     (sample standard deviation)
 //   se    s/√N                              (standard error of the mean)
-// With N = 1 the spread is unknown: sd and se are NaN.
+// With N = 1 the spread is unknown: sd and se are NaN. Both sums run in
+// order in double (GSL's gsl_stats_mean / gsl_stats_sd keep a running mean
+// in long double and give other last bits, which the study's files would
+// show).
 #include <vector>
 
 #include "study/impact_record.hpp"
@@ -16,6 +19,10 @@ struct EnsembleStats {
   int n = 0;
   double mean = 0.0, sd = 0.0, se = 0.0;
 };
+
+// x̄ = Σ x_i / N (NaN for no values): the one mean of the study (the
+// ensembles, R² of the fits).
+double sample_mean(const std::vector<double>& values);
 
 EnsembleStats ensemble_stats(const std::vector<double>& values);
 

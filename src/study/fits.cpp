@@ -10,6 +10,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "study/ensemble.hpp"
+#include "study/gsl_nlinear.hpp"
+
 namespace impactdem {
 namespace {
 
@@ -27,9 +30,7 @@ void gsl_check(int status, const char* call) {
 }
 
 double r_squared(const std::vector<double>& y, const std::vector<double>& residuals) {
-  double mean = 0.0;
-  for (double v : y) mean += v;
-  mean /= static_cast<double>(y.size());
+  const double mean = sample_mean(y);
   double ss_tot = 0.0, ss_res = 0.0;
   for (std::size_t i = 0; i < y.size(); ++i) {
     ss_tot += (y[i] - mean) * (y[i] - mean);
@@ -205,40 +206,32 @@ KatsuragiDurianFit fit_katsuragi_durian(double mass, double g, double u0, const 
   fdf.n = tt.size();
   fdf.p = 2;
   fdf.params = &data;
-  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  gsl_multifit_nlinear_workspace* w =
-      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, tt.size(), 2);
+  const NlinearWorkspace workspace = trust_region_workspace(fdf);
+  gsl_multifit_nlinear_workspace* w = workspace.get();
   gsl_vector_view xv = gsl_vector_view_array(x0, 2);
   int info = 0;
-  try {
-    gsl_check(gsl_multifit_nlinear_init(&xv.vector, &fdf, w), "gsl_multifit_nlinear_init");
-    const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, w);
-    out.converged = status == GSL_SUCCESS;
-    out.message = out.converged ? "converged" : gsl_strerror(status);
-    out.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
-    const gsl_vector* x = gsl_multifit_nlinear_position(w);
-    const gsl_vector* f = gsl_multifit_nlinear_residual(w);
-    double chisq = 0.0;
-    gsl_blas_ddot(f, f, &chisq);
-    gsl_matrix* covar = gsl_matrix_alloc(2, 2);
-    gsl_check(gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar), "gsl_multifit_nlinear_covar");
-    // Covariance scaled by s² = χ²/(n − p)
-    const double s2 = out.n > 2 ? chisq / (out.n - 2) : nan;
-    const double p0 = gsl_vector_get(x, 0), p1 = gsl_vector_get(x, 1);
-    const double sp0 = std::sqrt(s2 * gsl_matrix_get(covar, 0, 0));
-    const double sp1 = std::sqrt(s2 * gsl_matrix_get(covar, 1, 1));
-    gsl_matrix_free(covar);
-    // k = m p0, d₁ = 1/p1 (first-order error propagation: σ_d₁ = σ_p1/p1²)
-    out.k = mass * p0;
-    out.k_stderr = mass * sp0;
-    out.d1 = 1.0 / p1;
-    out.d1_stderr = sp1 / (p1 * p1);
-    out.rms = std::sqrt(chisq / out.n);
-  } catch (...) {
-    gsl_multifit_nlinear_free(w);
-    throw;
-  }
-  gsl_multifit_nlinear_free(w);
+  gsl_check(gsl_multifit_nlinear_init(&xv.vector, &fdf, w), "gsl_multifit_nlinear_init");
+  const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, w);
+  out.converged = status == GSL_SUCCESS;
+  out.message = out.converged ? "converged" : gsl_strerror(status);
+  out.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
+  const gsl_vector* x = gsl_multifit_nlinear_position(w);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
+  double chisq = 0.0;
+  gsl_blas_ddot(f, f, &chisq);
+  const GslMatrix covar = gsl_matrix_of(2, 2);
+  gsl_check(gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar.get()), "gsl_multifit_nlinear_covar");
+  // Covariance scaled by s² = χ²/(n − p)
+  const double s2 = out.n > 2 ? chisq / (out.n - 2) : nan;
+  const double p0 = gsl_vector_get(x, 0), p1 = gsl_vector_get(x, 1);
+  const double sp0 = std::sqrt(s2 * gsl_matrix_get(covar.get(), 0, 0));
+  const double sp1 = std::sqrt(s2 * gsl_matrix_get(covar.get(), 1, 1));
+  // k = m p0, d₁ = 1/p1 (first-order error propagation: σ_d₁ = σ_p1/p1²)
+  out.k = mass * p0;
+  out.k_stderr = mass * sp0;
+  out.d1 = 1.0 / p1;
+  out.d1_stderr = sp1 / (p1 * p1);
+  out.rms = std::sqrt(chisq / out.n);
   return out;
 }
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "output/gnuplot.hpp"
+#include "output/number_format.hpp"
 #include "study/dt_study.hpp"
 
 namespace impactdem {
@@ -14,17 +14,11 @@ void ReportPage::image(const std::string& name, const std::string& caption, cons
   if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
 }
 
-std::string report_number(double v, const char* f) {
-  if (!std::isfinite(v)) return "—";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
-std::string report_mass(double kg) { return report_number(kg * 1e3, "%.2f") + " g"; }
+std::string report_mass(double kg) { return format_finite(kg * 1e3, "%.2f") + " g"; }
 
 std::string plus_minus(double v, double e, const char* f) {
-  return std::isfinite(e) ? report_number(v, f) + " ± " + report_number(e, f) : report_number(v, f);
+  return std::isfinite(e) ? format_finite(v, f) + " ± " + format_finite(e, f) : format_finite(v, f);
 }
 
 namespace {
@@ -33,8 +27,8 @@ namespace {
 std::string series_columns(const ImpactRecord& r) {
   std::string s = "# t[s] depth[m] vz[m/s]\n";
   for (std::size_t i = 0; i < r.t.size(); ++i)
-    s += report_number(r.t[i], "%.6e") + " " + report_number(r.depth[i], "%.6e") + " " +
-         (i < r.vz.size() ? report_number(r.vz[i], "%.6e") : "0") + "\n";
+    s += format_finite(r.t[i], "%.6e") + " " + format_finite(r.depth[i], "%.6e") + " " +
+         (i < r.vz.size() ? format_finite(r.vz[i], "%.6e") : "0") + "\n";
   return s;
 }
 
@@ -64,13 +58,13 @@ std::string write_drag_fit(ReportPage& page, const StudyFits& fits, const Impact
     page.md << "Depth-linear drag model m z̈ = m g − k z, i.e. D = [m g + √(m²g² + k m u₀²)]/k, fitted to these D(u₀) "
             << "(GSL nonlinear least squares, " << (d.fit.weighted ? "weights 1/se²" : "unweighted") << "): k = "
             << plus_minus(d.fit.k, d.fit.k_stderr, "%.4g") << " N/m, RMS residual "
-            << report_number(d.fit.rms * 100, "%.3f") << " cm over " << d.fit.n << " speeds (largest |residual| "
-            << report_number(max_abs(d.fit.residuals) * 100, "%.3f") << " cm" << (d.fit.weighted ? ", χ²_red " + report_number(d.fit.chi2_reduced, "%.3g") : std::string())
+            << format_finite(d.fit.rms * 100, "%.3f") << " cm over " << d.fit.n << " speeds (largest |residual| "
+            << format_finite(max_abs(d.fit.residuals) * 100, "%.3f") << " cm" << (d.fit.weighted ? ", χ²_red " + format_finite(d.fit.chi2_reduced, "%.3g") : std::string())
             << ").\n\n";
-    const std::string m = report_number(d.mass, "%.8g"), k = report_number(d.fit.k, "%.8g");
-    const std::string mg = "(" + m + "*" + report_number(d.g, "%.8g") + ")";
+    const std::string m = format_finite(d.mass, "%.8g"), k = format_finite(d.fit.k, "%.8g");
+    const std::string mg = "(" + m + "*" + format_finite(d.g, "%.8g") + ")";
     return ", 100*(" + mg + " + sqrt(" + mg + "**2 + " + k + "*" + m + "*x**2))/" + k +
-           " with lines lw 2 dt 2 title \"m z'' = m g - k z, k = " + report_number(d.fit.k, "%.3g") + " N/m\"";
+           " with lines lw 2 dt 2 title \"m z'' = m g - k z, k = " + format_finite(d.fit.k, "%.3g") + " N/m\"";
   }
   return "";
 }
@@ -84,25 +78,25 @@ void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactReco
       groups.push_back(&c);
   if (groups.size() < 2) return;
   page.md << "## Figs. 5 and 7 — " << report_mass(ref.projectile_mass) << " at every impact speed (ρ = "
-          << report_number(ref.grain_density / 1000, "%.3g") << " g/cm³)\n\n"
+          << format_finite(ref.grain_density / 1000, "%.3g") << " g/cm³)\n\n"
           << "Curves: the runs on bed seed " << ref.bed_seed << "; D: mean ± standard error over the seeds "
           << "(u₀ = 0: released at rest just touching the surface).\n\n"
           << "| u₀ [m/s] | N | D [cm] mean ± se | sd [cm] | time to rest [s] | rest rule |\n|---|---|---|---|---|---|\n";
   std::string zplot, vplot, depth = "# u0[m/s] D[cm] se[cm] sd[cm] N\n";
   int k = 0;
   for (const CaseGroup* g : groups) {
-    page.md << "| " << report_number(g->speed, "%.2f") << " | " << g->depth.n << " | "
-            << plus_minus(g->depth.mean * 100, g->depth.se * 100) << " | " << report_number(g->depth.sd * 100, "%.3f")
+    page.md << "| " << format_finite(g->speed, "%.2f") << " | " << g->depth.n << " | "
+            << plus_minus(g->depth.mean * 100, g->depth.se * 100) << " | " << format_finite(g->depth.sd * 100, "%.3f")
             << " | " << plus_minus(g->time_to_rest.mean, g->time_to_rest.se) << " | " << rules_of(*g) << " |\n";
-    depth += report_number(g->speed, "%.4g") + " " + report_number(g->depth.mean * 100, "%.6g") + " " +
-             report_number(std::isfinite(g->depth.se) ? g->depth.se * 100 : 0.0, "%.6g") + " " +
-             report_number(g->depth.sd * 100, "%.6g") + " " + std::to_string(g->depth.n) + "\n";
+    depth += format_finite(g->speed, "%.4g") + " " + format_finite(g->depth.mean * 100, "%.6g") + " " +
+             format_finite(std::isfinite(g->depth.se) ? g->depth.se * 100 : 0.0, "%.6g") + " " +
+             format_finite(g->depth.sd * 100, "%.6g") + " " + std::to_string(g->depth.n) + "\n";
     const ImpactRecord* curve = g->runs.front();
     for (const auto* r : g->runs)
       if (r->bed_seed == ref.bed_seed) curve = r;
-    const std::string f = "fig5_u" + report_number(g->speed, "%.2f") + ".dat";
+    const std::string f = "fig5_u" + format_finite(g->speed, "%.2f") + ".dat";
     page.dir.write(f, series_columns(*curve));
-    const std::string t = "u_0 = " + report_number(g->speed, "%.2f") + " m/s";
+    const std::string t = "u_0 = " + format_finite(g->speed, "%.2f") + " m/s";
     zplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:($2*100) with lines lw 2 title '" + t + "'");
     vplot += (k ? ", " : "plot ") + ("'" + f + "' using 1:3 with lines lw 2 title '" + t + "'");
     ++k;
@@ -126,10 +120,10 @@ void write_ensemble_table(ReportPage& page, const StudyFits& fits) {
           << "| ρ [g/cm³] | mass [g] | u₀ [m/s] | Δt [µs] | N | D [cm] | sd [cm] | se [cm] | sd/D | at rest | rest rules |\n"
           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : fits.cases)
-    page.md << "| " << report_number(c.grain_density / 1000, "%.3g") << " | " << report_number(c.projectile_mass * 1e3, "%.2f")
-            << " | " << report_number(c.speed, "%.2f") << " | " << report_number(c.dt * 1e6, "%.3g") << " | " << c.depth.n
-            << " | " << report_number(c.depth.mean * 100, "%.3f") << " | " << report_number(c.depth.sd * 100, "%.3f")
-            << " | " << report_number(c.depth.se * 100, "%.3f") << " | " << report_number(c.depth.sd / c.depth.mean, "%.3f")
+    page.md << "| " << format_finite(c.grain_density / 1000, "%.3g") << " | " << format_finite(c.projectile_mass * 1e3, "%.2f")
+            << " | " << format_finite(c.speed, "%.2f") << " | " << format_finite(c.dt * 1e6, "%.3g") << " | " << c.depth.n
+            << " | " << format_finite(c.depth.mean * 100, "%.3f") << " | " << format_finite(c.depth.sd * 100, "%.3f")
+            << " | " << format_finite(c.depth.se * 100, "%.3f") << " | " << format_finite(c.depth.sd / c.depth.mean, "%.3f")
             << " | " << c.at_rest << "/" << c.depth.n << " | " << rules_of(c) << " |\n";
   page.md << "\n";
 }
@@ -140,8 +134,8 @@ void write_kd_ensemble(ReportPage& page, const StudyFits& fits) {
           << "| ρ [g/cm³] | mass [g] | u₀ [m/s] | N | k [N/m] | d₁ [cm] |\n|---|---|---|---|---|---|\n";
   for (const auto& k : fits.katsuragi_durian_ensemble) {
     const CaseGroup& g = fits.cases[k.group];
-    page.md << "| " << report_number(g.grain_density / 1000, "%.3g") << " | " << report_number(g.projectile_mass * 1e3, "%.2f")
-            << " | " << report_number(g.speed, "%.2f") << " | " << k.k.n << " | " << plus_minus(k.k.mean, k.k.sd, "%.4g")
+    page.md << "| " << format_finite(g.grain_density / 1000, "%.3g") << " | " << format_finite(g.projectile_mass * 1e3, "%.2f")
+            << " | " << format_finite(g.speed, "%.2f") << " | " << k.k.n << " | " << plus_minus(k.k.mean, k.k.sd, "%.4g")
             << " | " << plus_minus(k.d1.mean * 100, k.d1.sd * 100, "%.4g") << " |\n";
   }
   page.md << "\n";
@@ -153,9 +147,9 @@ void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs) 
   const ImpactRecord& any = dt_runs.front();
   const DtPoint& ref = pts.front();
   page.md << "## Does the paper's 5 µs change the answer? D against Δt, with uncertainties\n\n"
-          << "One case (" << report_mass(any.projectile_mass) << ", " << report_number(any.speed, "%.2f") << " m/s, ρ = "
-          << report_number(any.grain_density / 1000, "%.3g") << " g/cm³) on the same bed seeds at every Δt; differences "
-          << "against the smallest Δt (" << report_number(ref.dt * 1e6, "%.3g") << " µs). Unpaired: D̄ − D̄_ref ± "
+          << "One case (" << report_mass(any.projectile_mass) << ", " << format_finite(any.speed, "%.2f") << " m/s, ρ = "
+          << format_finite(any.grain_density / 1000, "%.3g") << " g/cm³) on the same bed seeds at every Δt; differences "
+          << "against the smallest Δt (" << format_finite(ref.dt * 1e6, "%.3g") << " µs). Unpaired: D̄ − D̄_ref ± "
           << "√(se² + se_ref²); paired: the mean ± se of D − D_ref seed by seed (the bed's scatter cancels). "
           << "Distinguishable: |difference| > 2σ (paired where ≥ 2 seeds are common).\n\n"
           << "| Δt [µs] | N | D [cm] mean ± se | D − D_ref [cm] | paired D − D_ref [cm] | distinguishable at 2σ | wall time per run [s] |\n"
@@ -163,27 +157,27 @@ void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs) 
   std::string data = "# dt[us] wall[s] |dD|/D_ref err\n";
   for (const auto& p : pts) {
     const bool paired = p.paired.n >= 2 && std::isfinite(p.paired.se);
-    page.md << "| " << report_number(p.dt * 1e6, "%.3g") << " | " << p.depth.n << " | "
+    page.md << "| " << format_finite(p.dt * 1e6, "%.3g") << " | " << p.depth.n << " | "
             << plus_minus(p.depth.mean * 100, p.depth.se * 100) << " | "
             << (p.is_reference ? "(reference)" : plus_minus(p.diff * 100, p.diff_se * 100)) << " | "
             << (p.is_reference ? "—" : plus_minus(p.paired.mean * 100, p.paired.se * 100) + " (N = " +
                                            std::to_string(p.paired.n) + ")")
             << " | " << (p.is_reference ? "—" : (p.distinguishable ? "**yes**" : "no")) << " | "
-            << report_number(p.wall_seconds, "%.1f") << " |\n";
+            << format_finite(p.wall_seconds, "%.1f") << " |\n";
     if (!p.is_reference) {
       const double d = paired ? p.paired.mean : p.diff, e = paired ? p.paired.se : p.diff_se;
-      data += report_number(p.dt * 1e6, "%.4g") + " " + report_number(p.wall_seconds, "%.4g") + " " +
-              report_number(std::max(std::abs(d) / ref.depth.mean, 1e-6), "%.4e") + " " +
-              report_number(std::isfinite(e) ? e / ref.depth.mean : 0.0, "%.4e") + "\n";
+      data += format_finite(p.dt * 1e6, "%.4g") + " " + format_finite(p.wall_seconds, "%.4g") + " " +
+              format_finite(std::max(std::abs(d) / ref.depth.mean, 1e-6), "%.4e") + " " +
+              format_finite(std::isfinite(e) ? e / ref.depth.mean : 0.0, "%.4e") + "\n";
     }
   }
   for (const auto& p : pts)
     if (std::abs(p.dt - 5e-6) < 1e-9 && !p.is_reference)
       page.md << "\nAt N = " << p.depth.n << ", Δt = 5 µs is " << (p.distinguishable ? "" : "**not** ")
-              << "distinguishable from " << report_number(ref.dt * 1e6, "%.3g") << " µs: difference "
+              << "distinguishable from " << format_finite(ref.dt * 1e6, "%.3g") << " µs: difference "
               << plus_minus(p.paired.n >= 2 ? p.paired.mean * 100 : p.diff * 100,
                             p.paired.n >= 2 ? p.paired.se * 100 : p.diff_se * 100)
-              << " cm against a bed-to-bed spread (sd) of " << report_number(ref.depth.sd * 100, "%.3f") << " cm.\n";
+              << " cm against a bed-to-bed spread (sd) of " << format_finite(ref.depth.sd * 100, "%.3f") << " cm.\n";
   page.md << "\n";
   page.dir.write("dt_study.dat", data);
   page.image("dt_study", "D difference vs wall time",

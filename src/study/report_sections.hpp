@@ -21,8 +21,6 @@ struct ReportPage {
              int h = 560);
 };
 
-// printf-style number for the report; "—" for NaN/inf.
-std::string report_number(double v, const char* f = "%.4g");
 // "0.72 g": masses with two decimals (the quick projectiles differ by 0.1 g).
 std::string report_mass(double kg);
 // "x ± y" with the same format, or "x" where y is NaN.

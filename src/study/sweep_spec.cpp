@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <set>
@@ -19,11 +18,10 @@
 namespace impactdem {
 namespace {
 
-std::string fmt(const char* f, double v) { return format_number(v, f); }
 
 }  // namespace
 
-std::string bed_id_for(double grain_density) { return "rho" + fmt("%04.0f", grain_density); }
+std::string bed_id_for(double grain_density) { return "rho" + format_number(grain_density, "%04.0f"); }
 
 std::string bed_id_for(double grain_density, std::uint64_t seed) {
   return bed_id_for(grain_density) + "-s" + std::to_string(seed);
@@ -40,7 +38,7 @@ std::vector<std::string> SweepSpec::bed_overrides(const std::string& bed_id) con
   for (const auto& c : cases)
     if (c.bed_id == bed_id) {
       std::vector<std::string> o = set;
-      o.push_back("bed.density=" + fmt("%.17g", c.grain_density));
+      o.push_back("bed.density=" + format_number(c.grain_density, "%.17g"));
       if (c.seed_axis) o.push_back("bed.seed=" + std::to_string(c.seed));
       return o;
     }
@@ -200,14 +198,14 @@ SweepCase make_case(const SweepSpec& spec, const GridAxes& g, double rho_g, std:
   c.seed_axis = g.seed_axis;
   c.bed_id = g.seed_axis ? bed_id_for(rho_g, seed) : bed_id_for(rho_g);
   c.dt = dt;
-  c.id = c.bed_id + "-m" + fmt("%.2f", c.projectile_mass * 1e3) + "g-u" + fmt("%.2f", u);
-  if (dt != base_dt) c.id += "-dt" + fmt("%g", dt * 1e6) + "us";
+  c.id = c.bed_id + "-m" + format_number(c.projectile_mass * 1e3, "%.2f") + "g-u" + format_number(u, "%.2f");
+  if (dt != base_dt) c.id += "-dt" + format_number(dt * 1e6, "%g") + "us";
   c.overrides = spec.set;
-  c.overrides.push_back("bed.density=" + fmt("%.17g", rho_g));
+  c.overrides.push_back("bed.density=" + format_number(rho_g, "%.17g"));
   if (g.seed_axis) c.overrides.push_back("bed.seed=" + std::to_string(seed));
-  c.overrides.push_back("projectile.density=" + fmt("%.17g", rho_p));
-  c.overrides.push_back("projectile.speed=" + fmt("%.17g", u));
-  if (dt != base_dt) c.overrides.push_back("integrator.dt=" + fmt("%.17g", dt));
+  c.overrides.push_back("projectile.density=" + format_number(rho_p, "%.17g"));
+  c.overrides.push_back("projectile.speed=" + format_number(u, "%.17g"));
+  if (dt != base_dt) c.overrides.push_back("integrator.dt=" + format_number(dt, "%.17g"));
   return c;
 }
 
