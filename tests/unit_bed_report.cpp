@@ -8,9 +8,10 @@
 #include <sstream>
 
 #include "bed/bed_random.hpp"
-#include "output/lammps_export.hpp"
 #include "bed/surface_profile.hpp"
+#include "output/lammps_export.hpp"
 #include "output/vtk_writer.hpp"
+#include "physics/sphere.hpp"
 #include <cstring>
 #include <unistd.h>
 
@@ -22,9 +23,9 @@ TEST(BedSurface, SphereSlabVolumesAddUpToTheSphere) {
   double sum = 0.0;
   for (int k = 0; k < 100; ++k) sum += sphere_slab_volume(c, r, k * 0.3e-3, (k + 1) * 0.3e-3);
   // exact up to rounding of ~10 terms: relative 1e-13
-  EXPECT_NEAR(sum, 4.0 / 3.0 * std::numbers::pi * r * r * r, 1e-13 * sum);
+  EXPECT_NEAR(sum, sphere_volume(r), 1e-13 * sum);
   // a hemisphere
-  EXPECT_NEAR(sphere_slab_volume(c, r, c, 1.0), 2.0 / 3.0 * std::numbers::pi * r * r * r, 1e-22);
+  EXPECT_NEAR(sphere_slab_volume(c, r, c, 1.0), 0.5 * sphere_volume(r), 1e-22);
   EXPECT_EQ(sphere_slab_volume(c, r, c + r, 1.0), 0.0);
 }
 

@@ -6,11 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
+#include "physics/sphere.hpp"
 #include "runs/bench_stack.hpp"
 
 namespace impactdem::bed {
@@ -153,7 +153,7 @@ TEST(BenchStack, BulkFractionOfALatticeIsItsOwn) {
     for (int i = 0; i < m; ++i)
       for (int j = 0; j < m; ++j, ++k) put(s, k, Vec3(a * i, a * j, 4.0 + b * l));
   const TileStack st = stack_tile(s, box, 2, 0.9);
-  EXPECT_NEAR(st.bulk_fraction, 4.0 / 3.0 * std::numbers::pi / (a * a * b), 1e-12);
+  EXPECT_NEAR(st.bulk_fraction, sphere_volume(1.0) / (a * a * b), 1e-12);
 }
 
 TEST(BenchStack, RefusesMoreCrustThanTheTileHolds) {

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <numbers>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +21,7 @@
 #include "output/number_format.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
+#include "physics/sphere.hpp"
 #include "runs/bed_run.hpp"
 #include "runs/bench_stack.hpp"
 #include "scene/scene.hpp"
@@ -57,7 +57,7 @@ Scene bench_scene(const BenchOptions& o, std::int64_t n) {
   const Scene base = load_scene(o.scene.string());
   if (!base.bed) throw std::runtime_error("bench: " + o.scene.string() + " has no [bed]");
   const BedSettings& b = *base.bed;
-  const double volume = static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
+  const double volume = spheres_volume(static_cast<double>(n), b.radius);
   const double h = volume / (o.fill * b.size.x() * b.size.y());
   if (h < 4.0 * b.radius)
     throw std::runtime_error("bench: " + std::to_string(n) + " grains fill the " + format_number(b.size.x()) + " x " +

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
+#include "physics/sphere.hpp"
 
 namespace impactdem::bed {
 namespace {
@@ -113,10 +114,10 @@ TileStack stack_tile(const BedState& tile, const PeriodicBox& box, std::int64_t 
   const double band_lo = 6.0 * rmax, band_hi = tile.x[bed.empty() ? 0 : by_z[n - r.crust - 1]].z() - 6.0 * rmax;
   double band_volume = 0.0, bed_volume = 0.0;
   for (Index i = 0; i < n; ++i) {
-    const double vi = 4.0 / 3.0 * std::numbers::pi * std::pow(tile.radius[i], 3);
+    const double vi = spheres_volume(1.0, tile.radius[i]);
     if (tile.x[i].z() >= band_lo && tile.x[i].z() < band_hi) band_volume += vi;
   }
-  for (const Index i : bed) bed_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(tile.radius[i], 3);
+  for (const Index i : bed) bed_volume += spheres_volume(1.0, tile.radius[i]);
   if (!(band_hi > band_lo))
     throw std::invalid_argument("stack_tile: the tile is too thin for a bulk band (" + std::to_string(band_hi - band_lo) + " m)");
   r.bulk_fraction = band_volume / (area * (band_hi - band_lo));

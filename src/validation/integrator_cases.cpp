@@ -6,10 +6,10 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 #include "validation/contact_cases.hpp"
 #include "validation/integrator_cases_detail.hpp"
 
@@ -107,8 +107,8 @@ namespace impactdem {
 std::vector<StudyCase> integrator_cases() {
   using namespace study_cases;
   std::vector<StudyCase> out;
-  const double m = 4.0 / 3.0 * std::numbers::pi * std::pow(grain_radius, 3) * grain_density;
-  const double m_proj = 4.0 / 3.0 * std::numbers::pi * std::pow(projectile_radius, 3) * projectile_density;
+  const double m = sphere_mass(grain_radius, grain_density);
+  const double m_proj = sphere_mass(projectile_radius, projectile_density);
   out.push_back(head_on("binary_equal", "binary", 0.5, 0.5 * m));
   out.push_back(head_on("wall_impact", "wall", 0.5, m));
   out.push_back(head_on("binary_unequal", "projectile_grain", 1.0, closed_form::effective_mass(m, m_proj)));

@@ -1,16 +1,16 @@
 // The integrator study's cases beyond head-on impacts: oblique sliding and
 // bounce to rest (from contact_cases()), and the two multi-contact scenes.
 #include <cmath>
-#include <numbers>
 
 #include "physics/closed_forms.hpp"
+#include "physics/sphere.hpp"
 #include "validation/contact_cases.hpp"
 #include "validation/integrator_cases_detail.hpp"
 
 namespace impactdem::study_cases {
 namespace {
 
-double grain_mass() { return 4.0 / 3.0 * std::numbers::pi * std::pow(grain_radius, 3) * grain_density; }
+double grain_mass() { return sphere_mass(grain_radius, grain_density); }
 
 void add_grain(StudyCase& c, Vec3 x, Vec3 v) {
   const double m = grain_mass();
