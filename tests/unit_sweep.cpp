@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "output/checkpoint.hpp"
+#include "physics/sphere.hpp"
 #include "runs/impact_run.hpp"
 #include "scene/scene_error.hpp"
 #include "study/sweep_spec.hpp"
@@ -70,7 +71,7 @@ TEST_F(Sweep, CaseIdsSpellThePhysics) {
   ASSERT_EQ(s.cases.size(), 2u);
   // m = ρ π D³/6 = 6394 π (5e-3)³/6 = 0.4185 g
   EXPECT_EQ(s.cases[1].id, "rho0200-m0.42g-u0.50");
-  EXPECT_NEAR(s.cases[1].projectile_mass, 6394.0 * M_PI / 6.0 * 1.25e-7, 1e-15);
+  EXPECT_NEAR(s.cases[1].projectile_mass, sphere_mass_from_diameter(5e-3, 6394.0), 1e-15);
   EXPECT_EQ(s.bed_ids(), std::vector<std::string>{"rho0200"});
   std::string out;
   ASSERT_EQ(sh(exe() + " sweep " + (dir_ / "sweep.toml").string() + " --list", &out), 0);

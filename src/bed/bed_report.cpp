@@ -8,7 +8,6 @@
 namespace impactdem::bed {
 namespace {
 
-
 const char* kSurfaceMethod =
     "height where the laterally averaged packing fraction phi(z) (exact sphere-slab volumes, slabs of R/2) "
     "falls to half its bulk value; bulk = mean phi over [5R, h - 5R]; highest crossing, linear interpolation";

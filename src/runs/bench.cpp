@@ -38,7 +38,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-
 // A bed as the bench uses it, and where it came from.
 struct BenchBed {
   Checkpoint bed;

@@ -14,7 +14,6 @@ void ReportPage::image(const std::string& name, const std::string& caption, cons
   if (plots && render_png(dir.path(), name, body, w, h)) md << "![" << caption << "](" << name << ".png)\n\n";
 }
 
-
 std::string report_mass(double kg) { return format_finite(kg * 1e3, "%.2f") + " g"; }
 
 std::string plus_minus(double v, double e, const char* f) {

@@ -19,9 +19,6 @@ namespace impactdem {
 namespace fs = std::filesystem;
 namespace {
 
-// The report's numbers: four significant digits unless a column asks
-// otherwise; a missing value (NaN) is a dash.
-
 std::string series_dat(const ImpactRecord& r) {
   std::string s = "# t[s] depth[m] vz[m/s]\n";
   for (std::size_t i = 0; i < r.t.size(); ++i)

@@ -16,10 +16,6 @@
 #include "scene/toml_section.hpp"
 
 namespace impactdem {
-namespace {
-
-
-}  // namespace
 
 std::string bed_id_for(double grain_density) { return "rho" + format_number(grain_density, "%04.0f"); }
 

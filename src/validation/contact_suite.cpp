@@ -85,8 +85,6 @@ double point_error(const ContactCase& c, RunPoint& p, const std::vector<double>&
   return std::max(err, error_floor);
 }
 
-// The report's numbers: three significant digits unless a column asks otherwise.
-
 // Least-squares slope of log(error) against log(Δt) (GSL), over the points
 // with Δt ≤ Δt_crit/4 whose error is above rounding.
 struct OrderFit {
@@ -121,7 +119,6 @@ std::string dat_file(const std::vector<RunPoint>& pts) {
            std::to_string(p.steps) + "\n";
   return s;
 }
-
 
 // Where the Verlet and ARKODE sweeps of every case run: rtols, Δt count and the paper's Δt.
 struct SuitePlan {

@@ -11,7 +11,6 @@
 namespace impactdem {
 namespace {
 
-
 // "<case>_<scheme>.dat": parameter, wall time, force evaluations, max error (runs with an error only).
 std::string dat_file(const std::vector<StudyRun>& runs, const std::string& c, const std::string& s) {
   std::string out = "# dt_or_rtol wall_seconds force_evals max_error\n";
