@@ -102,14 +102,15 @@ std::string report_markdown(const BedAssessment& a, const BedRunFacts& f) {
     << f.settle_steps << "), dt = " << format_number(f.dt) << " s\n"
     << "- free-surface height h_s = " << format_number(a.surface.height) << " m\n"
     << "  - method: " << kSurfaceMethod << "\n"
-    << "- packing fraction: bulk " << format_number(a.surface.bulk_fraction) << " over [" << format_number(a.surface.bulk_lo) << ", "
-    << format_number(a.surface.bulk_hi) << "] m; global N V_grain/(Lx Ly h_s) = " << format_number(a.surface.global_fraction) << "\n"
+    << "- packing fraction: bulk " << format_number(a.surface.bulk_fraction) << " over ["
+    << format_number(a.surface.bulk_lo) << ", " << format_number(a.surface.bulk_hi)
+    << "] m; global N V_grain/(Lx Ly h_s) = " << format_number(a.surface.global_fraction) << "\n"
     << "- contacts per grain: " << format_number(a.contacts_per_grain) << "; largest overlap "
     << format_number(a.observables.max_overlap) << " m\n"
     << "- kinetic energy at the end: " << format_number(a.observables.kinetic()) << " J; potential energy "
     << format_number(a.observables.potential) << " J; ratio " << format_number(a.kinetic_to_potential) << "\n"
-    << "- **" << (a.at_rest ? "at rest" : "NOT at rest")
-    << "** (criterion: kinetic energy <= " << rest_ratio_text() << " x potential energy)\n";
+    << "- **" << (a.at_rest ? "at rest" : "NOT at rest") << "** (criterion: kinetic energy <= " << rest_ratio_text()
+    << " x potential energy)\n";
   if (f.failure) s << "- **run stopped early:** " << f.failure->message << "\n";
   s << "\nThe packing-fraction profile is in profile.csv, the kinetic-energy history in series.csv.\n";
   return s.str();

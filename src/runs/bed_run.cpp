@@ -81,7 +81,8 @@ std::optional<RunFailure> check_bed_guards(const BedObservables& o, std::int64_t
     return RunFailure{buf, t};
   }
   if (overlap_too_deep(o.max_overlap, grain_radius))
-    return RunFailure{"step " + std::to_string(step) + ": an overlap " + overlap_past_grain_limit(o.max_overlap, grain_radius), t};
+    return RunFailure{
+        "step " + std::to_string(step) + ": an overlap " + overlap_past_grain_limit(o.max_overlap, grain_radius), t};
   if (phase.gravity && record.has_energy_reference) {
     const double e = o.kinetic() + o.potential + o.elastic;
     const EnergyGuard guard(record.energy_reference, std::abs(record.energy_reference));

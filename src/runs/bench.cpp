@@ -60,8 +60,8 @@ Scene bench_scene(const BenchOptions& o, std::int64_t n) {
   const double h = volume / (o.fill * b.size.x() * b.size.y());
   if (h < 4.0 * b.radius)
     throw std::runtime_error("bench: " + std::to_string(n) + " grains fill the " + format_number(b.size.x()) + " x " +
-                             format_number(b.size.y()) + " m box only " + format_number(h) + " m high at fill " + format_number(o.fill) +
-                             "; use more grains (a lid box of >= 4 grain radii)");
+                             format_number(b.size.y()) + " m box only " + format_number(h) + " m high at fill " +
+                             format_number(o.fill) + "; use more grains (a lid box of >= 4 grain radii)");
   std::vector<std::string> sets = {
       "bed.count=" + std::to_string(n),
       "bed.size=[" + format_number(b.size.x()) + "," + format_number(b.size.y()) + "," + format_number(h) + "]",
@@ -190,8 +190,8 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const std::string key = "bench stacked bed (capped, driven closing, then damped): tile scene " +
                           std::to_string(tile.bed.scene_hash) + ", " + std::to_string(copies) + " copies, " +
                           std::to_string(o.relax) + " relaxation steps of which " + std::to_string(o.stack_close) +
-                          " closing, crust above quantile " + format_number(o.stack_quantile) + ", tau = " +
-                          format_number(o.relax_damping) + " s";
+                          " closing, crust above quantile " + format_number(o.stack_quantile) +
+                          ", tau = " + format_number(o.relax_damping) + " s";
   const fs::path cached = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".ckpt");
   const fs::path sidecar = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".json");
   BenchBed r;

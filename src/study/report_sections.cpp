@@ -55,11 +55,11 @@ std::string write_drag_fit(ReportPage& page, const StudyFits& fits, const Impact
     if (!same(d.mass, ref.projectile_mass) || !same(d.grain_density, ref.grain_density) || !same(d.dt, ref.dt))
       continue;
     page.md << "Depth-linear drag model m z̈ = m g − k z, i.e. D = [m g + √(m²g² + k m u₀²)]/k, fitted to these D(u₀) "
-            << "(GSL nonlinear least squares, " << (d.fit.weighted ? "weights 1/se²" : "unweighted") << "): k = "
-            << plus_minus(d.fit.k, d.fit.k_stderr, "%.4g") << " N/m, RMS residual "
+            << "(GSL nonlinear least squares, " << (d.fit.weighted ? "weights 1/se²" : "unweighted")
+            << "): k = " << plus_minus(d.fit.k, d.fit.k_stderr, "%.4g") << " N/m, RMS residual "
             << format_finite(d.fit.rms * 100, "%.3f") << " cm over " << d.fit.n << " speeds (largest |residual| "
-            << format_finite(max_abs(d.fit.residuals) * 100, "%.3f") << " cm" << (d.fit.weighted ? ", χ²_red " + format_finite(d.fit.chi2_reduced, "%.3g") : std::string())
-            << ").\n\n";
+            << format_finite(max_abs(d.fit.residuals) * 100, "%.3f") << " cm"
+            << (d.fit.weighted ? ", χ²_red " + format_finite(d.fit.chi2_reduced, "%.3g") : std::string()) << ").\n\n";
     const std::string m = format_finite(d.mass, "%.8g"), k = format_finite(d.fit.k, "%.8g");
     const std::string mg = "(" + m + "*" + format_finite(d.g, "%.8g") + ")";
     return ", 100*(" + mg + " + sqrt(" + mg + "**2 + " + k + "*" + m + "*x**2))/" + k +
@@ -76,11 +76,12 @@ void write_fig5_speeds(ReportPage& page, const StudyFits& fits, const ImpactReco
     if (same(c.projectile_mass, ref.projectile_mass) && same(c.grain_density, ref.grain_density))
       groups.push_back(&c);
   if (groups.size() < 2) return;
-  page.md << "## Figs. 5 and 7 — " << report_mass(ref.projectile_mass) << " at every impact speed (ρ = "
-          << format_finite(ref.grain_density / 1000, "%.3g") << " g/cm³)\n\n"
-          << "Curves: the runs on bed seed " << ref.bed_seed << "; D: mean ± standard error over the seeds "
-          << "(u₀ = 0: released at rest just touching the surface).\n\n"
-          << "| u₀ [m/s] | N | D [cm] mean ± se | sd [cm] | time to rest [s] | rest rule |\n|---|---|---|---|---|---|\n";
+  page.md
+      << "## Figs. 5 and 7 — " << report_mass(ref.projectile_mass)
+      << " at every impact speed (ρ = " << format_finite(ref.grain_density / 1000, "%.3g") << " g/cm³)\n\n"
+      << "Curves: the runs on bed seed " << ref.bed_seed << "; D: mean ± standard error over the seeds "
+      << "(u₀ = 0: released at rest just touching the surface).\n\n"
+      << "| u₀ [m/s] | N | D [cm] mean ± se | sd [cm] | time to rest [s] | rest rule |\n|---|---|---|---|---|---|\n";
   std::string zplot, vplot, depth = "# u0[m/s] D[cm] se[cm] sd[cm] N\n";
   int k = 0;
   for (const CaseGroup* g : groups) {
@@ -119,10 +120,11 @@ void write_ensemble_table(ReportPage& page, const StudyFits& fits) {
           << "| ρ [g/cm³] | mass [g] | u₀ [m/s] | Δt [µs] | N | D [cm] | sd [cm] | se [cm] | sd/D | at rest | rest rules |\n"
           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : fits.cases)
-    page.md << "| " << format_finite(c.grain_density / 1000, "%.3g") << " | " << format_finite(c.projectile_mass * 1e3, "%.2f")
-            << " | " << format_finite(c.speed, "%.2f") << " | " << format_finite(c.dt * 1e6, "%.3g") << " | " << c.depth.n
-            << " | " << format_finite(c.depth.mean * 100, "%.3f") << " | " << format_finite(c.depth.sd * 100, "%.3f")
-            << " | " << format_finite(c.depth.se * 100, "%.3f") << " | " << format_finite(c.depth.sd / c.depth.mean, "%.3f")
+    page.md << "| " << format_finite(c.grain_density / 1000, "%.3g") << " | "
+            << format_finite(c.projectile_mass * 1e3, "%.2f") << " | " << format_finite(c.speed, "%.2f") << " | "
+            << format_finite(c.dt * 1e6, "%.3g") << " | " << c.depth.n << " | "
+            << format_finite(c.depth.mean * 100, "%.3f") << " | " << format_finite(c.depth.sd * 100, "%.3f") << " | "
+            << format_finite(c.depth.se * 100, "%.3f") << " | " << format_finite(c.depth.sd / c.depth.mean, "%.3f")
             << " | " << c.at_rest << "/" << c.depth.n << " | " << rules_of(c) << " |\n";
   page.md << "\n";
 }
@@ -133,9 +135,10 @@ void write_kd_ensemble(ReportPage& page, const StudyFits& fits) {
           << "| ρ [g/cm³] | mass [g] | u₀ [m/s] | N | k [N/m] | d₁ [cm] |\n|---|---|---|---|---|---|\n";
   for (const auto& k : fits.katsuragi_durian_ensemble) {
     const CaseGroup& g = fits.cases[k.group];
-    page.md << "| " << format_finite(g.grain_density / 1000, "%.3g") << " | " << format_finite(g.projectile_mass * 1e3, "%.2f")
-            << " | " << format_finite(g.speed, "%.2f") << " | " << k.k.n << " | " << plus_minus(k.k.mean, k.k.sd, "%.4g")
-            << " | " << plus_minus(k.d1.mean * 100, k.d1.sd * 100, "%.4g") << " |\n";
+    page.md << "| " << format_finite(g.grain_density / 1000, "%.3g") << " | "
+            << format_finite(g.projectile_mass * 1e3, "%.2f") << " | " << format_finite(g.speed, "%.2f") << " | "
+            << k.k.n << " | " << plus_minus(k.k.mean, k.k.sd, "%.4g") << " | "
+            << plus_minus(k.d1.mean * 100, k.d1.sd * 100, "%.4g") << " |\n";
   }
   page.md << "\n";
 }
@@ -146,8 +149,9 @@ void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs) 
   const ImpactRecord& any = dt_runs.front();
   const DtPoint& ref = pts.front();
   page.md << "## Does the paper's 5 µs change the answer? D against Δt, with uncertainties\n\n"
-          << "One case (" << report_mass(any.projectile_mass) << ", " << format_finite(any.speed, "%.2f") << " m/s, ρ = "
-          << format_finite(any.grain_density / 1000, "%.3g") << " g/cm³) on the same bed seeds at every Δt; differences "
+          << "One case (" << report_mass(any.projectile_mass) << ", " << format_finite(any.speed, "%.2f")
+          << " m/s, ρ = " << format_finite(any.grain_density / 1000, "%.3g")
+          << " g/cm³) on the same bed seeds at every Δt; differences "
           << "against the smallest Δt (" << format_finite(ref.dt * 1e6, "%.3g") << " µs). Unpaired: D̄ − D̄_ref ± "
           << "√(se² + se_ref²); paired: the mean ± se of D − D_ref seed by seed (the bed's scatter cancels). "
           << "Distinguishable: |difference| > 2σ (paired where ≥ 2 seeds are common).\n\n"
@@ -159,8 +163,9 @@ void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs) 
     page.md << "| " << format_finite(p.dt * 1e6, "%.3g") << " | " << p.depth.n << " | "
             << plus_minus(p.depth.mean * 100, p.depth.se * 100) << " | "
             << (p.is_reference ? "(reference)" : plus_minus(p.diff * 100, p.diff_se * 100)) << " | "
-            << (p.is_reference ? "—" : plus_minus(p.paired.mean * 100, p.paired.se * 100) + " (N = " +
-                                           std::to_string(p.paired.n) + ")")
+            << (p.is_reference
+                    ? "—"
+                    : plus_minus(p.paired.mean * 100, p.paired.se * 100) + " (N = " + std::to_string(p.paired.n) + ")")
             << " | " << (p.is_reference ? "—" : (p.distinguishable ? "**yes**" : "no")) << " | "
             << format_finite(p.wall_seconds, "%.1f") << " |\n";
     if (!p.is_reference) {

@@ -22,13 +22,14 @@ namespace {
 std::string series_dat(const ImpactRecord& r) {
   std::string s = "# t[s] depth[m] vz[m/s]\n";
   for (std::size_t i = 0; i < r.t.size(); ++i)
-    s += format_finite(r.t[i], "%.6e") + " " + format_finite(r.depth[i], "%.6e") + " " + (i < r.vz.size() ? format_finite(r.vz[i], "%.6e") : "0") + "\n";
+    s += format_finite(r.t[i], "%.6e") + " " + format_finite(r.depth[i], "%.6e") + " " +
+         (i < r.vz.size() ? format_finite(r.vz[i], "%.6e") : "0") + "\n";
   return s;
 }
 
 std::string label(const ImpactRecord& r) {
-  return format_finite(r.projectile_mass * 1e3, "%.2f") + " g, " + format_finite(r.speed, "%.2f") + " m/s, ρ = " +
-         format_finite(r.grain_density / 1000.0, "%.3g") + " g/cm³";
+  return format_finite(r.projectile_mass * 1e3, "%.2f") + " g, " + format_finite(r.speed, "%.2f") +
+         " m/s, ρ = " + format_finite(r.grain_density / 1000.0, "%.3g") + " g/cm³";
 }
 
 // "3, 3, 3": realisations per fit point.
@@ -94,11 +95,13 @@ void write_reference_figures(ReportWriter& out, const ImpactRecord* ref) {
   std::ostringstream& md = out.md;
   dir.write("fig3_reference.dat", series_dat(*ref));
   md << "## Figs. 3 and 4 — depth and velocity of the reference impact (" << label(*ref) << ")\n\n"
-     << "Final depth " << format_finite(ref->final_depth * 100, "%.2f") << " cm, maximum " << format_finite(ref->max_depth * 100, "%.2f")
-     << " cm (bed seed " << ref->bed_seed << "), "
-     << (ref->at_rest ? "at rest after " + format_finite(ref->time_to_rest, "%.3f") + " s (rule: " + ref->rest_rule + ")"
-                      : "not at rest by the end")
-     << ". The speed " << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
+     << "Final depth " << format_finite(ref->final_depth * 100, "%.2f") << " cm, maximum "
+     << format_finite(ref->max_depth * 100, "%.2f") << " cm (bed seed " << ref->bed_seed << "), "
+     << (ref->at_rest
+             ? "at rest after " + format_finite(ref->time_to_rest, "%.3f") + " s (rule: " + ref->rest_rule + ")"
+             : "not at rest by the end")
+     << ". The speed "
+     << (speed_decays_monotonically(*ref, 0.05) ? "decays monotonically" : "does not decay monotonically")
      << " (within 5% of u₀ between samples), as in the paper.\n\n";
   out.image("fig3_4_reference", "z(t) and v(t)",
         "set multiplot layout 1,2 title '" + gnuplot_text(label(*ref)) + "'\nset grid\nset xlabel 't [s]'\n"
@@ -134,19 +137,22 @@ void write_mass_figure(ReportWriter& out, const StudyFits& fits) {
                             " | " + format_finite(m.weighted->chi2_reduced, "%.2f")
                       : std::string("— | — | —"))
        << " | " << plus_minus(m.fit.slope * 0.1, m.fit.slope_stderr * 0.1, "%.3g") << " | "
-       << plus_minus(m.fit.intercept * 100, m.fit.intercept_stderr * 100, "%.3g") << " | " << format_finite(m.fit.r2, "%.4f")
-       << " | " << n_list(m.points.n) << " |\n";
-    const std::string f = "fig9_u" + format_finite(m.speed, "%.2f") + "_rho" + format_finite(m.grain_density, "%.0f") + ".dat";
+       << plus_minus(m.fit.intercept * 100, m.fit.intercept_stderr * 100, "%.3g") << " | "
+       << format_finite(m.fit.r2, "%.4f") << " | " << n_list(m.points.n) << " |\n";
+    const std::string f =
+        "fig9_u" + format_finite(m.speed, "%.2f") + "_rho" + format_finite(m.grain_density, "%.0f") + ".dat";
     std::string d = "# mass[g] depth[cm] se[cm]\n";
     for (std::size_t i = 0; i < m.mass.size(); ++i)
-      d += format_finite(m.mass[i] * 1e3, "%.6g") + " " + format_finite(m.depth[i] * 100, "%.6g") + " " + se_cm(m.points.se[i]) + "\n";
+      d += format_finite(m.mass[i] * 1e3, "%.6g") + " " + format_finite(m.depth[i] * 100, "%.6g") + " " +
+           se_cm(m.points.se[i]) + "\n";
     dir.write(f, d);
     const std::string lc = "lc " + std::to_string(k + 1);
     const double a = m.weighted ? m.weighted->intercept : m.fit.intercept;
     const double b = m.weighted ? m.weighted->slope : m.fit.slope;
-    plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title 'u_0 = " +
-                                    format_finite(m.speed, "%.2f") + " m/s', " + format_finite(a * 100, "%.10g") + " + " +
-                                    format_finite(b * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
+    plot += (k ? ", " : "plot ") +
+            ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc +
+             " title 'u_0 = " + format_finite(m.speed, "%.2f") + " m/s', " + format_finite(a * 100, "%.10g") + " + " +
+             format_finite(b * 100 / 1000, "%.10g") + "*x with lines " + lc + " notitle");
     ++k;
   }
   md << "\n";
@@ -174,18 +180,20 @@ void write_density_figure(ReportWriter& out, const StudyFits& fits) {
        << " | " << plus_minus(d.fit.A * 100, d.fit.A_stderr * 100, "%.3g") << " | "
        << plus_minus(d.fit.B * 0.1, d.fit.B_stderr * 0.1, "%.3g") << " | " << format_finite(d.fit.r2, "%.4f") << " | "
        << n_list(d.points.n) << " |\n";
-    const std::string f = "fig10_m" + format_finite(d.mass * 1e3, "%.2f") + "_u" + format_finite(d.speed, "%.2f") + ".dat";
+    const std::string f =
+        "fig10_m" + format_finite(d.mass * 1e3, "%.2f") + "_u" + format_finite(d.speed, "%.2f") + ".dat";
     std::string data = "# rho[g/cm3] depth[cm] se[cm]\n";
     for (std::size_t i = 0; i < d.density.size(); ++i)
-      data += format_finite(d.density[i] / 1000, "%.6g") + " " + format_finite(d.depth[i] * 100, "%.6g") + " " + se_cm(d.points.se[i]) + "\n";
+      data += format_finite(d.density[i] / 1000, "%.6g") + " " + format_finite(d.depth[i] * 100, "%.6g") + " " +
+              se_cm(d.points.se[i]) + "\n";
     dir.write(f, data);
     const std::string lc = "lc " + std::to_string(k + 1);
     const double a = d.weighted ? d.weighted->intercept : d.fit.A;
     const double b = d.weighted ? d.weighted->slope : d.fit.B;
     plot += (k ? ", " : "plot ") + ("'" + f + "' using 1:2:3 with yerrorbars pt 7 ps 1.3 " + lc + " title '" +
-                                    format_finite(d.mass * 1e3, "%.2f") + " g, " + format_finite(d.speed, "%.2f") + " m/s', " +
-                                    format_finite(a * 100, "%.10g") + " + " + format_finite(b * 0.1, "%.10g") + "/x with lines " + lc +
-                                    " notitle");
+                                    format_finite(d.mass * 1e3, "%.2f") + " g, " + format_finite(d.speed, "%.2f") +
+                                    " m/s', " + format_finite(a * 100, "%.10g") + " + " +
+                                    format_finite(b * 0.1, "%.10g") + "/x with lines " + lc + " notitle");
     ++k;
   }
   md << "\n";
@@ -218,13 +226,15 @@ void write_katsuragi_durian(ReportWriter& out, const StudyFits& fits) {
      << "| run | mass [g] | u₀ [m/s] | ρ [g/cm³] | k [N/m] | ± | d₁ [cm] | ± | RMS [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
   std::string data = "# mass[g] speed rho[g/cm3] k[N/m] d1[cm]\n";
   for (const auto& k : fits.katsuragi_durian) {
-    md << "| " << k.run->id << " | " << format_finite(k.run->projectile_mass * 1e3, "%.2f") << " | " << format_finite(k.run->speed, "%.2f")
-       << " | " << format_finite(k.run->grain_density / 1000, "%.3g") << " | " << format_finite(k.fit.k, "%.4g") << " | " << format_finite(k.fit.k_stderr, "%.4g")
-       << " | " << format_finite(k.fit.d1 * 100, "%.4g") << " | " << format_finite(k.fit.d1_stderr * 100, "%.4g") << " | " << format_finite(k.fit.rms * 1000, "%.2f")
-       << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
+    md << "| " << k.run->id << " | " << format_finite(k.run->projectile_mass * 1e3, "%.2f") << " | "
+       << format_finite(k.run->speed, "%.2f") << " | " << format_finite(k.run->grain_density / 1000, "%.3g") << " | "
+       << format_finite(k.fit.k, "%.4g") << " | " << format_finite(k.fit.k_stderr, "%.4g") << " | "
+       << format_finite(k.fit.d1 * 100, "%.4g") << " | " << format_finite(k.fit.d1_stderr * 100, "%.4g") << " | "
+       << format_finite(k.fit.rms * 1000, "%.2f") << (k.fit.converged ? "" : " (" + k.fit.message + ")") << " |\n";
     if (k.fit.converged)
       data += format_finite(k.run->projectile_mass * 1e3, "%.6g") + " " + format_finite(k.run->speed, "%.4g") + " " +
-              format_finite(k.run->grain_density / 1000, "%.4g") + " " + format_finite(k.fit.k, "%.6g") + " " + format_finite(k.fit.d1 * 100, "%.6g") + "\n";
+              format_finite(k.run->grain_density / 1000, "%.4g") + " " + format_finite(k.fit.k, "%.6g") + " " +
+              format_finite(k.fit.d1 * 100, "%.6g") + "\n";
   }
   dir.write("kd_fits.dat", data);
   md << "\n";
@@ -251,24 +261,28 @@ void write_against_paper(ReportWriter& out, const ReportInputs& in, const StudyF
   std::ostringstream& md = out.md;
   md << "## Against the paper\n\n| paper reports | here |\n|---|---|\n";
   if (ref)
-    md << "| D ≈ 20 cm at 11.3 g, 1.73 m/s, ρ = 0.2 g/cm³ (full bed) | " << format_finite(ref->final_depth * 100, "%.2f") << " cm at "
-       << label(*ref) << (in.scale == "quick" ? " — quick scale: smaller bed and box, not comparable in absolute terms" : "")
+    md << "| D ≈ 20 cm at 11.3 g, 1.73 m/s, ρ = 0.2 g/cm³ (full bed) | "
+       << format_finite(ref->final_depth * 100, "%.2f") << " cm at " << label(*ref)
+       << (in.scale == "quick" ? " — quick scale: smaller bed and box, not comparable in absolute terms" : "")
        << " |\n";
   double min_r2 = 1.0;
   for (const auto& m : fits.depth_vs_mass) min_r2 = std::min(min_r2, m.fit.r2);
   if (!fits.depth_vs_mass.empty())
-    md << "| D linear in mass at every u₀ | lowest R² over speeds " << format_finite(min_r2, "%.4f") << " (unweighted, on the means) |\n";
+    md << "| D linear in mass at every u₀ | lowest R² over speeds " << format_finite(min_r2, "%.4f")
+       << " (unweighted, on the means) |\n";
   for (const auto& m : fits.depth_vs_mass)
     if (m.weighted)
       md << "| D grows with mass (u₀ = " << format_finite(m.speed, "%.2f") << " m/s) | weighted slope "
          << plus_minus(m.weighted->slope * 0.1, m.weighted->slope_stderr * 0.1, "%.3g") << " cm/g, χ²_red "
          << format_finite(m.weighted->chi2_reduced, "%.2f") << " |\n";
   for (const auto& d : fits.depth_vs_inverse_density)
-    md << "| D = A + B/ρ with B > 0 (" << format_finite(d.mass * 1e3, "%.2f") << " g, " << format_finite(d.speed, "%.2f") << " m/s) | B = "
-       << (d.weighted ? plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " cm·g/cm³ weighted, "
-                      : std::string())
-       << format_finite(d.fit.B * 0.1, "%.4g") << " ± " << format_finite(d.fit.B_stderr * 0.1, "%.4g") << " cm·g/cm³ unweighted, R² " << format_finite(d.fit.r2, "%.4f")
-       << " |\n";
+    md << "| D = A + B/ρ with B > 0 (" << format_finite(d.mass * 1e3, "%.2f") << " g, "
+       << format_finite(d.speed, "%.2f") << " m/s) | B = "
+       << (d.weighted
+               ? plus_minus(d.weighted->slope * 0.1, d.weighted->slope_stderr * 0.1, "%.3g") + " cm·g/cm³ weighted, "
+               : std::string())
+       << format_finite(d.fit.B * 0.1, "%.4g") << " ± " << format_finite(d.fit.B_stderr * 0.1, "%.4g")
+       << " cm·g/cm³ unweighted, R² " << format_finite(d.fit.r2, "%.4f") << " |\n";
 }
 
 // The table of every run, with its bed seed and the rest rule that ended it.
@@ -278,10 +292,11 @@ void write_runs_table(ReportWriter& out, const ReportInputs& in) {
         "rule |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : in.runs)
     md << "| " << r.id << " | " << r.bed_seed << " | " << format_finite(r.projectile_mass * 1e3, "%.2f") << " | "
-       << format_finite(r.speed, "%.2f") << " | " << format_finite(r.grain_density / 1000, "%.3g") << " | " << format_finite(r.dt * 1e6, "%.3g")
-       << " | " << format_finite(r.surface_height * 100, "%.2f") << " | " << format_finite(r.final_depth * 100, "%.2f") << " | "
-       << format_finite(r.max_depth * 100, "%.2f") << " | " << (r.at_rest ? format_finite(r.time_to_rest, "%.3f") + " s" : "no (end of phase)")
-       << " | " << (r.rest_rule.empty() ? "—" : r.rest_rule) << " |\n";
+       << format_finite(r.speed, "%.2f") << " | " << format_finite(r.grain_density / 1000, "%.3g") << " | "
+       << format_finite(r.dt * 1e6, "%.3g") << " | " << format_finite(r.surface_height * 100, "%.2f") << " | "
+       << format_finite(r.final_depth * 100, "%.2f") << " | " << format_finite(r.max_depth * 100, "%.2f") << " | "
+       << (r.at_rest ? format_finite(r.time_to_rest, "%.3f") + " s" : "no (end of phase)") << " | "
+       << (r.rest_rule.empty() ? "—" : r.rest_rule) << " |\n";
 }
 
 }  // namespace

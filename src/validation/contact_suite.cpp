@@ -115,8 +115,8 @@ std::string dat_file(const std::vector<RunPoint>& pts) {
   std::string s = "# parameter wall_seconds error steps\n";
   for (const auto& p : pts)
     if (!p.failure && std::isfinite(p.error))
-      s += format_number(p.parameter, "%.6e") + " " + format_number(p.wall_seconds, "%.6e") + " " + format_number(p.error, "%.6e") + " " +
-           std::to_string(p.steps) + "\n";
+      s += format_number(p.parameter, "%.6e") + " " + format_number(p.wall_seconds, "%.6e") + " " +
+           format_number(p.error, "%.6e") + " " + std::to_string(p.steps) + "\n";
   return s;
 }
 
@@ -186,7 +186,8 @@ nlohmann::json case_checks(const ContactCase& c, const CaseRuns& r, const SuiteP
     if (std::abs(std::log10(p.parameter) + 10.0) < 0.05) ark10 = &p;
   if (ark10) {
     const double tol = c.arkode_tolerance;
-    check("ARKODE rtol 1e-10 error ≤ " + format_number(tol, "%.3g"), ark10->error <= tol, "error " + format_number(ark10->error, "%.3g"));
+    check("ARKODE rtol 1e-10 error ≤ " + format_number(tol, "%.3g"), ark10->error <= tol,
+          "error " + format_number(ark10->error, "%.3g"));
   }
   const RunPoint* ver5 = r.ver5();
   if (ver5 && plan.paper_dt < r.lim.dt_critical) {
@@ -195,45 +196,53 @@ nlohmann::json case_checks(const ContactCase& c, const CaseRuns& r, const SuiteP
         continue;
       const VerletBand band = verlet_restitution_band(c.system.contact, r.m_eff, plan.paper_dt);
       const double e = ver5->values[k];
-      check("Verlet 5 µs restitution in [" + format_number(band.lo, "%.4f") + ", " + format_number(band.hi, "%.4f") + "]",
-            e >= band.lo && e <= band.hi, "e = " + format_number(e, "%.5f"));
+      check(
+          "Verlet 5 µs restitution in [" + format_number(band.lo, "%.4f") + ", " + format_number(band.hi, "%.4f") + "]",
+          e >= band.lo && e <= band.hi, "e = " + format_number(e, "%.5f"));
     }
     if (c.system.contact.gamma_n > 0.0)
       check("Verlet 5 µs: energy does not increase", ver5->energy_final <= ver5->energy_initial,
-            "E0 = " + format_number(ver5->energy_initial, "%.6e") + " J, E1 = " + format_number(ver5->energy_final, "%.6e") + " J");
+            "E0 = " + format_number(ver5->energy_initial, "%.6e") +
+                " J, E1 = " + format_number(ver5->energy_final, "%.6e") + " J");
   }
   return checks;
 }
 
-std::string error_cell(const RunPoint& p) { return !p.failure ? format_number(p.error, "%.3g") : "stopped: " + p.failure->message; }
+std::string error_cell(const RunPoint& p) {
+  return !p.failure ? format_number(p.error, "%.3g") : "stopped: " + p.failure->message;
+}
 
 // The case's section of report.md: observables, orders, every run, the checks.
 void write_case_section(std::ostringstream& md, const ContactCase& c, const CaseRuns& r, const SuitePlan& plan,
                         const nlohmann::json& checks) {
   md << "## " << c.title << " (`" << c.name << "`)\n\n" << c.description << "\n\n";
-  md << "| observable | unit | reference | ARKODE rtol " << format_number(plan.rtols.back(), "%.3g") << " | Verlet 5 µs |\n|---|---|---|---|---|\n";
+  md << "| observable | unit | reference | ARKODE rtol " << format_number(plan.rtols.back(), "%.3g")
+     << " | Verlet 5 µs |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < c.observables.size(); ++k) {
-    md << "| " << c.observables[k].name << " | " << c.observables[k].unit << " | "
-       << format_number(r.ref[k], "%.10g") << (c.observables[k].closed_form ? " (closed form)" : " (tightest ARKODE)")
-       << " | " << format_number(r.ark.back().values[k], "%.10g") << " | "
+    md << "| " << c.observables[k].name << " | " << c.observables[k].unit << " | " << format_number(r.ref[k], "%.10g")
+       << (c.observables[k].closed_form ? " (closed form)" : " (tightest ARKODE)") << " | "
+       << format_number(r.ark.back().values[k], "%.10g") << " | "
        << (r.ver5() ? format_number(r.ver5()->values[k], "%.6g") : "—") << " |\n";
   }
   md << "\nStability limit Δt_crit = " << format_number(r.lim.dt_critical, "%.3g") << " s (" << r.lim.mode
      << "). Fitted Verlet order (log error vs log Δt, Δt ≤ Δt_crit/4, " << r.order.n << " points): ";
-  if (std::isfinite(r.order.order)) md << format_number(r.order.order, "%.2f") << " ± " << format_number(r.order.stderr_, "%.2f") << "; per observable: ";
+  if (std::isfinite(r.order.order))
+    md << format_number(r.order.order, "%.2f") << " ± " << format_number(r.order.stderr_, "%.2f")
+       << "; per observable: ";
   else md << "not fitted (errors at rounding level); per observable: ";
   for (std::size_t k = 0; k < c.observables.size(); ++k)
     md << (k ? ", " : "") << c.observables[k].name << " "
-       << (std::isfinite(r.orders[k].order) ? format_number(r.orders[k].order, "%.2f") + " ± " + format_number(r.orders[k].stderr_, "%.2f")
-                                            : std::string("(at rounding)"));
+       << (std::isfinite(r.orders[k].order)
+               ? format_number(r.orders[k].order, "%.2f") + " ± " + format_number(r.orders[k].stderr_, "%.2f")
+               : std::string("(at rounding)"));
   md << ".\n\n";
   md << "| method | parameter | steps | wall time [s] | error |\n|---|---|---|---|---|\n";
   for (const auto& p : r.ark)
-    md << "| ARKODE | rtol " << format_number(p.parameter, "%.3g") << " | " << p.steps << " | " << format_number(p.wall_seconds, "%.3g") << " | "
-       << error_cell(p) << " |\n";
+    md << "| ARKODE | rtol " << format_number(p.parameter, "%.3g") << " | " << p.steps << " | "
+       << format_number(p.wall_seconds, "%.3g") << " | " << error_cell(p) << " |\n";
   for (const auto& p : r.ver)
-    md << "| Verlet | Δt " << format_number(p.parameter, "%.3g") << " s | " << p.steps << " | " << format_number(p.wall_seconds, "%.3g") << " | "
-       << error_cell(p) << " |\n";
+    md << "| Verlet | Δt " << format_number(p.parameter, "%.3g") << " s | " << p.steps << " | "
+       << format_number(p.wall_seconds, "%.3g") << " | " << error_cell(p) << " |\n";
   md << "\n";
   for (const auto& ch : checks)
     md << "- " << (ch["ok"].get<bool>() ? "✅" : "❌") << " " << ch["check"].get<std::string>() << " — "
@@ -250,7 +259,8 @@ void write_case_plot(const OutputDir& dir, std::ostringstream& md, const Contact
         "set title '" + c.title + ": error against wall time'\nset logscale xy\nset format x '10^{%L}'\n"
         "set format y '10^{%L}'\nset xlabel 'wall time per run [s]'\nset ylabel 'max relative error'\n"
         "set grid\nset key below\n"
-        "plot '" + c.name + "_arkode.dat' using 2:3 with linespoints pt 7 title 'ARKODE (rtol " + format_number(plan.rtols.front(), "%.3g") + " … " + format_number(plan.rtols.back(), "%.3g") + ")', '" +
+        "plot '" + c.name + "_arkode.dat' using 2:3 with linespoints pt 7 title 'ARKODE (rtol " +
+        format_number(plan.rtols.front(), "%.3g") + " … " + format_number(plan.rtols.back(), "%.3g") + ")', '" +
         c.name + "_verlet.dat' using 2:3 with linespoints pt 5 title 'Verlet (Δt 0.05 µs … 0.9 Δt_{crit})'";
     if (render_png(dir.path(), c.name, body)) md << "\n![" << c.title << "](" << c.name << ".png)\n";
   }
@@ -294,7 +304,8 @@ int run_contact_suite(const ContactSuiteOptions& options) {
   std::ostringstream md;
   md << "# Contact validation report\n\n"
      << "Generated by `impactdem contact" << (options.fast ? " --fast" : "") << "`. Every case is run with the "
-     << "ARKODE reference path over rtol " << format_number(plan.rtols.front(), "%.3g") << " … " << format_number(plan.rtols.back(), "%.3g")
+     << "ARKODE reference path over rtol " << format_number(plan.rtols.front(), "%.3g") << " … "
+     << format_number(plan.rtols.back(), "%.3g")
      << " and with velocity Verlet over Δt from 0.05 µs to 0.9 of the stability limit (plus the paper's 5 µs). "
      << "The error of a run is the largest relative error of the case's observables against their closed "
      << "form (or, where none exists, against the tightest ARKODE run); errors below " << error_floor
