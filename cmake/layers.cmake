@@ -4,17 +4,18 @@
 # layering: src/CMakeLists.txt builds the targets from it, and
 # cmake/check_layers.cmake (run by every build and by the CTest test
 # `layering`) fails when a source includes a header of a layer it may not use.
-set(IMPACTDEM_LAYERS physics schemes scene engine provenance io checkpoint bed fewbody runs bench validation
-    integrators study cli)
+set(IMPACTDEM_LAYERS physics guards schemes scene engine provenance io checkpoint bed fewbody runs bench
+    validation integrators study cli)
 set(IMPACTDEM_LAYER_DEPS_physics "")
+set(IMPACTDEM_LAYER_DEPS_guards physics)
 set(IMPACTDEM_LAYER_DEPS_schemes "")
 set(IMPACTDEM_LAYER_DEPS_scene physics schemes)
-set(IMPACTDEM_LAYER_DEPS_engine physics)
+set(IMPACTDEM_LAYER_DEPS_engine physics guards)
 set(IMPACTDEM_LAYER_DEPS_provenance "")
 set(IMPACTDEM_LAYER_DEPS_io engine scene provenance)
 set(IMPACTDEM_LAYER_DEPS_checkpoint engine io provenance)
 set(IMPACTDEM_LAYER_DEPS_bed engine scene io)
-set(IMPACTDEM_LAYER_DEPS_fewbody physics scene schemes)
+set(IMPACTDEM_LAYER_DEPS_fewbody physics guards scene schemes)
 set(IMPACTDEM_LAYER_DEPS_runs bed fewbody checkpoint)
 set(IMPACTDEM_LAYER_DEPS_bench runs)
 set(IMPACTDEM_LAYER_DEPS_validation fewbody io)

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <numbers>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -19,8 +18,10 @@
 #include "engine/bed_engine.hpp"
 #include "checkpoint/checkpoint.hpp"
 #include "io/lammps_export.hpp"
+#include "io/number_format.hpp"
 #include "io/output_dir.hpp"
 #include "io/progress.hpp"
+#include "physics/sphere.hpp"
 #include "runs/bed_run.hpp"
 #include "bench/bench_stack.hpp"
 #include "scene/scene.hpp"
@@ -36,12 +37,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // A bed as the bench uses it, and where it came from.
 struct BenchBed {
@@ -61,22 +56,22 @@ Scene bench_scene(const BenchOptions& o, std::int64_t n) {
   const Scene base = load_scene(o.scene.string());
   if (!base.bed) throw std::runtime_error("bench: " + o.scene.string() + " has no [bed]");
   const BedSettings& b = *base.bed;
-  const double volume = static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
+  const double volume = spheres_volume(static_cast<double>(n), b.radius);
   const double h = volume / (o.fill * b.size.x() * b.size.y());
   if (h < 4.0 * b.radius)
-    throw std::runtime_error("bench: " + std::to_string(n) + " grains fill the " + number(b.size.x()) + " x " +
-                             number(b.size.y()) + " m box only " + number(h) + " m high at fill " + number(o.fill) +
-                             "; use more grains (a lid box of >= 4 grain radii)");
+    throw std::runtime_error("bench: " + std::to_string(n) + " grains fill the " + format_number(b.size.x()) + " x " +
+                             format_number(b.size.y()) + " m box only " + format_number(h) + " m high at fill " +
+                             format_number(o.fill) + "; use more grains (a lid box of >= 4 grain radii)");
   std::vector<std::string> sets = {
       "bed.count=" + std::to_string(n),
-      "bed.size=[" + number(b.size.x()) + "," + number(b.size.y()) + "," + number(h) + "]",
+      "bed.size=[" + format_number(b.size.x()) + "," + format_number(b.size.y()) + "," + format_number(h) + "]",
       "bed.seed=" + std::to_string(o.seed),
       "bed.sort_every=" + std::to_string(o.sort_every),
       "growth.steps=" + std::to_string(o.prep_growth),
       "settle.steps=" + std::to_string(o.prep_settle),
       "output.vtk_every=0",
       "output.checkpoint_every=0"};
-  if (o.skin > 0.0) sets.push_back("bed.skin=" + number(o.skin));
+  if (o.skin > 0.0) sets.push_back("bed.skin=" + format_number(o.skin));
   return load_scene(o.scene.string(), sets);
 }
 
@@ -197,8 +192,8 @@ BenchBed stacked_bed(const BenchOptions& o, int threads) {
   const std::string key = "bench stacked bed (capped, driven closing, then damped): tile scene " +
                           std::to_string(tile.bed.scene_hash) + ", " + std::to_string(copies) + " copies, " +
                           std::to_string(o.relax) + " relaxation steps of which " + std::to_string(o.stack_close) +
-                          " closing, crust above quantile " + number(o.stack_quantile) + ", tau = " +
-                          number(o.relax_damping) + " s";
+                          " closing, crust above quantile " + format_number(o.stack_quantile) +
+                          ", tau = " + format_number(o.relax_damping) + " s";
   const fs::path cached = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".ckpt");
   const fs::path sidecar = o.out_dir / ("bed-" + std::to_string(o.grains) + "-seed" + std::to_string(o.seed) + ".json");
   BenchBed r;
