@@ -4,8 +4,9 @@
 # layering: src/CMakeLists.txt builds the targets from it, and
 # cmake/check_layers.cmake (run by every build and by the CTest test
 # `layering`) fails when a source includes a header of a layer it may not use.
-set(IMPACTDEM_LAYERS physics scene schemes engine output bed fewbody runs validation study cli)
-set(IMPACTDEM_LAYER_DEPS_physics "")
+set(IMPACTDEM_LAYERS simd physics scene schemes engine output bed fewbody runs validation study cli)
+set(IMPACTDEM_LAYER_DEPS_simd "")
+set(IMPACTDEM_LAYER_DEPS_physics simd)
 set(IMPACTDEM_LAYER_DEPS_scene physics)
 set(IMPACTDEM_LAYER_DEPS_schemes scene)
 set(IMPACTDEM_LAYER_DEPS_engine physics)

@@ -3,6 +3,7 @@
 # the CLI. impactdem_core (all layers) is what the tests link.
 include(${PROJECT_SOURCE_DIR}/cmake/layers.cmake)
 
+set(IMPACTDEM_LIBS_simd "")
 set(IMPACTDEM_LIBS_physics Eigen3::Eigen)
 set(IMPACTDEM_LIBS_scene tomlplusplus::tomlplusplus)
 set(IMPACTDEM_LIBS_schemes "")

@@ -12,22 +12,22 @@
 #include "engine/fused_pass.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/verlet_step.hpp"
-#include "opened_step.hpp"
+#include "bed_before_pair_pass.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;
 
 namespace {
 
-using test::Opened;
-using test::opened_step;
+using test::BedBeforePairPass;
+using test::bed_before_pair_pass;
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-void expect_same(const Opened& a, const PairForces& fa, const Opened& b, const PairForces& fb) {
+void expect_same(const BedBeforePairPass& a, const PairForces& fa, const BedBeforePairPass& b, const PairForces& fb) {
   for (auto m : {&BedState::x, &BedState::v, &BedState::w, &BedState::f, &BedState::t, &BedState::floor_spring})
     EXPECT_TRUE(same_bits(a.state.*m, b.state.*m));
   EXPECT_TRUE(same_bits(a.state.radius, b.state.radius));
@@ -39,19 +39,19 @@ void expect_same(const Opened& a, const PairForces& fa, const Opened& b, const P
   EXPECT_TRUE(same_bits(fa.slot, fb.slot));
 }
 
-TEST(FusedPass, SameBitsAsThePairPassThenTheClosingPass) {
-  const Opened start = opened_step();
+TEST(FusedPass, SameBitsAsThePairPassThenTheSumAndKickPass) {
+  const BedBeforePairPass start = bed_before_pair_pass();
   const PairKernel kernel = resolve_pair_kernel("auto").run;
   ASSERT_GT(start.list.pairs(), 1000u);
   for (const bool drift : {true, false}) {
-    Opened two = start;
+    BedBeforePairPass two = start;
     PairForces f_two;
     const double deepest_two = evaluate_pairs(two.state, two.list, two.field, two.dt, kernel, f_two, 1);
     ASSERT_GT(deepest_two, 0.0) << "a bed with overlaps";
     const ParticleForceSum sum(two.state, two.list, f_two, two.field, two.dt);
     DriftResult d_two;
     if (drift)
-      d_two = sum_kick_kick_drift(two.state, sum, two.field, two.dt, -1.0, 1);
+      d_two = sum_kick_kick_drift(two.state, sum, two.field, two.dt, kRadiiUnchanged, 1);
     else
       sum_and_kick(two.state, sum, 1);
     int touching = 0;
@@ -60,10 +60,11 @@ TEST(FusedPass, SameBitsAsThePairPassThenTheClosingPass) {
     for (const int threads : {1, 2, 3, 4})
       for (const Index chunk : {1, 7, 512}) {
         SCOPED_TRACE(testing::Message() << "drift " << drift << ", " << threads << " threads, chunk " << chunk);
-        Opened one = start;
+        BedBeforePairPass one = start;
         PairForces f_one;
-        const FusedResult r_one = fused_pass(one.state, one.list, one.field, one.dt, kernel, f_one,
-                                             FusedClosing{drift, one.dt, -1.0}, threads, chunk);
+        const ParticleFinish finish = drift ? ParticleFinish::kicks_and_drift(one.dt) : ParticleFinish::kick_only();
+        const FusedResult r_one =
+            fused_pass(one.state, one.list, one.field, one.dt, kernel, f_one, finish, threads, chunk);
         expect_same(one, f_one, two, f_two);
         // the overlap guard's and the drift's reductions too
         EXPECT_EQ(r_one.deepest_overlap, deepest_two);

@@ -1,9 +1,10 @@
 // OMP_DYNAMIC=true lets the OpenMP runtime give any parallel region fewer
 // threads than its num_threads clause asks (OpenMP 5.2 §2.6.1: with dyn-var
-// true, 1 ≤ team size ≤ requested). The engine splits work by
-// omp_get_num_threads() in one region and reuses the split in the next
-// (NeighborList::build), so it must not run with dyn-var true: the results
-// must be the bits of one thread whatever team sizes the runtime picks.
+// true, 1 ≤ team size ≤ requested). The results must be the bits of one
+// thread whatever team sizes the runtime picks; the one place where a
+// region reuses another's split (NeighborList::build: the slots are filled
+// from the search's per-range buffers) carries the number of ranges over,
+// not the team size.
 //
 // The runtime's choice is made deterministic here: this executable defines
 // GOMP_parallel (libgomp's entry for `#pragma omp parallel`), so the engine's
@@ -82,12 +83,14 @@ TEST(OmpDynamic, EngineBitsDoNotDependOnTheTeamSizesTheRuntimeGives) {
   const std::uint64_t dynamic = run(3, &builds);
   omp_set_dynamic(0);
   if (g_regions == 0) GTEST_SKIP() << "not libgomp: the GOMP_parallel interposer saw no region";
+  EXPECT_GT(g_shrunk, 0) << "no region got fewer threads: the test did not vary the team sizes";
   EXPECT_EQ(dynamic, reference) << g_shrunk << " of " << g_regions << " regions got one thread";
   std::printf("%ld of %ld parallel regions were given one thread\n", g_shrunk, g_regions);
 }
 
-// The list itself, built directly (twice, so that the per-thread buffers of
-// the first build are there to be stale in the second): the same pairs in
+// The list itself, built directly (four times, so that the per-range
+// buffers of one build are there to be stale in the next, and each of the
+// build's two regions is given one thread in some build): the same pairs in
 // the same slots as a one-thread build.
 TEST(OmpDynamic, NeighborListIsTheSameWhateverTheTeamSizes) {
   BedSettings b;
@@ -116,4 +119,6 @@ TEST(OmpDynamic, NeighborListIsTheSameWhateverTheTeamSizes) {
   }
   omp_set_dynamic(0);
   if (g_regions == 0) GTEST_SKIP() << "not libgomp: the GOMP_parallel interposer saw no region";
+  // of the two regions of each build, one was given one thread
+  EXPECT_GE(g_shrunk, 4) << "of " << g_regions << " regions";
 }

@@ -12,7 +12,7 @@
 #include "engine/fused_pass.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/team_balance.hpp"
-#include "opened_step.hpp"
+#include "bed_before_pair_pass.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;
@@ -91,14 +91,14 @@ TEST(TeamBalance, AnotherTeamOrBedStartsFromEqualCounts) {
 
 // A fused pass on a split far from equal: the same bits as on equal counts.
 TEST(TeamBalance, AFusedPassOnAnySplitGivesTheSameBits) {
-  const test::Opened start = test::opened_step();
+  const test::BedBeforePairPass start = test::bed_before_pair_pass();
   const PairKernel kernel = resolve_pair_kernel("auto").run;
   const Index n = start.state.size();
   const auto pass = [&](int threads, TeamBalance* balance) {
     BedState st = start.state;
     NeighborList l = start.list;
     PairForces f;
-    fused_pass(st, l, start.field, start.dt, kernel, f, FusedClosing{true, start.dt, -1.0}, threads, 64, balance);
+    fused_pass(st, l, start.field, start.dt, kernel, f, ParticleFinish::kicks_and_drift(start.dt), threads, 64, balance);
     return std::make_pair(st, f);
   };
   const auto [equal_state, equal_forces] = pass(1, nullptr);

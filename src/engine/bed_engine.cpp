@@ -143,10 +143,11 @@ void BedEngine::advance(std::int64_t steps) {
     // the projectile first: it reads only the state, and its reactions
     // reach F before the pair sums, as in pair_pass()
     if (projectile_) pass.projectile = add_projectile_forces(*projectile_, state_, field, dt);
-    // the pair pass and the closing pass in one sweep (fused_pass.hpp)
+    // the pair pass and the particles' finish (force sum, kicks, drift) in one sweep (fused_pass.hpp)
     const bool last = k + 1 == steps;
-    const FusedResult r = fused_pass(state_, list_, field, dt, kernel_.run, pair_forces_,
-                                     FusedClosing{!last, dt, growth_.radius_at(s + 1)}, nt, 512, &balance_);
+    const ParticleFinish finish =
+        last ? ParticleFinish::kick_only() : ParticleFinish::kicks_and_drift(dt, growth_.radius_at(s + 1));
+    const FusedResult r = fused_pass(state_, list_, field, dt, kernel_.run, pair_forces_, finish, nt, 512, &balance_);
     pass.grains = r.deepest_overlap;
     check_overlaps(s, DriftResult{}, pass);
     if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s

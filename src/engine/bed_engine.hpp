@@ -36,6 +36,7 @@
 #include "engine/pair_kernel.hpp"
 #include "engine/projectile.hpp"
 #include "engine/team_balance.hpp"
+#include "engine/verlet_step.hpp"
 
 namespace impactdem::bed {
 
@@ -58,13 +59,14 @@ struct EngineConfig {
 
 // Growth: for steps first < s ≤ first + steps, every radius is
 //   R(s) = R_target · (s − first)/steps       (linear, R = R_target at the end)
+// (radius_at: kRadiiUnchanged for the other steps)
 struct GrowthSchedule {
   bool active = false;
   std::int64_t first = 0;
   std::int64_t steps = 0;
   double target = 0.0;
   double radius_at(std::int64_t s) const {
-    if (!active || s <= first || s > first + steps) return -1.0;
+    if (!active || s <= first || s > first + steps) return kRadiiUnchanged;
     return target * (static_cast<double>(s - first) / static_cast<double>(steps));
   }
 };

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "engine/particle_closing.hpp"
+#include "engine/particle_finish.hpp"
 #include "engine/thread_share.hpp"
 
 namespace impactdem::bed {
@@ -16,23 +16,23 @@ namespace {
 
 // The first slot stored with a lower-index particle where particle i is
 // the other one (the reverse index is ascending), or `none`.
-inline Index first_incoming(const NeighborList& l, Index i, Index none) {
-  const Index b = l.incoming_offset[i];
-  return b < l.incoming_offset[i + 1] ? l.incoming[b] : none;
+inline Index first_incoming(const NeighborList& list, Index i, Index none) {
+  const Index first = list.incoming_offset[i];
+  return first < list.incoming_offset[i + 1] ? list.incoming[first] : none;
 }
 
 // The first slot of the kernel block that holds slot offset[i].
-inline Index block_start(const NeighborList& l, Index i) {
-  return l.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock;
+inline Index block_start(const NeighborList& list, Index i) {
+  return list.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock;
 }
 
 // The first slot of a thread's tail: the rows of its last max_span
-// particles (block-aligned, not before its own first slot sb), the only
+// particles (block-aligned, not before its own first slot), the only
 // rows of it that reach a higher thread's particles (a slot in another row
 // lies within max_span rows below, neighbor_list.hpp).
-inline Index tail_start(const NeighborList& l, IndexRange mine, Index sb) {
-  const long last_span = std::max<long>(0, static_cast<long>(mine.end) - l.max_span());
-  return std::max(sb, block_start(l, std::max<Index>(mine.begin, static_cast<Index>(last_span))));
+inline Index tail_start(const NeighborList& list, IndexRange mine, Index first_slot) {
+  const long last_span = std::max<long>(0, static_cast<long>(mine.end) - list.max_span());
+  return std::max(first_slot, block_start(list, std::max<Index>(mine.begin, static_cast<Index>(last_span))));
 }
 
 // ready[t]: thread t has evaluated its tail; release/acquire, so its slot
@@ -54,123 +54,191 @@ struct TailFlags {
   const bool on;
 };
 
+// What every thread of the pass reads: the slots and the kernel, what
+// finishing a particle needs (particle_finish.hpp copies it into registers
+// per run), and the tails' flags.
+struct PassContext {
+  PassContext(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
+              PairForces& out, const ParticleFinish& finish, int threads, Index chunk)
+      : list(list), view(pair_slots(s, list, field, out)), sum(s, list, out, field, dt_spring),
+        kd(s, field, finish.dt, finish.new_radius), finish_particles(finish_particles_for_this_cpu()),
+        drift(finish.drift), kernel(kernel), contact(field.contact), dt_spring(dt_spring), particles(s.size()),
+        slots(list.padded_slots()), chunk(std::max<Index>(1, chunk)),
+        padding_reads(static_cast<Index>(list.pairs()) < slots ? 0 : -1), tails(threads) {}
+  const NeighborList& list;
+  const PairSlots view;  // of `out`, resized to the list's slots
+  const ParticleForceSum sum;
+  const KickDrift kd;
+  const FinishParticles finish_particles;
+  const bool drift;
+  const PairKernel kernel;
+  const ContactParams& contact;
+  const double dt_spring;
+  const Index particles, slots;
+  const Index chunk;  // particles per kernel call
+  // the padding slots are self-pairs of particle 0 (neighbor_list.hpp): it
+  // is read by the last block, so it is finished after the barrier
+  const Index padding_reads;
+  TailFlags tails;
+};
+
+// One thread's part of the sweep: its particles and the slots they own
+// (block-aligned, as evaluate_pairs cuts them: the threads' ranges tile
+// [0, slots)), how far it has evaluated the slots and finished the
+// particles, and the particles it set aside for later.
+class ThreadSweep {
+ public:
+  ThreadSweep(PassContext& pass, int me, int team, IndexRange mine, DriftExtremes& extremes, double& deepest,
+              std::vector<Index>& after_barrier, std::vector<Index>& after_lower_tails)
+      : pass_(pass), list_(pass.list), me_(me), mine_(mine),
+        first_slot_(mine.begin == 0 ? 0 : block_start(pass.list, mine.begin)),
+        end_slot_(mine.end == pass.particles ? pass.slots : block_start(pass.list, mine.end)),
+        handoff_(pass.tails.on), early_tail_(handoff_ && me + 1 < team && mine.end > mine.begin),
+        tail_(early_tail_ ? tail_start(pass.list, mine, first_slot_) : end_slot_),
+        head_end_(static_cast<Index>(std::min<long>(mine.end, static_cast<long>(mine.begin) + pass.list.max_span()))),
+        padding_reads_(pass.padding_reads), offset_(pass.list.offset.data()), finish_particles_(pass.finish_particles),
+        extremes_(extremes), deepest_(deepest), after_barrier_(after_barrier), after_lower_tails_(after_lower_tails),
+        evaluated_(first_slot_), next_(mine.begin) {
+    after_barrier_.clear();
+    after_lower_tails_.clear();
+  }
+
+  // The tail (tail_start) first, flagged, so that the thread above can
+  // finish its head early in its sweep instead of after the barrier, while
+  // this one sweeps the rest.
+  void evaluate_tail() {
+    if (early_tail_) evaluate(tail_, end_slot_);
+    if (mine_.begin == mine_.end) evaluate(first_slot_, end_slot_);  // no particles, slots left
+    if (handoff_) pass_.tails.raise(me_);  // (raised by every thread: none waits forever)
+  }
+
+  // Chunk by chunk: the slots of the chunk's rows (the tail's are done),
+  // then every particle they make ready; last, those handed over.
+  void evaluate_and_finish() {
+    for (Index c = mine_.begin; c < mine_.end;) {
+      c = std::min<Index>(mine_.end, c + pass_.chunk);
+      const Index upto = std::min(tail_, c == mine_.end ? end_slot_ : std::max(evaluated_, block_start(list_, c)));
+      evaluate(evaluated_, upto);
+      evaluated_ = upto == tail_ ? end_slot_ : upto;
+      finish_ready();
+      finish_handed_over(false);
+    }
+    finish_handed_over(true);
+  }
+
+  // After the barrier: the particles that share a slot with a higher thread's.
+  void finish_after_barrier() { finish(after_barrier_.data(), 0, static_cast<Index>(after_barrier_.size())); }
+
+ private:
+  void evaluate(Index from, Index to) {
+    if (to > from) deepest_ = std::max(deepest_, pass_.kernel(pass_.view, from, to, pass_.contact, pass_.dt_spring));
+  }
+  // particles [from, to), or listed[from..to), finished (particle_finish.hpp)
+  void finish(const Index* listed, Index from, Index to) {
+    if (to > from) finish_particles_(pass_.sum, pass_.kd, pass_.drift, listed, from, to, extremes_);
+  }
+
+  // Finishes particles in order while their slots are evaluated; sets aside
+  // those that share a slot with another thread. The slots that touch
+  // particle i are its row [offset_i, offset_{i+1}) and slots in the rows of
+  // lower-index particles (neighbor_list.hpp): all evaluated once the sweep
+  // has passed its row.
+  void finish_ready() {
+    while (next_ < mine_.end) {
+      if (next_ >= head_end_ && next_ != padding_reads_) {
+        // past the head: the run of particles whose rows are evaluated (row_end ≤ evaluated ≤ end_slot)
+        const Index stop =
+            static_cast<Index>(std::upper_bound(offset_ + next_ + 1, offset_ + mine_.end + 1, evaluated_) - offset_) - 1;
+        finish(nullptr, next_, stop);
+        next_ = stop;
+        if (next_ == mine_.end || offset_[next_ + 1] <= end_slot_) break;  // the rest waits for more slots
+      }
+      const Index row_end = offset_[next_ + 1];
+      if (row_end > end_slot_ || next_ == padding_reads_) {
+        after_barrier_.push_back(next_);  // a slot of it is another thread's to evaluate
+      } else if (next_ < head_end_ && first_incoming(list_, next_, first_slot_) < first_slot_) {
+        (handoff_ ? after_lower_tails_ : after_barrier_).push_back(next_);  // a slot of it is in a lower thread's row
+      } else if (row_end <= evaluated_) {
+        finish(nullptr, next_, next_ + 1);
+      } else {
+        break;
+      }
+      ++next_;
+    }
+  }
+
+  // The particles set aside for the lower threads' tails, once those are
+  // evaluated, as far as this thread's own slots of them are; `wait`: until
+  // the lower tails are flagged (else only if they are).
+  void finish_handed_over(bool wait) {
+    if (handed_over_ == after_lower_tails_.size()) return;
+    if (wait) {
+      while (!pass_.tails.below_ready(me_)) std::this_thread::yield();  // (more threads than cores)
+    } else if (!pass_.tails.below_ready(me_)) {
+      return;
+    }
+    std::size_t ready = handed_over_;
+    while (ready < after_lower_tails_.size() && offset_[after_lower_tails_[ready] + 1] <= evaluated_) ++ready;
+    finish(after_lower_tails_.data(), static_cast<Index>(handed_over_), static_cast<Index>(ready));
+    handed_over_ = ready;
+  }
+
+  PassContext& pass_;
+  const NeighborList& list_;
+  const int me_;
+  const IndexRange mine_;          // this thread's particles
+  const Index first_slot_, end_slot_;  // the slots they own: [first_slot_, end_slot_)
+  const bool handoff_;             // the tails are flagged (TailFlags::on)
+  const bool early_tail_;          // this thread evaluates its tail first (there is a thread above)
+  const Index tail_;               // the first slot of the tail, or end_slot_
+  // the head, [mine.begin, head_end_): the particles that may have a slot in
+  // a lower thread's rows (from mine.begin + max_span on, every slot of a
+  // particle is in this thread's rows)
+  const Index head_end_;
+  const Index padding_reads_;
+  const Index* const offset_;
+  const FinishParticles finish_particles_;
+  DriftExtremes& extremes_;
+  double& deepest_;
+  std::vector<Index>& after_barrier_;      // particles finished after the barrier
+  std::vector<Index>& after_lower_tails_;  // head particles finished once the lower tails are flagged
+  Index evaluated_;                 // slots [first_slot_, evaluated_) evaluated (and [tail_, end_slot_))
+  Index next_;                      // the first particle not yet finished or set aside
+  std::size_t handed_over_ = 0;     // after_lower_tails_[0, handed_over_) finished
+};
+
 }  // namespace
 
 FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
-                       PairForces& out, const FusedClosing& closing, int threads, Index chunk, TeamBalance* balance) {
-  const Index n = s.size();
-  const Index slots = list.padded_slots();
-  out.resize(slots);
-  const PairSlots view = pair_slots(s, list, field, out);
-  // what closing a particle needs (particle_closing.hpp copies it into registers per run)
-  const ParticleForceSum sum(s, list, out, field, dt_spring);
-  const KickDrift kd(s, field, closing.dt, closing.new_radius);
-  const CloseParticles closer = particle_closer();
-  chunk = std::max<Index>(1, chunk);
-  // the padding slots are self-pairs of particle 0 (neighbor_list.hpp): it
-  // is read by the last block, so it is closed after the barrier
-  const Index padding_reads = static_cast<Index>(list.pairs()) < slots ? 0 : -1;
-  TailFlags tails(threads);
-  const bool handoff = tails.on;
+                       PairForces& out, const ParticleFinish& finish, int threads, Index chunk, TeamBalance* balance) {
+  out.resize(list.padded_slots());
+  PassContext pass(s, list, field, dt_spring, kernel, out, finish, threads, chunk);
   DriftExtremes extremes;
   double deepest = 0.0;
-  if (balance) balance->begin_pass(threads, n);
+  if (balance) balance->begin_pass(threads, pass.particles);
   bool balanced = false;  // the team had the threads the balance splits for
   // min and max are exact: none of the reductions depends on the order
 #pragma omp parallel num_threads(threads) reduction(extremes : extremes) reduction(max : deepest)
   {
     const double start = omp_get_wtime();
-    DriftExtremes e;
-    // this thread's particles (team_balance.hpp) and the slots they own
-    // (block-aligned, as evaluate_pairs cuts them: the ranges tile [0, slots))
     const int me = omp_get_thread_num(), team = omp_get_num_threads();
-    const IndexRange mine = balance ? balance->range(me, team, n) : thread_share(n);
-    const Index sb = mine.begin == 0 ? 0 : block_start(list, mine.begin);
-    const Index se = mine.end == n ? slots : block_start(list, mine.end);
+    // this thread's particles (team_balance.hpp)
+    const IndexRange mine = balance ? balance->range(me, team, pass.particles) : thread_share(pass.particles);
     // kept between calls: no allocation per step
     static thread_local std::vector<Index> after_barrier, after_lower_tails;
-    after_barrier.clear();
-    after_lower_tails.clear();
-    // particles [from, to), or listed[from..to), closed (particle_closing.hpp)
-    const auto close = [&](const Index* listed, Index from, Index to) {
-      if (to > from) closer(sum, kd, closing.drift, listed, from, to, e);
-    };
-    const auto evaluate = [&](Index from, Index to) {
-      if (to > from) deepest = std::max(deepest, kernel(view, from, to, field.contact, dt_spring));
-    };
-    // The tail (tail_start) is evaluated first and flagged, so the next
-    // thread can close its head particles early in its sweep instead of
-    // after the barrier, while this one sweeps the rest.
-    const bool early_tail = handoff && me + 1 < team && mine.end > mine.begin;
-    const Index tail = early_tail ? tail_start(list, mine, sb) : se;
-    if (early_tail) evaluate(tail, se);
-    if (mine.begin == mine.end) evaluate(sb, se);  // no particles, slots left
-    if (handoff) tails.raise(me);  // (raised by every thread: none waits forever)
-    Index done = sb;          // slots [sb, done) evaluated (and [tail, se))
-    Index next = mine.begin;  // the first particle not yet closed or set aside
-    // closes particles in order while their slots are evaluated; sets aside
-    // those that share a slot with another thread. The slots that touch
-    // particle i are its row [offset_i, offset_{i+1}) and slots in the rows
-    // of lower-index particles (neighbor_list.hpp): all evaluated once the
-    // sweep has passed its row.
-    // (from mine.begin + max_span on, every such slot is in this thread's rows)
-    const Index checked_below = static_cast<Index>(std::min<long>(mine.end, static_cast<long>(mine.begin) + list.max_span()));
-    const Index* offset = list.offset.data();
-    const auto close_ready = [&]() {
-      while (next < mine.end) {
-        if (next >= checked_below && next != padding_reads) {
-          // past the head: the run of particles whose rows are evaluated (row_end ≤ done ≤ se)
-          const Index stop = static_cast<Index>(std::upper_bound(offset + next + 1, offset + mine.end + 1, done) - offset) - 1;
-          close(nullptr, next, stop);
-          next = stop;
-          if (next == mine.end || offset[next + 1] <= se) break;  // the rest waits for more slots
-        }
-        const Index row_end = offset[next + 1];
-        if (row_end > se || next == padding_reads) {
-          after_barrier.push_back(next);  // a slot of it is another thread's to evaluate
-        } else if (next < checked_below && first_incoming(list, next, sb) < sb) {
-          (handoff ? after_lower_tails : after_barrier).push_back(next);  // a slot of it is in a lower thread's row
-        } else if (row_end <= done) {
-          close(nullptr, next, next + 1);
-        } else {
-          break;
-        }
-        ++next;
-      }
-    };
-    // the particles set aside for the lower threads' tails, once those are
-    // evaluated, as far as this thread's own slots of them are
-    std::size_t waiting = 0;
-    const auto close_handed_over = [&](bool wait) {
-      if (waiting == after_lower_tails.size()) return;
-      if (wait) {
-        while (!tails.below_ready(me)) std::this_thread::yield();  // (more threads than cores)
-      } else if (!tails.below_ready(me)) {
-        return;
-      }
-      std::size_t ready = waiting;
-      while (ready < after_lower_tails.size() && offset[after_lower_tails[ready] + 1] <= done) ++ready;
-      close(after_lower_tails.data(), static_cast<Index>(waiting), static_cast<Index>(ready));
-      waiting = ready;
-    };
-    for (Index c = mine.begin; c < mine.end;) {
-      c = std::min<Index>(mine.end, c + chunk);
-      const Index upto = std::min(tail, c == mine.end ? se : std::max(done, block_start(list, c)));
-      evaluate(done, upto);
-      done = upto == tail ? se : upto;
-      close_ready();
-      close_handed_over(false);
-    }
-    close_handed_over(true);
+    DriftExtremes e;
+    ThreadSweep sweep(pass, me, team, mine, e, deepest, after_barrier, after_lower_tails);
+    sweep.evaluate_tail();
+    sweep.evaluate_and_finish();
     if (balance && team == threads) balance->record(me, omp_get_wtime() - start);
     if (me == 0) balanced = team == threads;
 #pragma omp barrier
-    close(after_barrier.data(), 0, static_cast<Index>(after_barrier.size()));
+    sweep.finish_after_barrier();
     extremes = e;
   }
   if (balance && balanced) balance->end_pass();
   FusedResult r;
-  if (closing.drift) r.drift = drift_result(extremes);
+  if (finish.drift) r.drift = drift_result(extremes);
   r.deepest_overlap = deepest;
   return r;
 }

@@ -1,6 +1,7 @@
 #include "engine/neighbor_list.hpp"
 
 #include "engine/huge_pages.hpp"
+#include "engine/thread_share.hpp"
 
 #include <omp.h>
 
@@ -10,38 +11,50 @@
 
 namespace impactdem::bed {
 
+// The list in four steps: the search (each owner's partners), the rows'
+// layout (offsets and storage), the slots (owner and partner by id) and the
+// reverse index.
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& id, const CellGrid& grid,
                          const PeriodicBox& box, double cutoff_in, int threads) {
-  omp_set_dynamic(0);  // the second region below reuses the first's split: same team size (OMP_DYNAMIC=true breaks it)
   cutoff = cutoff_in;
+  const int ranges = search_partners(x, grid, box, threads);
+  const Index padded = lay_out_rows(static_cast<Index>(x.size()));
+  fill_slots(id, padded, ranges, threads);
+  index_incoming();
+}
+
+// Each thread of the team lists the partners of one contiguous range of
+// owners (thread_share) into its own buffer, and the length of each row;
+// the ranges are then read in owner order, so the list depends neither on
+// the thread count nor on the team size the runtime gives (below `threads`
+// with dynamic teams). Returns the number of ranges (the team size).
+int NeighborList::search_partners(const std::vector<Vec3>& x, const CellGrid& grid, const PeriodicBox& box,
+                                  int threads) {
   const Index n = static_cast<Index>(x.size());
   const double cut2 = cutoff * cutoff;
   const std::vector<Index>& members = grid.members();
   scratch_.resize(threads);
   scratch_count_.resize(n);
-
-  // Each thread lists the pairs of one contiguous range of owners; the
-  // ranges are then concatenated in owner order, so the list does not
-  // depend on the thread count.
+  int ranges = 1;
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const Index begin = static_cast<Index>(static_cast<long>(n) * t / nt);
-    const Index end = static_cast<Index>(static_cast<long>(n) * (t + 1) / nt);
-    std::vector<Index>& buf = scratch_[t];
-    buf.clear();
+    const int t = omp_get_thread_num();
+    if (t == 0) ranges = omp_get_num_threads();  // read after the region's implicit barrier
+    const IndexRange owners_here = thread_share(n);
+    std::vector<Index>& found = scratch_[t];
+    found.clear();
     std::array<int, 27> cells;
-    for (Index i = begin; i < end; ++i) {
+    for (Index i = owners_here.begin; i < owners_here.end; ++i) {
       const Vec3 xi = x[i];
-      const int m = grid.stencil(grid.cell_of(xi), cells);
+      const int stencil_cells = grid.stencil(grid.cell_of(xi), cells);
       Index count = 0;
-      for (int c = 0; c < m; ++c) {
+      for (int c = 0; c < stencil_cells; ++c) {
         for (Index k = grid.begin(cells[c]); k < grid.end(cells[c]); ++k) {
           const Index j = members[k];
           // stored with the lower index; |x_i − x_j| < r_c (nearest images)
           if (j <= i) continue;
           if (box.separation(xi, x[j]).squaredNorm() < cut2) {
-            buf.push_back(j);
+            found.push_back(j);
             ++count;
           }
         }
@@ -49,6 +62,12 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& i
       scratch_count_[i] = count;
     }
   }
+  return ranges;
+}
+
+// The rows' offsets from their lengths, and room for the per-slot arrays.
+// Returns the slot count padded to whole kSlotBlocks.
+Index NeighborList::lay_out_rows(Index n) {
   offset.resize(static_cast<std::size_t>(n) + 1);
   offset[0] = 0;
   long total = 0;
@@ -66,33 +85,42 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<Index>& i
   for (auto& component : spring) reserve_huge(component, padded, padded / 8);
   reserve_huge(touching, padded, padded / 8);
   reserve_huge(incoming, static_cast<std::size_t>(total), static_cast<std::size_t>(total) / 8);
+  return padded;
+}
+
+// The slots, range by range from the search's buffers: row i pairs i with
+// its partners (higher indices) in the search's order, each oriented by id
+// (the evaluator's i is the lower id); the padding is self-pairs of 0.
+// Springs start at zero, nothing touching.
+void NeighborList::fill_slots(const std::vector<Index>& id, Index padded, int ranges, int threads) {
+  const Index n = owners();
   owner.assign(padded, 0);
   partner.assign(padded, 0);
   Index span = 0;
-#pragma omp parallel num_threads(threads) reduction(max : span)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const Index begin = static_cast<Index>(static_cast<long>(n) * t / nt);
-    const Index end = static_cast<Index>(static_cast<long>(n) * (t + 1) / nt);
-    const std::vector<Index>& found = scratch_[t];  // this thread's rows, from offset[begin] on
-    const Index base = offset[begin];
-    // row i pairs i with `found` (higher indices) in the search's order,
-    // each oriented by id: the evaluator's i is the lower id
-    for (Index i = begin; i < end; ++i)
+  // (in a full team, thread k fills the range it searched)
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : span)
+  for (int k = 0; k < ranges; ++k) {
+    const IndexRange rows = thread_share(n, k, ranges);
+    const std::vector<Index>& found = scratch_[k];  // these rows' partners, from offset[rows.begin] on
+    const Index base = offset[rows.begin];
+    for (Index i = rows.begin; i < rows.end; ++i)
       for (Index m = offset[i]; m < offset[i + 1]; ++m) {
         const Index j = found[m - base];
-        const bool mine = id[i] < id[j];
-        owner[m] = mine ? i : j;
-        partner[m] = mine ? j : i;
+        const bool i_lower_id = id[i] < id[j];
+        owner[m] = i_lower_id ? i : j;
+        partner[m] = i_lower_id ? j : i;
         span = std::max(span, j - i);
       }
   }
   max_span_ = span;
   for (auto& component : spring) component.assign(padded, 0.0);
   touching.assign(padded, 0);
+}
 
-  // The reverse index, a counting sort of the slots by their higher-index
-  // particle max(owner, partner) (ascending slot order within each).
+// The reverse index, a counting sort of the slots by their higher-index
+// particle max(owner, partner) (ascending slot order within each).
+void NeighborList::index_incoming() {
+  const Index n = owners();
   incoming_offset.assign(static_cast<std::size_t>(n) + 1, 0);
   for (Index p = 0; p < offset[n]; ++p) ++incoming_offset[std::max(owner[p], partner[p]) + 1];
   for (Index j = 0; j < n; ++j) incoming_offset[j + 1] += incoming_offset[j];

@@ -81,8 +81,14 @@ class NeighborList {
   std::vector<Index> incoming;         // slots, by the higher-index particle
 
  private:
-  std::vector<std::vector<Index>> scratch_;  // per-thread partner buffers
-  std::vector<Index> scratch_count_;
+  // The build's steps, in order (neighbor_list.cpp).
+  int search_partners(const std::vector<Vec3>& x, const CellGrid& grid, const PeriodicBox& box, int threads);
+  Index lay_out_rows(Index n);
+  void fill_slots(const std::vector<Index>& id, Index padded, int ranges, int threads);
+  void index_incoming();
+
+  std::vector<std::vector<Index>> scratch_;  // per owner range: its rows' partners, in row order
+  std::vector<Index> scratch_count_;         // per particle: its row's length; then the reverse index's fill pointer
   std::size_t pairs_ = 0;
   Index max_span_ = 0;
 };

@@ -107,8 +107,8 @@ class ParticleForceSum {
     Vec3 force, torque;  // F_i [N], τ_i [N m]
   };
   // F_i and τ_i complete — what add(i) stores — without storing them (a
-  // closing that drifts starts them over at once, engine/verlet_step.hpp).
-  // Sums: how a record is added (RecordSums above; particle_closing.cpp has
+  // finish that drifts starts them over at once, engine/verlet_step.hpp).
+  // Sums: how a record is added (RecordSums above; particle_finish.cpp has
   // a 512-bit one: the same additions, so the same bits).
   template <class Sums = RecordSums>
   inline __attribute__((always_inline)) Totals total(Index i) const {

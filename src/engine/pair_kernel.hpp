@@ -8,7 +8,7 @@
 // kernel is the foundation's evaluator (physics/contact_force.hpp)
 // instantiated on a SIMD type — no second copy of the law — and gives
 // bitwise the same results on every instruction set, lane by lane
-// (physics/lanes.hpp), so the choice below never changes a trajectory.
+// (simd/lanes.hpp), so the choice below never changes a trajectory.
 //
 // Kernels (pair_kernel_*.cpp):
 //   scalar   T = double, one slot at a time (the reference)
@@ -16,7 +16,7 @@
 //   avx2     4 lanes, a translation unit built with -mavx2 (x86-64 only)
 //   avx512   8 lanes, -mavx512f -mfma (x86-64 only; no FMA is emitted:
 //            -ffp-contract=off), hardware gathers, two 8-lane chains
-//            interleaved (Twin, physics/lanes_twin.hpp): 16 slots per iteration
+//            interleaved (InterleavedPair, simd/interleaved_pair.hpp): 16 slots per iteration
 // The engine takes the kernel named in its configuration
 // (EngineConfig::pair_kernel, the command line's --pair-kernel); "auto" is
 // the environment variable IMPACTDEM_PAIR_KERNEL if set, else the widest

@@ -71,7 +71,7 @@ struct Gather8 {
 
 double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
                           double dt) {
-  return evaluate_slot_range<Twin<Lanes8>, TwinGather<Lanes8, Gather8>>(s, begin, end, p, dt);
+  return evaluate_slot_range<InterleavedPair<Lanes8>, InterleavedPairGather<Lanes8, Gather8>>(s, begin, end, p, dt);
 }
 #endif
 

@@ -9,9 +9,9 @@
 #include "engine/periodic_box.hpp"
 #include "physics/contact_force.hpp"
 #include "physics/contact_kinematics.hpp"
-#include "physics/lanes.hpp"
-#include "physics/lanes_simd.hpp"
-#include "physics/lanes_twin.hpp"
+#include "simd/interleaved_pair.hpp"
+#include "simd/lanes.hpp"
+#include "simd/lanes_simd.hpp"
 
 namespace impactdem::bed {
 
@@ -33,11 +33,13 @@ template <class Abi> struct LaneIO<stdx::simd<double, Abi>> {
   }
 };
 
-template <class V> struct LaneIO<Twin<V>> {
+template <class V> struct LaneIO<InterleavedPair<V>> {
   using Half = LaneIO<V>;
   static constexpr int lanes = 2 * Half::lanes;
-  IMPACTDEM_LANES_INLINE static Twin<V> load(const double* p) { return {Half::load(p), Half::load(p + Half::lanes)}; }
-  IMPACTDEM_LANES_INLINE static void store(const Twin<V>& v, double* p) {
+  IMPACTDEM_LANES_INLINE static InterleavedPair<V> load(const double* p) {
+    return {Half::load(p), Half::load(p + Half::lanes)};
+  }
+  IMPACTDEM_LANES_INLINE static void store(const InterleavedPair<V>& v, double* p) {
     Half::store(v.a, p);
     Half::store(v.b, p + Half::lanes);
   }
@@ -87,9 +89,9 @@ template <class Abi> struct SlotGather<stdx::simd<double, Abi>> {
   }
 };
 
-// The indexed loads and stores of a Twin<V>: those of G on each half.
-template <class V, class G> struct TwinGather {
-  using T = Twin<V>;
+// The indexed loads and stores of an InterleavedPair<V>: those of G on each half.
+template <class V, class G> struct InterleavedPairGather {
+  using T = InterleavedPair<V>;
   static constexpr int half = LaneIO<V>::lanes;
   IMPACTDEM_LANES_INLINE static T row_sign(const std::int32_t* i, const std::int32_t* j) {
     return {G::row_sign(i, j), G::row_sign(i + half, j + half)};
@@ -105,7 +107,8 @@ template <class V, class G> struct TwinGather {
     G::store_results({f.x.a, f.y.a, f.z.a}, {u.x.a, u.y.a, u.z.a}, r);
     G::store_results({f.x.b, f.y.b, f.z.b}, {u.x.b, u.y.b, u.z.b}, r + half);
   }
-  template <class M> IMPACTDEM_LANES_INLINE static void store_flags(const TwinMask<M>& m, std::uint8_t* p) {
+  template <class M>
+  IMPACTDEM_LANES_INLINE static void store_flags(const InterleavedPairMask<M>& m, std::uint8_t* p) {
     G::store_flags(m.a, p);
     G::store_flags(m.b, p + half);
   }

@@ -4,7 +4,7 @@
 // once the lid is off: a grain that flies out is never lost (docs/bed.md "Protocol").
 #include <cmath>
 
-#include "physics/lanes.hpp"
+#include "simd/lanes.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem::bed {

@@ -6,10 +6,7 @@
 namespace impactdem::bed {
 
 IndexRange TeamBalance::range(int t, int team, std::int32_t n) const {
-  if (n != n_ || static_cast<int>(share_.size()) != team) {
-    const long tl = t, nl = n;
-    return {static_cast<std::int32_t>(nl * tl / team), static_cast<std::int32_t>(nl * (tl + 1) / team)};
-  }
+  if (n != n_ || static_cast<int>(share_.size()) != team) return thread_share(n, t, team);
   return {bounds_[static_cast<std::size_t>(t)], bounds_[static_cast<std::size_t>(t) + 1]};
 }
 
@@ -22,7 +19,8 @@ void TeamBalance::begin_pass(int team, std::int32_t n) {
   pinned_.assign(static_cast<std::size_t>(team), 0);
   passes_ = 0;
   bounds_.resize(static_cast<std::size_t>(team) + 1);  // thread_share's equal counts
-  for (int t = 0; t <= team; ++t) bounds_[static_cast<std::size_t>(t)] = static_cast<std::int32_t>(long{n} * t / team);
+  for (int t = 0; t < team; ++t) bounds_[static_cast<std::size_t>(t)] = thread_share(n, t, team).begin;
+  bounds_.back() = n;
 }
 
 void TeamBalance::end_pass() {

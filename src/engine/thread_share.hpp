@@ -19,9 +19,12 @@ struct IndexRange {
   std::int32_t begin, end;
 };
 
-inline IndexRange thread_share(std::int32_t n) {
-  const long t = omp_get_thread_num(), nt = omp_get_num_threads();
-  return {static_cast<std::int32_t>(n * t / nt), static_cast<std::int32_t>(n * (t + 1) / nt)};
+// The t-th of `team` ranges: [⌊n t/team⌋, ⌊n (t+1)/team⌋).
+inline IndexRange thread_share(std::int32_t n, long t, long team) {
+  return {static_cast<std::int32_t>(n * t / team), static_cast<std::int32_t>(n * (t + 1) / team)};
 }
+
+// This thread's range in the current team.
+inline IndexRange thread_share(std::int32_t n) { return thread_share(n, omp_get_thread_num(), omp_get_num_threads()); }
 
 }  // namespace impactdem::bed

@@ -6,7 +6,8 @@
 // After its opening kick a particle's F and τ are free, so the drift pass
 // also starts the next force sum (F = m g or 0, τ = 0; pair_forces.hpp).
 //
-// The closing passes start with the particle's force sum (walls and pair
+// The passes that finish a step (sum_and_kick, sum_kick_kick_drift and the
+// fused pass) start with the particle's force sum (walls and pair
 // slots, ParticleForceSum): once a particle's F is complete nothing else
 // waits for it, so its closing kick — and, unless a sample falls between,
 // the next step's opening kick and drift — follow in the same pass. The
@@ -57,13 +58,16 @@ struct DriftExtremes {
 // BedState's vectors every store, and the rare out-of-line wall contact,
 // makes the compiler reload each array's address (docs/performance.md,
 // "Issue 10, fifth session").
+// A drift's new radius that leaves every radius as it is (no growth).
+inline constexpr double kRadiiUnchanged = -1.0;
+
 struct KickDrift {
   KickDrift(BedState& s, const ForceField& field, double dt, double new_radius)
       : x(s.x.data()), v(s.v.data()), w(s.w.data()), f(s.f.data()), t(s.t.data()), radius(s.radius.data()),
         mass(s.mass.data()), kick_v(s.kick_v.data()), kick_w(s.kick_w.data()), x_ref(s.x_ref.data()), dt(dt),
         new_radius(new_radius), gravity(field.gravity), gravity_on(field.gravity_on) {}
   // for the kicks alone (no drift settings)
-  static KickDrift kicks_only(BedState& s) { return KickDrift(s, ForceField{}, 0.0, -1.0); }
+  static KickDrift kicks_only(BedState& s) { return KickDrift(s, ForceField{}, 0.0, kRadiiUnchanged); }
   Vec3 *x, *v, *w, *f, *t;
   double* radius;
   const double *mass, *kick_v, *kick_w;

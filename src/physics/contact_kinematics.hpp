@@ -12,7 +12,7 @@
 //   dn̂/dt  = (v_ij − (v_ij·n̂) n̂)/|x_i − x_j| (wall: 0)
 #include <cmath>
 
-#include "physics/lanes.hpp"
+#include "simd/lanes.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem {

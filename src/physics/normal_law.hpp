@@ -12,7 +12,7 @@
 // (ξ̇ > 0) is stiffer, (1+γ_n)k_n, and unloading softer, (1−γ_n)k_n.
 // docs/model.md gives the argument.
 #include "physics/contact_params.hpp"
-#include "physics/lanes.hpp"
+#include "simd/lanes.hpp"
 
 namespace impactdem {
 

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "physics/contact_params.hpp"
-#include "physics/lanes.hpp"
+#include "simd/lanes.hpp"
 #include "physics/vec3.hpp"
 
 namespace impactdem {

@@ -5,12 +5,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross()
 
-#include "physics/lanes.hpp"
+#include "simd/lanes.hpp"
 
 namespace impactdem {
 using Vec3 = Eigen::Vector3d;
 
-// Between Eigen's vectors and the evaluators' V3<double> (physics/lanes.hpp).
+// Between Eigen's vectors and the evaluators' V3<double> (simd/lanes.hpp).
 inline V3<double> to_v3(const Vec3& a) { return {a.x(), a.y(), a.z()}; }
 inline Vec3 to_vec3(const V3<double>& a) { return Vec3(a.x, a.y, a.z); }
 }  // namespace impactdem

@@ -1,11 +1,11 @@
-#include "engine/particle_closing.hpp"
+#include "engine/particle_finish.hpp"
 
 namespace impactdem::bed {
 namespace {
 
-// The closing loop on a record sum type (pair_forces.hpp's RecordSums or RecordSums8).
+// The finishing loop on a record sum type (pair_forces.hpp's RecordSums or RecordSums8).
 template <class Sums>
-inline __attribute__((always_inline)) void close_with(const ParticleForceSum& shared_sum, const KickDrift& shared_kd,
+inline __attribute__((always_inline)) void finish_with(const ParticleForceSum& shared_sum, const KickDrift& shared_kd,
                                                       bool drift, const Index* which, Index from, Index to,
                                                       DriftExtremes& e_out) {
   // local copies: their pointers and the extremes stay in registers
@@ -25,9 +25,9 @@ inline __attribute__((always_inline)) void close_with(const ParticleForceSum& sh
   e_out = e;
 }
 
-void close_baseline(const ParticleForceSum& sum, const KickDrift& kd, bool drift, const Index* which, Index from,
+void finish_baseline(const ParticleForceSum& sum, const KickDrift& kd, bool drift, const Index* which, Index from,
                     Index to, DriftExtremes& e) {
-  close_with<RecordSums>(sum, kd, drift, which, from, to, e);
+  finish_with<RecordSums>(sum, kd, drift, which, from, to, e);
 }
 
 #if defined(IMPACTDEM_X86_KERNELS)
@@ -42,21 +42,21 @@ struct RecordSums8 {
   double moment(int d) const { return sum[4 + d]; }
 };
 
-__attribute__((target("avx512f"))) void close_avx512(const ParticleForceSum& sum, const KickDrift& kd, bool drift,
+__attribute__((target("avx512f"))) void finish_avx512(const ParticleForceSum& sum, const KickDrift& kd, bool drift,
                                                      const Index* which, Index from, Index to, DriftExtremes& e) {
-  close_with<RecordSums8>(sum, kd, drift, which, from, to, e);
+  finish_with<RecordSums8>(sum, kd, drift, which, from, to, e);
 }
 #endif
 
 }  // namespace
 
-CloseParticles particle_closer() {
-  static const CloseParticles chosen = [] {
+FinishParticles finish_particles_for_this_cpu() {
+  static const FinishParticles chosen = [] {
 #if defined(IMPACTDEM_X86_KERNELS)
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f")) return close_avx512;
+    if (__builtin_cpu_supports("avx512f")) return finish_avx512;
 #endif
-    return close_baseline;
+    return finish_baseline;
   }();
   return chosen;
 }

@@ -13,7 +13,7 @@
 // it into translation units with ISA flags (-mavx2, -mavx512f), and no
 // out-of-line copy may be emitted there that the linker could pick for a
 // baseline caller (src/engine/pair_kernel_*.cpp). The simd half of LaneOps is
-// in physics/lanes_simd.hpp, included only by those units (it is a heavy
+// in simd/lanes_simd.hpp, included only by those units (it is a heavy
 // header).
 #include <cmath>
 

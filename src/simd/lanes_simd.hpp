@@ -1,9 +1,9 @@
 #pragma once
-// LaneOps for T = std::experimental::simd<double, Abi> (physics/lanes.hpp):
+// LaneOps for T = std::experimental::simd<double, Abi> (simd/lanes.hpp):
 // W contacts per instruction, each lane rounded exactly as T = double.
 #include <experimental/simd>
 
-#include "physics/lanes.hpp"
+#include "simd/lanes.hpp"
 
 namespace impactdem {
 

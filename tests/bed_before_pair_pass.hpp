@@ -1,5 +1,5 @@
 #pragma once
-// A settling bed with contacts, mid-run, its step opened (kick and drift
+// A settling bed with contacts, mid-run, at the pair pass of a step: its step opened (kick and drift
 // done, F = m g, τ = 0): what the pair pass of a step starts from. Shared by
 // the tests of the fused pass (unit_fused_pass.cpp, unit_team_balance.cpp).
 #include "bed/bed_protocol.hpp"
@@ -10,14 +10,14 @@ namespace impactdem::test {
 
 using namespace impactdem::bed;
 
-struct Opened {
+struct BedBeforePairPass {
   BedState state;
   NeighborList list;
   ForceField field;
   double dt = 5e-6;
 };
 
-inline Opened opened_step() {
+inline BedBeforePairPass bed_before_pair_pass() {
   BedSettings b;
   b.count = 1500;
   b.radius = 1e-3;
@@ -30,9 +30,9 @@ inline Opened opened_step() {
     e.start_phase();
     e.advance(ph.end - ph.begin);
   }
-  Opened o{e.state(), e.list(), e.field(), e.config().dt};
-  kick_and_drift(o.state, o.field, o.dt, -1.0, 1);
-  return o;
+  BedBeforePairPass bed{e.state(), e.list(), e.field(), e.config().dt};
+  kick_and_drift(bed.state, bed.field, bed.dt, kRadiiUnchanged, 1);
+  return bed;
 }
 
 }  // namespace impactdem::test
