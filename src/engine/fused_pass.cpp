@@ -126,7 +126,8 @@ class ThreadSweep {
     finish_handed_over(true);
   }
 
-  // After the barrier: the particles that share a slot with a higher thread's.
+  // After the barrier: the particles set aside for it (a slot of theirs is
+  // another thread's to evaluate, or they are particle 0).
   void finish_after_barrier() { finish(after_barrier_.data(), 0, static_cast<Index>(after_barrier_.size())); }
 
  private:
