@@ -63,8 +63,9 @@ TEST(FusedPass, SameBitsAsThePairPassThenTheSumAndKickPass) {
         BedBeforePairPass one = start;
         PairForces f_one;
         const ParticleFinish finish = drift ? ParticleFinish::kicks_and_drift(one.dt) : ParticleFinish::kick_only();
-        const FusedResult r_one =
-            fused_pass(one.state, one.list, one.field, one.dt, kernel, f_one, finish, threads, chunk);
+        const FusedResult r_one = fused_pass(
+            one.state, one.list, one.field, f_one,
+            {.kernel = kernel, .dt_spring = one.dt, .finish = finish, .threads = threads, .chunk = chunk});
         expect_same(one, f_one, two, f_two);
         // the overlap guard's and the drift's reductions too
         EXPECT_EQ(r_one.deepest_overlap, deepest_two);

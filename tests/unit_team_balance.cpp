@@ -98,7 +98,9 @@ TEST(TeamBalance, AFusedPassOnAnySplitGivesTheSameBits) {
     BedState st = start.state;
     NeighborList l = start.list;
     PairForces f;
-    fused_pass(st, l, start.field, start.dt, kernel, f, ParticleFinish::kicks_and_drift(start.dt), threads, 64, balance);
+    fused_pass(st, l, start.field, f,
+               {.kernel = kernel, .dt_spring = start.dt, .finish = ParticleFinish::kicks_and_drift(start.dt),
+                .threads = threads, .chunk = 64, .balance = balance});
     return std::make_pair(st, f);
   };
   const auto [equal_state, equal_forces] = pass(1, nullptr);

@@ -147,7 +147,9 @@ void BedEngine::advance(std::int64_t steps) {
     const bool last = k + 1 == steps;
     const ParticleFinish finish =
         last ? ParticleFinish::kick_only() : ParticleFinish::kicks_and_drift(dt, growth_.radius_at(s + 1));
-    const FusedResult r = fused_pass(state_, list_, field, dt, kernel_.run, pair_forces_, finish, nt, 512, &balance_);
+    const FusedResult r = fused_pass(
+        state_, list_, field, pair_forces_,
+        {.kernel = kernel_.run, .dt_spring = dt, .finish = finish, .threads = nt, .balance = &balance_});
     pass.grains = r.deepest_overlap;
     check_overlaps(s, DriftResult{}, pass);
     if (projectile_) kick_projectile(*projectile_, dt);  // closing kick of step s

@@ -58,13 +58,14 @@ struct TailFlags {
 // finishing a particle needs (particle_finish.hpp copies it into registers
 // per run), and the tails' flags.
 struct PassContext {
-  PassContext(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
-              PairForces& out, const ParticleFinish& finish, int threads, Index chunk)
-      : list(list), view(pair_slots(s, list, field, out)), sum(s, list, out, field, dt_spring),
-        kd(s, field, finish.dt, finish.new_radius), finish_particles(finish_particles_for_this_cpu()),
-        drift(finish.drift), kernel(kernel), contact(field.contact), dt_spring(dt_spring), particles(s.size()),
-        slots(list.padded_slots()), chunk(std::max<Index>(1, chunk)),
-        padding_reads(static_cast<Index>(list.pairs()) < slots ? 0 : -1), tails(threads) {}
+  PassContext(BedState& s, NeighborList& list, const ForceField& field, PairForces& out,
+              const FusedPassSettings& settings)
+      : list(list), view(pair_slots(s, list, field, out)), sum(s, list, out, field, settings.dt_spring),
+        kd(s, field, settings.finish.dt, settings.finish.new_radius),
+        finish_particles(finish_particles_for_this_cpu()), drift(settings.finish.drift), kernel(settings.kernel),
+        contact(field.contact), dt_spring(settings.dt_spring), particles(s.size()), slots(list.padded_slots()),
+        chunk(std::max<Index>(1, settings.chunk)), padding_reads(static_cast<Index>(list.pairs()) < slots ? 0 : -1),
+        tails(settings.threads) {}
   const NeighborList& list;
   const PairSlots view;  // of `out`, resized to the list's slots
   const ParticleForceSum sum;
@@ -210,10 +211,12 @@ class ThreadSweep {
 
 }  // namespace
 
-FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
-                       PairForces& out, const ParticleFinish& finish, int threads, Index chunk, TeamBalance* balance) {
+FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, PairForces& out,
+                       const FusedPassSettings& settings) {
   out.resize(list.padded_slots());
-  PassContext pass(s, list, field, dt_spring, kernel, out, finish, threads, chunk);
+  PassContext pass(s, list, field, out, settings);
+  const int threads = settings.threads;
+  TeamBalance* const balance = settings.balance;
   DriftExtremes extremes;
   double deepest = 0.0;
   if (balance) balance->begin_pass(threads, pass.particles);
@@ -239,7 +242,7 @@ FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field,
   }
   if (balance && balanced) balance->end_pass();
   FusedResult r;
-  if (finish.drift) r.drift = drift_result(extremes);
+  if (settings.finish.drift) r.drift = drift_result(extremes);
   r.deepest_overlap = deepest;
   return r;
 }

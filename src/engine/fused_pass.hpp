@@ -58,18 +58,28 @@ struct ParticleFinish {
   }
 };
 
+// How the pass runs: the kernel and the springs' Δt, the particles' finish,
+// and the threads' split.
+struct FusedPassSettings {
+  PairKernel kernel = nullptr;
+  double dt_spring = 0.0;  // Δt_spring [s] (0 at the start of a phase)
+  ParticleFinish finish;
+  int threads = 1;
+  Index chunk = 512;  // particles per kernel call
+  // the threads' split of the particles, adjusted from the pass's timing
+  // (null: equal counts)
+  TeamBalance* balance = nullptr;
+};
+
 struct FusedResult {
   DriftResult drift;            // of the drift, when finish.drift (else the defaults)
   double deepest_overlap = 0.0; // largest grain–grain ξ_n of the slots evaluated [m] (max: exact)
 };
 
-// Evaluates every slot of `list` into `out` (resized to it) with Δt_spring
-// = dt_spring, and finishes every particle as `finish` says. F and τ must
-// hold what comes before the pair sums (m g or 0, projectile reactions).
-// `chunk`: particles per kernel call. `balance`: the threads' split of the
-// particles, adjusted from the pass's timing (null: equal counts).
-FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, double dt_spring, PairKernel kernel,
-                       PairForces& out, const ParticleFinish& finish, int threads, Index chunk = 512,
-                       TeamBalance* balance = nullptr);
+// Evaluates every slot of `list` into `out` (resized to it) and finishes
+// every particle, as `settings` say. F and τ must hold what comes before the
+// pair sums (m g or 0, projectile reactions).
+FusedResult fused_pass(BedState& s, NeighborList& list, const ForceField& field, PairForces& out,
+                       const FusedPassSettings& settings);
 
 }  // namespace impactdem::bed
