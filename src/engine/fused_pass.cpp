@@ -60,16 +60,16 @@ struct TailFlags {
 struct PassContext {
   PassContext(BedState& s, NeighborList& list, const ForceField& field, PairForces& out,
               const FusedPassSettings& settings)
-      : list(list), view(pair_slots(s, list, field, out)), sum(s, list, out, field, settings.dt_spring),
-        kd(s, field, settings.finish.dt, settings.finish.new_radius),
+      : list(list), view(pair_slots(s, list, field, out)), force_sum(s, list, out, field, settings.dt_spring),
+        kick_drift(s, field, settings.finish.dt, settings.finish.new_radius),
         finish_particles(finish_particles_for_this_cpu()), drift(settings.finish.drift), kernel(settings.kernel),
         contact(field.contact), dt_spring(settings.dt_spring), particles(s.size()), slots(list.padded_slots()),
         chunk(std::max<Index>(1, settings.chunk)), padding_reads(static_cast<Index>(list.pairs()) < slots ? 0 : -1),
         tails(settings.threads) {}
   const NeighborList& list;
   const PairSlots view;  // of `out`, resized to the list's slots
-  const ParticleForceSum sum;
-  const KickDrift kd;
+  const ParticleForceSum force_sum;
+  const KickDrift kick_drift;
   const FinishParticles finish_particles;
   const bool drift;
   const PairKernel kernel;
@@ -137,7 +137,7 @@ class ThreadSweep {
   }
   // particles [from, to), or listed[from..to), finished (particle_finish.hpp)
   void finish(const Index* listed, Index from, Index to) {
-    if (to > from) finish_particles_(pass_.sum, pass_.kd, pass_.drift, listed, from, to, extremes_);
+    if (to > from) finish_particles_(pass_.force_sum, pass_.kick_drift, pass_.drift, listed, from, to, extremes_);
   }
 
   // Finishes particles in order while their slots are evaluated; sets aside

@@ -6,8 +6,8 @@ namespace {
 // The finishing loop on a record sum type (pair_forces.hpp's RecordSums or RecordSums8).
 template <class Sums>
 inline __attribute__((always_inline)) void finish_with(const ParticleForceSum& shared_sum, const KickDrift& shared_kd,
-                                                      bool drift, const Index* which, Index from, Index to,
-                                                      DriftExtremes& e_out) {
+                                                       bool drift, const Index* which, Index from, Index to,
+                                                       DriftExtremes& e_out) {
   // local copies: their pointers and the extremes stay in registers
   const ParticleForceSum sum = shared_sum;
   const KickDrift kd = shared_kd;
@@ -26,7 +26,7 @@ inline __attribute__((always_inline)) void finish_with(const ParticleForceSum& s
 }
 
 void finish_baseline(const ParticleForceSum& sum, const KickDrift& kd, bool drift, const Index* which, Index from,
-                    Index to, DriftExtremes& e) {
+                     Index to, DriftExtremes& e) {
   finish_with<RecordSums>(sum, kd, drift, which, from, to, e);
 }
 
@@ -43,7 +43,7 @@ struct RecordSums8 {
 };
 
 __attribute__((target("avx512f"))) void finish_avx512(const ParticleForceSum& sum, const KickDrift& kd, bool drift,
-                                                     const Index* which, Index from, Index to, DriftExtremes& e) {
+                                                      const Index* which, Index from, Index to, DriftExtremes& e) {
   finish_with<RecordSums8>(sum, kd, drift, which, from, to, e);
 }
 #endif

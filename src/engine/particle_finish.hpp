@@ -20,8 +20,8 @@ namespace impactdem::bed {
 // Finishes particles from..to−1 (or which[from..to−1] when `which` is not
 // null): force sum and closing kick, then with `drift` the opening kick and
 // drift of the next step, folding the drifts into e.
-using FinishParticles = void (*)(const ParticleForceSum& sum, const KickDrift& kd, bool drift, const Index* which,
-                                 Index from, Index to, DriftExtremes& e);
+using FinishParticles = void (*)(const ParticleForceSum& force_sum, const KickDrift& kick_drift, bool drift,
+                                 const Index* which, Index from, Index to, DriftExtremes& e);
 
 // The widest version this CPU runs.
 FinishParticles finish_particles_for_this_cpu();
