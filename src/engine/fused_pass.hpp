@@ -1,7 +1,7 @@
 #pragma once
-// The pair pass and the rest of a step in one sweep (docs/performance.md,
-// "The fused pass"): each thread evaluates the slots of its particles chunk
-// by chunk (kernel, engine/pair_kernel.hpp) and *finishes* every particle —
+// The pair pass and the rest of a step in one sweep (docs/performance.md):
+// each thread evaluates the slots of its particles chunk by chunk (kernel,
+// engine/pair_kernel.hpp) and *finishes* every particle —
 // force sum, closing kick, and unless it is the last step of advance() the
 // next opening kick and drift (verlet_step.hpp) — as soon as every slot that
 // touches it has been evaluated, while those slots' results and the
