@@ -4,9 +4,10 @@
 # layering: src/CMakeLists.txt builds the targets from it, and
 # cmake/check_layers.cmake (run by every build and by the CTest test
 # `layering`) fails when a source includes a header of a layer it may not use.
-set(IMPACTDEM_LAYERS physics guards schemes scene engine provenance io checkpoint bed fewbody runs bench
+set(IMPACTDEM_LAYERS simd physics guards schemes scene engine provenance io checkpoint bed fewbody runs bench
     validation integrators study cli)
-set(IMPACTDEM_LAYER_DEPS_physics "")
+set(IMPACTDEM_LAYER_DEPS_simd "")
+set(IMPACTDEM_LAYER_DEPS_physics simd)
 set(IMPACTDEM_LAYER_DEPS_guards physics)
 set(IMPACTDEM_LAYER_DEPS_schemes "")
 set(IMPACTDEM_LAYER_DEPS_scene physics schemes)
