@@ -78,6 +78,36 @@ TEST_F(Sweep, CaseIdsSpellThePhysics) {
   EXPECT_EQ(out, "rho0200-m0.20g-u0.50\nrho0200-m0.42g-u0.50\n");
 }
 
+// Ids round speed and mass to 0.01 and the density to 1 kg/m³: two grid
+// points that differ below that would share an id (and a directory), so the
+// sweep is refused naming both values; the same point in two grids is one case.
+TEST_F(Sweep, CaseIdsThatWouldCollideAreRefusedNamingBothCases) {
+  auto load = [&](const std::string& grids) {
+    std::ofstream(dir_ / "ids.toml") << "[sweep]\nscene = \"bed.toml\"\n" + grids;
+    return load_sweep(dir_ / "ids.toml");
+  };
+  try {
+    load("[[grid]]\nprojectile_density = [3000.0]\nspeed = [0.5, 0.504]\ngrain_density = [200.0]\n");
+    ADD_FAILURE() << "speeds 0.5 and 0.504 share the id rho0200-m0.20g-u0.50 and were not refused";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rho0200-m0.20g-u0.50"), std::string::npos) << m;
+    EXPECT_NE(m.find("speed 0.5 m/s"), std::string::npos) << m;
+    EXPECT_NE(m.find("speed 0.504 m/s"), std::string::npos) << m;
+  }
+  try {
+    load("[[grid]]\nprojectile_density = [3000.0]\nspeed = [0.5]\ngrain_density = [200.0, 200.4]\n");
+    ADD_FAILURE() << "grain densities 200 and 200.4 share the bed id rho0200 and were not refused";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bed id rho0200"), std::string::npos) << m;
+    EXPECT_NE(m.find("200.40000000000001 kg/m³"), std::string::npos) << m;
+  }
+  const SweepSpec both = load("[[grid]]\nprojectile_density = [3000.0]\nspeed = [0.5, 1.0]\ngrain_density = [200.0]\n"
+                              "[[grid]]\nprojectile_density = [3000.0, 6394.0]\nspeed = [0.5]\ngrain_density = [200.0]\n");
+  EXPECT_EQ(both.cases.size(), 3u);  // (3000, 0.5) is in both grids: one case
+}
+
 TEST_F(Sweep, BadSweepFilesNameFileKeyAndLine) {
   auto error_of = [&](const std::string& text) {
     std::ofstream(dir_ / "bad.toml") << text;

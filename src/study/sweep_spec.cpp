@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -205,6 +206,44 @@ SweepCase make_case(const SweepSpec& spec, const GridAxes& g, double rho_g, std:
   return c;
 }
 
+// "ρ_g = …, seed …, m = …, u = …, Δt = …" at full precision: what a case is.
+std::string case_values(const SweepCase& c) {
+  std::string v = "grain_density " + format_number(c.grain_density, "%.17g") + " kg/m³";
+  if (c.seed_axis) v += ", seed " + std::to_string(c.seed);
+  return v + ", projectile mass " + format_number(c.projectile_mass, "%.17g") + " kg, speed " +
+         format_number(c.speed, "%.17g") + " m/s, dt " + format_number(c.dt, "%.17g") + " s";
+}
+
+// Ids round the values (mass and speed to 0.01, density to 1 kg/m³), so an
+// id names one case only if no two grid points that differ share it: a
+// repeat of the same case (two grids that meet) is one case, two different
+// cases on one id — or two densities on one bed id — are refused, naming both.
+class CaseIds {
+ public:
+  explicit CaseIds(std::string file) : file_(std::move(file)) {}
+  // Whether `c` is new; throws SceneError when its id or bed id is another case's.
+  bool admit(const SweepCase& c) {
+    const auto [bed, bed_new] = beds_.try_emplace(c.bed_id, c.grain_density);
+    if (!bed_new && bed->second != c.grain_density)
+      refuse("bed id " + c.bed_id, "grain_density " + format_number(bed->second, "%.17g") + " kg/m³",
+             "grain_density " + format_number(c.grain_density, "%.17g") + " kg/m³");
+    const auto [seen, is_new] = cases_.try_emplace(c.id, c);
+    if (!is_new && seen->second.overrides != c.overrides) refuse("case id " + c.id, case_values(seen->second),
+                                                                 case_values(c));
+    return is_new;
+  }
+
+ private:
+  [[noreturn]] void refuse(const std::string& what, const std::string& a, const std::string& b) const {
+    throw SceneError(file_ + ": two grid points share the " + what + " (" + a + "; and " + b +
+                     "): ids round mass and speed to 0.01 and the grain density to 1 kg/m³, so make the values "
+                     "differ by more, or list only one of them");
+  }
+  std::string file_;
+  std::map<std::string, double> beds_;
+  std::map<std::string, SweepCase> cases_;
+};
+
 // Every case's scene must load (bad overrides fail now, not mid-sweep).
 // An unstable Δt is refused here too, with the limit and a safe value.
 void check_cases_load(const SweepSpec& spec) {
@@ -237,7 +276,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
   const double diameter = base.projectile ? base.projectile->diameter : ProjectileSettings{}.diameter;
   const double volume = sphere_volume_from_diameter(diameter);
 
-  std::set<std::string> seen;
+  CaseIds ids(name);
   for (std::size_t k = 0; k < grids->size(); ++k) {
     const toml::table& t = *grids->get(k)->as_table();
     TomlSection gs(t, "[[grid]] #" + std::to_string(k), name);
@@ -248,7 +287,7 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
           for (double u : g.speed)
             for (double dt : g.dt) {
               SweepCase c = make_case(spec, g, rho_g, seed, rho_p, u, dt, volume, base.integrator.dt);
-              if (seen.insert(c.id).second) spec.cases.push_back(std::move(c));
+              if (ids.admit(c)) spec.cases.push_back(std::move(c));
             }
   }
   std::sort(spec.cases.begin(), spec.cases.end(), [](const SweepCase& a, const SweepCase& b) {
