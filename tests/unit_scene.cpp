@@ -162,6 +162,16 @@ TEST(Scene, InfAndNanAreRefusedEverywhere) {
 
 // --set on a section the scene format does not have: named as such, never
 // reported as line 0 of the file.
+// A bed has its own walls (floor, and the lid while growing); a [[wall]] in a
+// bed scene would be ignored, so it is refused, naming the file and its line.
+TEST(Scene, WallEntriesInABedSceneAreRefusedWithTheirLine) {
+  const std::string text = "[bed]\ncount = 10\nradius = 1e-3\n[[wall]]\npoint = [0.0, 0.0, 0.0]\n"
+                           "normal = [0.0, 0.0, 1.0]\n";
+  const std::string msg = error_of(text);
+  EXPECT_NE(msg.find("bad.toml:4:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[[wall]]"), std::string::npos) << msg;
+}
+
 TEST(Scene, SetOnAnUnknownSectionIsNamed) {
   const std::string msg = error_of(kSpecExample, {"contcat.kn=5"});
   EXPECT_NE(msg.find("--set contcat.kn=5: unknown section [contcat]"), std::string::npos) << msg;

@@ -334,6 +334,11 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
       throw SceneError(file + ": [run] duration: required value is missing");
   } else if (!scene.particles.empty()) {
     throw SceneError(file + ": a scene has either [[particle]] entries or a [bed], not both");
+  } else if (!scene.walls.empty()) {
+    const auto line = root["wall"].as_array()->get(0)->source().begin.line;
+    throw SceneError(file + ":" + std::to_string(line) +
+                     ": [[wall]]: a bed scene has its own walls (the floor, and the lid while the grains grow: "
+                     "docs/bed.md \"Protocol\"); [[wall]] entries belong to explicit [[particle]] scenes");
   }
   return scene;
 }
