@@ -172,6 +172,20 @@ TEST(Scene, WallEntriesInABedSceneAreRefusedWithTheirLine) {
   EXPECT_NE(msg.find("[[wall]]"), std::string::npos) << msg;
 }
 
+// Durations are counted in steps of Δt: 1e300 s at Δt = 5 µs is 2·10³⁰⁵
+// steps, past any count (the sample period's modulus, the splash step's
+// llround would overflow), so each is refused naming its key and line.
+TEST(Scene, DurationsOfMoreStepsThanARunCanCountAreRefused) {
+  const std::string bed = "[bed]\ncount = 10\nradius = 1e-3\n[output]\ninterval = 1e300\n";
+  std::string msg = error_of(bed);
+  EXPECT_NE(msg.find("bad.toml:5:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("interval"), std::string::npos) << msg;
+  msg = error_of("[bed]\ncount = 10\nradius = 1e-3\n[projectile]\nspeed = 1.0\n[impact]\nsplash_time = 1e300\n");
+  EXPECT_NE(msg.find("splash_time"), std::string::npos) << msg;
+  EXPECT_NE(error_of(kSpecExample, {"run.duration=1e300"}).find("duration"), std::string::npos);
+  EXPECT_EQ(error_of(bed, {"output.interval=1.0"}), "");  // 2·10⁵ steps: fine
+}
+
 TEST(Scene, SetOnAnUnknownSectionIsNamed) {
   const std::string msg = error_of(kSpecExample, {"contcat.kn=5"});
   EXPECT_NE(msg.find("--set contcat.kn=5: unknown section [contcat]"), std::string::npos) << msg;

@@ -14,13 +14,26 @@ void CellGrid::build(const std::vector<Vec3>& x, const PeriodicBox& box, double 
                              " m is too small for the neighbour cutoff " + std::to_string(cutoff) +
                              " m: each period must exceed twice the cutoff (2 (2R + skin))");
   const Index n = static_cast<Index>(x.size());
-  nx_ = std::max(1, static_cast<int>(std::floor(box.lx / cutoff)));
-  ny_ = std::max(1, static_cast<int>(std::floor(box.ly / cutoff)));
+  const double cells_x = std::max(1.0, std::floor(box.lx / cutoff));
+  const double cells_y = std::max(1.0, std::floor(box.ly / cutoff));
+  if (!(cells_x * cells_y <= static_cast<double>(kMaxCellsPerLayer)))
+    throw std::runtime_error("bed box " + std::to_string(box.lx) + " x " + std::to_string(box.ly) +
+                             " m needs " + std::to_string(cells_x * cells_y) + " cells per layer of the cutoff " +
+                             std::to_string(cutoff) + " m, more than the grid's " +
+                             std::to_string(kMaxCellsPerLayer) + ": raise the grain radius or the skin, or " +
+                             "shrink the box");
+  nx_ = static_cast<int>(cells_x);
+  ny_ = static_cast<int>(cells_y);
   cx_ = box.lx / nx_;
   cy_ = box.ly / ny_;
   cz_ = cutoff;
   double zmax = 0.0;
-  for (Index i = 0; i < n; ++i) zmax = std::max(zmax, x[i].z());
+  for (Index i = 0; i < n; ++i) {
+    if (!x[i].allFinite())
+      throw std::runtime_error("bed particle at index " + std::to_string(i) +
+                               " has a position that is not finite: it has no cell");
+    zmax = std::max(zmax, x[i].z());
+  }
   const long layers_cap = std::max<long>(1, (4L * n + 64) / (static_cast<long>(nx_) * ny_));
   const double layers = std::floor(zmax / cz_) + 1.0;
   nz_ = static_cast<int>(std::min<double>(layers, static_cast<double>(layers_cap)));

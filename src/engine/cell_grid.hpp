@@ -17,13 +17,22 @@
 
 namespace impactdem::bed {
 
+// The most cells one z layer may have: nx·ny = ⌊Lx/r_c⌋·⌊Ly/r_c⌋. Cell
+// indices are int, and with the layer cap (≤ 4 n + 64 cells in all once
+// there are several layers) a layer within this bound keeps every index and
+// offset far inside int's range; a box that needs more (cells much smaller
+// than the period: a tiny radius and skin in a wide box) is refused.
+inline constexpr long kMaxCellsPerLayer = 1L << 24;
+
 class CellGrid {
  public:
   // Bins `x` (positions already wrapped into [0, L) in x and y). Particles
   // are listed cell by cell in the order of the geometric cell index (layer
   // by layer, cell_grid.cpp), each cell's members in ascending particle
   // index (stable counting sort), so the grid is a pure function of
-  // (x, box, cutoff).
+  // (x, box, cutoff). Throws std::runtime_error for a box too small for the
+  // minimum image, one that needs more than kMaxCellsPerLayer cells per
+  // layer, and a position that is not finite (it has no cell).
   void build(const std::vector<Vec3>& x, const PeriodicBox& box, double cutoff);
 
   int cell_of(const Vec3& p) const;  // geometric index (iz·ny + iy)·nx + ix

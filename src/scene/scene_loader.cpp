@@ -24,6 +24,17 @@ const toml::table* sub_table(const toml::table& root, std::string_view name, con
   return n->as_table();
 }
 
+// Runs count a duration in steps of Δt (an int64, through a double): a
+// duration of more steps than a double holds exactly (2⁵³) would wrap that
+// count or round it, so it is refused, naming the key and the count.
+constexpr double kMaxSteps = 9007199254740992.0;  // 2⁵³
+void check_step_count(TomlSection& s, std::string_view key, double seconds, double dt) {
+  const double steps = seconds / dt;
+  if (!(steps <= kMaxSteps))
+    s.fail(key, "is " + std::to_string(steps) + " steps of dt = " + std::to_string(dt) +
+                    " s, more than a run can count (2^53): give a shorter duration");
+}
+
 void read_contact(const toml::table& t, const std::string& file, ContactParams& c) {
   TomlSection s(t, "[contact]", file);
   if (s.read("kn", c.kn)) s.check_positive("kn", c.kn);
@@ -299,12 +310,18 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
   if (auto* t = sub_table(root, "integrator", file)) read_integrator(*t, file, scene.integrator);
   if (auto* t = sub_table(root, "run", file)) {
     TomlSection s(*t, "[run]", file);
-    if (s.read("duration", scene.run.duration)) s.check_positive("duration", scene.run.duration);
+    if (s.read("duration", scene.run.duration)) {
+      s.check_positive("duration", scene.run.duration);
+      check_step_count(s, "duration", scene.run.duration, scene.integrator.dt);
+    }
     s.finish();
   }
   if (auto* t = sub_table(root, "output", file)) {
     TomlSection s(*t, "[output]", file);
-    if (s.read("interval", scene.output.interval)) s.check_non_negative("interval", scene.output.interval);
+    if (s.read("interval", scene.output.interval)) {
+      s.check_non_negative("interval", scene.output.interval);
+      check_step_count(s, "interval", scene.output.interval, scene.integrator.dt);
+    }
     if (s.read("checkpoint_every", scene.output.checkpoint_every) && scene.output.checkpoint_every < 0)
       s.fail("checkpoint_every", "must be ≥ 0");
     if (s.read("vtk_every", scene.output.vtk_every) && scene.output.vtk_every < 0)
@@ -321,7 +338,10 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
     TomlSection s(*t, "[impact]", file);
     s.read("steps", scene.impact.steps);
     if (scene.impact.steps < 0) s.fail("steps", "must be ≥ 0");
-    if (s.read("splash_time", scene.impact.splash_time)) s.check_non_negative("splash_time", scene.impact.splash_time);
+    if (s.read("splash_time", scene.impact.splash_time)) {
+      s.check_non_negative("splash_time", scene.impact.splash_time);
+      check_step_count(s, "splash_time", scene.impact.splash_time, scene.integrator.dt);
+    }
     s.read("stop_at_rest", scene.impact.stop_at_rest);
     read_rest(s, scene.impact.rest);
     s.finish();
