@@ -106,6 +106,34 @@ TEST_F(Durable, InjectedFullDiskFailsTheRunAndKeepsEarlierOutputs) {
 
 // A real full disk: a 64 KiB tmpfs (needs mount(2), i.e. root with
 // CAP_SYS_ADMIN; skipped elsewhere — the injected failure above covers the path).
+// summary.json is the completion marker: a run that fails at its N-th write,
+// for every N before the first that completes, never leaves a summary beside
+// a missing provenance.json, nor an impact's summary beside its checkpoint
+// (a bed, then an impact on it, in one run: both directories checked).
+TEST_F(Durable, AFailedWriteAtAnyPointNeverLeavesASummaryThatVouchesForMissingFiles) {
+  std::ofstream(dir_ / "impact.toml") << impactdem::test::kTinyImpactScene;
+  const std::string shorter = " --set growth.steps=300 --set settle.steps=300 --set impact.steps=200";
+  int failed_runs = 0;
+  for (int n = 0; n < 200; ++n) {
+    const fs::path out = dir_ / ("out" + std::to_string(n));
+    const Result r = sh("IMPACTDEM_FAIL_WRITE_AFTER=" + std::to_string(n) + " " + IMPACTDEM_EXE + " run " +
+                        (dir_ / "impact.toml").string() + " -o " + out.string() + shorter + " -q");
+    if (r.code == 0) break;
+    ++failed_runs;
+    EXPECT_NE(r.output.find("cannot write"), std::string::npos) << "write " << n << ": " << r.output;
+    for (const fs::path& d : {out / "bed", out}) {
+      if (!fs::exists(d / "summary.json")) continue;
+      EXPECT_TRUE(fs::exists(d / "provenance.json")) << "write " << n << ": " << d << " has a summary, no provenance";
+    }
+    if (fs::exists(out / "summary.json"))
+      EXPECT_FALSE(fs::exists(out / "checkpoint.bin")) << "write " << n << ": a summary beside the impact's checkpoint";
+    fs::remove_all(out);
+  }
+  // the bed and the impact write more than a dozen files: each was a failure point
+  EXPECT_GT(failed_runs, 12);
+  EXPECT_LT(failed_runs, 200) << "no run completed";
+}
+
 TEST_F(Durable, RealFullDiskOnASmallTmpfs) {
   const fs::path mnt = dir_ / "tiny";
   fs::create_directories(mnt);

@@ -136,6 +136,18 @@ class FdStreamBuf : public std::streambuf {
 
 }  // namespace
 
+// fsync of `dir`, so that a rename or an unlink in it survives a crash;
+// `path` names the file in the error.
+void sync_directory(const std::filesystem::path& dir, const std::filesystem::path& path) {
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0 || ::fsync(dfd) != 0) {
+    const int dir_err = errno;
+    if (dfd >= 0) ::close(dfd);
+    write_error(path, "syncing the directory " + dir.string(), dir_err);
+  }
+  ::close(dfd);
+}
+
 // Durable atomic replace: a temporary of a name unique to this host, process
 // and call (.NAME.tmp.HOST.PID.K) in the target directory, written in full
 // (streamed by `produce`: nothing need be held in memory) and fsync'ed,
@@ -176,13 +188,16 @@ void write_file_atomic(const std::filesystem::path& path, const std::function<vo
     ::unlink(tmp.c_str());
     write_error(path, "renaming the temporary file", rename_err);
   }
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd < 0 || ::fsync(dfd) != 0) {
-    const int dir_err = errno;
-    if (dfd >= 0) ::close(dfd);
-    write_error(path, "syncing the directory " + dir.string(), dir_err);
+  sync_directory(dir, path);
+}
+
+void remove_file_durably(const std::filesystem::path& path) {
+  if (::unlink(path.c_str()) != 0) {
+    if (errno == ENOENT) return;
+    const int err = errno;
+    throw std::runtime_error("cannot remove " + path.string() + ": " + std::strerror(err));
   }
-  ::close(dfd);
+  sync_directory(path.parent_path().empty() ? "." : path.parent_path(), path);
 }
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {

@@ -34,6 +34,10 @@ class OutputDir {
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 // The same, the content streamed by `write` (large files: nothing held in memory).
 void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
+// Removes `path` (absent: nothing to do) and fsyncs its directory, so the
+// removal is on disk before whatever is written next; throws
+// std::runtime_error naming the path when it cannot.
+void remove_file_durably(const std::filesystem::path& path);
 
 // Removes the temporaries (.NAME.tmp.HOST.PID.K) left in `dir` and its
 // immediate subdirectories by processes of this host that are gone (a kill -9

@@ -283,7 +283,7 @@ int BedRun::run() {
 }
 
 // The final checkpoint (or, after a failure, the series) and the report
-// files: profile.csv, bed_report.md, summary.json, provenance.json.
+// files: profile.csv, bed_report.md, provenance.json, then summary.json.
 int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck, double wall_seconds) {
   const BedAssessment a = assess_bed(*engine_, scene_.gravity, bed_.radius, threads_);
   BedRunFacts facts;
@@ -305,7 +305,6 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   facts.session_steps = facts.steps - first_step;
   out_->write("profile.csv", profile_csv(a.profile));
   out_->write("bed_report.md", report_markdown(a, facts));
-  out_->write_json("summary.json", summary_json(a, facts));
   nlohmann::json prov = make_provenance(scene_, threads_, clock_, opt_.command_line);
   prov["resumed_from_step"] = ck ? nlohmann::json(ck->counters.step) : nlohmann::json(nullptr);
   prov["resumed_with_other_build"] = other_build_note(build_match_);
@@ -313,6 +312,9 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
       extension_ ? nlohmann::json(extension_->settle_steps) : nlohmann::json(nullptr);
   prov["pair_kernel"] = engine_->pair_kernel().name;
   out_->write_json("provenance.json", prov);
+  // summary.json last: it is the completion marker of the files above, each
+  // written durably before it.
+  out_->write_json("summary.json", summary_json(a, facts));
   std::cout << one_line_report(a) << "\n";
   if (failure_) {
     std::cerr << "impactdem: run stopped: " << failure_->message

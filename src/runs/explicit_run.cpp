@@ -82,8 +82,8 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
   summary["contacts"] = contacts_json(r);
   summary["status"] = r.failure ? "stopped" : "completed";
   if (r.failure) summary["error"] = r.failure->message;
-  dir.write_json("summary.json", summary);
   dir.write_json("provenance.json", make_provenance(scene, 1, clock, options.command_line));
+  dir.write_json("summary.json", summary);  // last: the completion marker
   if (r.failure) {
     std::cerr << "impactdem: " << scene.path << ": " << r.failure->message
               << "\n  (outputs in " << options.out_dir.string() << " end at the last good state)\n";

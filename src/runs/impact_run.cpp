@@ -418,11 +418,7 @@ void add_resume_facts(nlohmann::json& prov, std::optional<std::int64_t> resumed_
 
 // A finished impact's checkpoint only served a restart: removed once the
 // summary and provenance are written (a kill before that resumes from it).
-void remove_finished_checkpoint(const fs::path& path) {
-  std::error_code ec;
-  fs::remove(path, ec);
-  if (ec) std::cerr << "impactdem: warning: cannot remove " << path.string() << ": " << ec.message() << "\n";
-}
+
 
 // ---- The summary ----------------------------------------------------------
 
@@ -559,14 +555,18 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   const std::optional<RestVerdict>& at_rest = rest.verdict();
   const double final_depth = at_rest ? ImpactRecorder::as_in_series(at_rest->depth) : recorder.depth();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  out.write_json("summary.json", impact_summary({scene, bed_dir, settled.summary, record, dt, final_depth, wall,
-                                                 record.impact_step - first_step, outcome, rest}));
+  // summary.json is the completion marker, so it is written last: after the
+  // provenance it vouches for and after the finished phase's checkpoint is
+  // gone (each durably), so no crash or full disk leaves a summary beside a
+  // missing provenance or a checkpoint a resume would take up.
   nlohmann::json prov = make_provenance(scene, threads, clock, opt.command_line);
   prov["bed_dir"] = fs::absolute(bed_dir).string();
   prov["pair_kernel"] = engine->pair_kernel().name;
   add_resume_facts(prov, resumed ? std::optional(first_step) : std::nullopt, build_match);
   out.write_json("provenance.json", prov);
-  if (!outcome.failure) remove_finished_checkpoint(ck_path);
+  if (!outcome.failure) remove_file_durably(ck_path);
+  out.write_json("summary.json", impact_summary({scene, bed_dir, settled.summary, record, dt, final_depth, wall,
+                                                 record.impact_step - first_step, outcome, rest}));
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
                  at_rest ? at_rest->rule.c_str() : "NOT at rest", wall);
