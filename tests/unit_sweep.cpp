@@ -108,6 +108,24 @@ TEST_F(Sweep, CaseIdsThatWouldCollideAreRefusedNamingBothCases) {
   EXPECT_EQ(both.cases.size(), 3u);  // (3000, 0.5) is in both grids: one case
 }
 
+// `--bed ID` takes only this sweep's bed ids: a typo or a path (which would
+// replace DIR/beds/ when appended) is refused before any directory or lock
+// file is created, naming the ids there are.
+TEST_F(Sweep, BedIdsNotOfTheSweepAreRefusedBeforeAnythingIsCreated) {
+  const fs::path out = dir_ / "out";
+  const fs::path outside = dir_ / "outside";
+  for (const std::string id : {std::string("rho9999"), outside.string()}) {
+    std::string said;
+    EXPECT_NE(sh(exe() + " sweep " + (dir_ / "sweep.toml").string() + " -o " + out.string() + " --bed " + id, &said),
+              0);
+    EXPECT_NE(said.find("no bed '" + id + "'"), std::string::npos) << said;
+    EXPECT_NE(said.find("known: rho0200"), std::string::npos) << said;
+    EXPECT_FALSE(fs::exists(out / "beds")) << said;
+    EXPECT_FALSE(fs::exists(outside)) << said;
+    EXPECT_FALSE(fs::exists(outside.string() + ".lock")) << said;
+  }
+}
+
 TEST_F(Sweep, BadSweepFilesNameFileKeyAndLine) {
   auto error_of = [&](const std::string& text) {
     std::ofstream(dir_ / "bad.toml") << text;

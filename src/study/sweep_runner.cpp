@@ -170,9 +170,9 @@ Scene sweep_bed_scene(const SweepSpec& spec, const std::string& bed_id) {
 // sweep's scene (Δt included) makes (runs/bed_match.hpp); throws SceneError,
 // naming the key and both values, when it is another scene's: a sweep rerun
 // into its directory after an edit of the scene never runs on the old bed.
-bool reusable_bed(const SweepSpec& spec, const std::string& bed_id, const fs::path& bed_dir) {
+bool reusable_bed(const Scene& bed_scene, const fs::path& bed_dir) {
   if (!bed_ready(bed_dir)) return false;
-  check_bed_matches(sweep_bed_scene(spec, bed_id), bed_dir, BedDt::compared);
+  check_bed_matches(bed_scene, bed_dir, BedDt::compared);
   return true;
 }
 
@@ -184,12 +184,14 @@ bool reusable_bed(const SweepSpec& spec, const std::string& bed_id, const fs::pa
 // checkpoint: only vtk/ or a series) it starts afresh — never "resume" from
 // nothing (docs/reliability.md).
 fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& o) {
+  // First: an id that is not one of this sweep's beds (a typo, a path) is
+  // refused before any directory or lock exists.
+  const Scene scene = sweep_bed_scene(spec, bed_id);
   const fs::path bed_dir = o.out_dir / "beds" / bed_id;
   fs::create_directories(bed_dir.parent_path());
-  if (reusable_bed(spec, bed_id, bed_dir)) return bed_dir;
+  if (reusable_bed(scene, bed_dir)) return bed_dir;
   const SweepLock lock(o.out_dir / "beds" / (bed_id + ".lock"), "bed " + bed_id, o.lock_timeout);
-  if (reusable_bed(spec, bed_id, bed_dir)) return bed_dir;  // prepared by the holder we waited for
-  const Scene scene = sweep_bed_scene(spec, bed_id);
+  if (reusable_bed(scene, bed_dir)) return bed_dir;  // prepared by the holder we waited for
   RunOptions ro;
   ro.out_dir = bed_dir;
   ro.threads = default_threads(o);
@@ -253,7 +255,7 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps(
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
   // every finished bed checked before anything is written or run
   for (const SweepSpec* spec : specs)
-    for (const auto& b : spec->bed_ids()) reusable_bed(*spec, b, o.out_dir / "beds" / b);
+    for (const auto& b : spec->bed_ids()) reusable_bed(sweep_bed_scene(*spec, b), o.out_dir / "beds" / b);
   fs::create_directories(o.out_dir);
   std::vector<Task> beds, cases;
   std::set<std::string> seen;

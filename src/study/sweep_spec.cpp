@@ -39,7 +39,9 @@ std::vector<std::string> SweepSpec::bed_overrides(const std::string& bed_id) con
       if (c.seed_axis) o.push_back("bed.seed=" + std::to_string(c.seed));
       return o;
     }
-  throw std::runtime_error(file.string() + ": no bed '" + bed_id + "' in this sweep");
+  std::string known;
+  for (const auto& id : bed_ids()) known += (known.empty() ? "" : ", ") + id;
+  throw std::runtime_error(file.string() + ": no bed '" + bed_id + "' in this sweep (known: " + known + ")");
 }
 
 const SweepCase& SweepSpec::find(const std::string& id) const {
