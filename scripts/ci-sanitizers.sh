@@ -59,6 +59,7 @@ asan | asan-gcc)
     BedResume.KilledRunsResumeToIdenticalOutputs
     BedResume.SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart
     ImpactSigkill.RunKilledAtAnyMomentResumesIdentically
+    ImpactSigterm.StopsWithACheckpointAndExitCodeAndResumesIdentically
     SweepSafety.TwoSweepsOnOneDirectoryRunEveryCaseOnce
     SweepSafety.GnuParallelBesideJobs2RunsEveryCaseOnce
     Sweep.SeedAxisNamesBedsAndCasesAndResumes

@@ -287,6 +287,62 @@ TEST(ImpactSigkill, RunKilledAtAnyMomentResumesIdentically) {
   fs::remove_all(work);
 }
 
+// SIGTERM (a cluster's time limit) and SIGINT (^C) stop the run at its next
+// step boundary: it writes a checkpoint there and exits 128 + the signal —
+// the exit code proves the signal was handled, not fatal — and `--resume`
+// goes on to the files of an uninterrupted run.
+TEST(ImpactSigterm, StopsWithACheckpointAndExitCodeAndResumesIdentically) {
+  const fs::path work = fresh_dir("sigterm");
+  fs::create_directories(work);
+  std::ofstream(work / "impact.toml") << kScene;
+  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+  const std::string run = std::string(IMPACTDEM_EXE) + " run " + (work / "impact.toml").string() + " -q -o ";
+  const fs::path full = work / "full";
+  ASSERT_EQ(sh(run + full.string() + " --threads 2").code, 0);
+  const std::int64_t impact_end = json_of(full / "summary.json")["steps"].get<std::int64_t>();
+  struct Stop {
+    bool in_bed;
+    std::int64_t after;  // steps of that phase's checkpoint before the signal
+    int signal;
+  };
+  for (const Stop k : {Stop{true, 2000, SIGTERM}, Stop{false, 1200, SIGTERM}, Stop{false, 2400, SIGINT}}) {
+    SCOPED_TRACE(std::string(k.in_bed ? "bed " : "impact ") + std::to_string(k.after) + " signal " +
+                 std::to_string(k.signal));
+    const fs::path d = work / ("stop-" + std::to_string(k.in_bed) + "-" + std::to_string(k.after));
+    fs::create_directories(d);
+    if (!k.in_bed) fs::copy(full / "bed", d / "bed", fs::copy_options::recursive);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      execl("/bin/sh", "sh", "-c", ("exec " + run + d.string() + " --threads 1 >/dev/null 2>&1").c_str(), nullptr);
+      _exit(127);
+    }
+    auto step = [&] { return k.in_bed ? bed_checkpoint_step(d / "bed") : checkpoint_step(d); };
+    const auto t0 = std::chrono::steady_clock::now();
+    int status = 0;
+    pid_t ended = 0;
+    while (step() < k.after && (ended = ::waitpid(child, &status, WNOHANG)) == 0 &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ASSERT_EQ(ended, 0) << "the child ended before the signal";
+    const std::int64_t before = step();
+    ::kill(child, k.signal);
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "the signal ended the child instead of stopping it";
+    ASSERT_EQ(WEXITSTATUS(status), 128 + k.signal);
+    const std::int64_t at = step();
+    ASSERT_GE(at, before);
+    ASSERT_FALSE(fs::exists(d / "summary.json")) << "the child had finished before the signal";
+    ASSERT_LT(at, k.in_bed ? kBedSteps : impact_end);
+    const auto resumed = sh(run + d.string() + " --threads 2 --resume");
+    ASSERT_EQ(resumed.code, 0) << resumed.output;
+    expect_same_outputs(full, d);
+    if (k.in_bed) EXPECT_EQ(json_of(d / "bed" / "provenance.json")["resumed_from_step"], at);
+    else EXPECT_EQ(json_of(d / "provenance.json")["resumed_from_step"], at);
+  }
+  fs::remove_all(work);
+}
+
 namespace {
 
 // DIR's impact checkpoint rewritten with `edit` applied (write_checkpoint

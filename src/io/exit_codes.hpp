@@ -8,4 +8,9 @@ inline constexpr int kExitError = 1;        // bad input or a refusal (said on s
 inline constexpr int kExitRunStopped = 3;   // a run guard stopped a run: its outputs end at the last good state
 inline constexpr int kExitKilled = 137;     // the test hook of bed runs: as if killed (128 + SIGKILL)
 
+// A run that SIGTERM or SIGINT stopped at a step boundary, its checkpoint
+// written: 128 + the signal, as a shell reports a process the signal ended
+// (SIGTERM 143, SIGINT 130); `run --resume` goes on from the checkpoint.
+inline constexpr int exit_code_for_signal(int sig) { return 128 + sig; }
+
 }  // namespace impactdem

@@ -28,6 +28,7 @@
 #include "runs/impact_run.hpp"
 #include "runs/settle_extension.hpp"
 #include "runs/resume_note.hpp"
+#include "runs/stop_signal.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {
@@ -133,6 +134,7 @@ class BedRun {
   // Steps through `phase` from `step`; false when the kill hook fired.
   bool run_phase(std::int64_t& step, const BedPhase& phase);
   int report(std::int64_t first_step, const std::optional<Checkpoint>& ck, double wall_seconds);
+  int stopped(std::int64_t step) const;
 
   const Scene& scene_;
   const RunOptions& opt_;
@@ -150,6 +152,7 @@ class BedRun {
   std::unique_ptr<BedEngine> engine_;
   RunRecord record_;
   std::optional<RunFailure> failure_;
+  int stopped_by_ = 0;  // the signal that stopped the run (runs/stop_signal.hpp), 0: none
   BuildMatch build_match_;  // of the checkpoint resumed (default: this build)
   std::optional<std::int64_t> last_checkpoint_;  // step of the last checkpoint written or resumed from
   std::optional<SettleExtension> extension_;     // resumed from a checkpoint of another settle.steps
@@ -223,6 +226,11 @@ bool BedRun::run_phase(std::int64_t& step, const BedPhase& phase) {
     if (ck_every_ > 0 && step % ck_every_ == 0 && step != total_) checkpoint();
     progress_.update(step, static_cast<double>(step) * dt_, phase.name);
     if (hooks_.kill_after_step == step) return false;
+    if (const int sig = stop_requested(); sig != 0 && step < total_) {
+      checkpoint();
+      stopped_by_ = sig;
+      return false;
+    }
   }
   return true;
 }
@@ -242,7 +250,16 @@ void BedRun::start_engine(std::optional<Checkpoint>& ck) {
   }
 }
 
+// After a stop signal: the checkpoint of `step` is written; says so and
+// where to resume from.
+int BedRun::stopped(std::int64_t step) const {
+  std::cerr << "impactdem: stopped by signal " << stopped_by_ << " after step " << step << ": checkpoint written to "
+            << ck_path_.string() << "; `impactdem run … --resume` goes on from there\n";
+  return exit_code_for_signal(stopped_by_);
+}
+
 int BedRun::run() {
+  const StopSignals signals;  // SIGTERM, SIGINT: stop at a step boundary with a checkpoint
   const std::string note =
       check_bed_time_step(bed_, scene_.contact, scene_.integrator.dt, scene_.integrator.allow_unstable_dt);
   // Everything that can refuse does so before the directory is touched.
@@ -273,7 +290,7 @@ int BedRun::run() {
       enter_phase(*engine_, phase, bed_);
       if (step == phase.begin) begin_phase(step, phase);
       if (failure_) break;
-      if (!run_phase(step, phase)) return kExitKilled;
+      if (!run_phase(step, phase)) return stopped_by_ ? stopped(step) : kExitKilled;
       if (failure_) break;
     }
   } catch (const EngineError& e) {

@@ -49,6 +49,7 @@
 #include "guards/run_guards.hpp"
 #include "physics/sphere.hpp"
 #include "runs/rest_rule.hpp"
+#include "runs/stop_signal.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {
@@ -253,6 +254,7 @@ struct ImpactLoop {
 struct ImpactOutcome {
   std::optional<RunFailure> failure;
   bool killed = false;  // by the test hook
+  int stopped_by = 0;   // the signal that stopped the phase at a checkpoint (runs/stop_signal.hpp)
 };
 
 // The first impact step a stop lands on after k: a sample, the splash, a
@@ -330,6 +332,12 @@ ImpactOutcome run_impact_phase(ImpactLoop& l) {
       if (when.checkpoint_every > 0 && k % when.checkpoint_every == 0 && k < when.total) l.checkpoint();
       if (k == l.kill_after_step) {
         out.killed = true;
+        return out;
+      }
+      if (const int sig = stop_requested(); sig != 0 && k < when.total) {
+        l.checkpoint();
+        l.rec.write_series();
+        out.stopped_by = sig;
         return out;
       }
     }
@@ -495,6 +503,7 @@ int prepare_bed(const Scene& scene, const RunOptions& options) {
 }
 
 int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
+  const StopSignals signals;  // a stop between the phases is taken at the impact's first step boundary
   RunOptions bed_options = options;
   bed_options.out_dir = options.out_dir / "bed";
   if (!bed_ready(bed_options.out_dir)) {
@@ -510,6 +519,7 @@ int run_bed_and_impact(const Scene& scene, const RunOptions& options) {
 
 int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOptions& opt,
                         const ImpactRunHooks& hooks) {
+  const StopSignals signals;  // SIGTERM, SIGINT: stop at a step boundary with a checkpoint
   // Everything that can refuse does so before the directory is touched.
   const SettledBed settled = open_settled_bed(scene, bed_dir);
   const fs::path ck_path = opt.out_dir / kImpactCheckpointFile;
@@ -550,6 +560,11 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
                   hooks.kill_after_step};
   const ImpactOutcome outcome = run_impact_phase(loop);
   if (outcome.killed) return kExitKilled;
+  if (outcome.stopped_by) {
+    std::cerr << "impactdem: stopped by signal " << outcome.stopped_by << " after impact step " << record.impact_step
+              << ": checkpoint written to " << ck_path.string() << "; `impactdem run … --resume` goes on from there\n";
+    return exit_code_for_signal(outcome.stopped_by);
+  }
 
   // Final depth: at the start of the window that fired (the rule's verdict), else the last depth.
   const std::optional<RestVerdict>& at_rest = rest.verdict();

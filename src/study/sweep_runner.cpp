@@ -25,6 +25,7 @@
 #include "runs/bed_match.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
+#include "io/exit_codes.hpp"
 #include "io/json_file.hpp"
 #include "io/output_dir.hpp"
 #include "study/sweep_lock.hpp"
@@ -176,6 +177,10 @@ bool reusable_bed(const Scene& bed_scene, const fs::path& bed_dir) {
   return true;
 }
 
+// The exit of a run that SIGTERM or SIGINT stopped with a checkpoint
+// (io/exit_codes.hpp): the case resumes when it is run again.
+bool stopped_by_signal(int rc) { return rc == exit_code_for_signal(SIGTERM) || rc == exit_code_for_signal(SIGINT); }
+
 }  // namespace
 
 // The bed under its lock (sweep_lock.hpp): whoever holds it prepares the bed,
@@ -246,7 +251,7 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
     throw std::runtime_error(std::string(e.what()) + "\nsweep: remove " + (case_dir / kImpactCheckpointFile).string() +
                              " to run case " + c.id + " afresh");
   }
-  ledger_note(o.out_dir, rc == 0 ? "end" : "failed", c.id);
+  ledger_note(o.out_dir, rc == 0 ? "end" : stopped_by_signal(rc) ? "stopped" : "failed", c.id);
   return rc;
 }
 
