@@ -18,7 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/exit_codes.hpp"
 #include "runs/bed_run.hpp"
+#include "runs/impact_run.hpp"
 #include "checkpoint/checkpoint.hpp"
 #include "scene/scene.hpp"
 
@@ -109,6 +111,22 @@ TEST(BedResume, KilledRunsResumeToIdenticalOutputs) {
   expect_same_outputs(full, again);
   fs::remove_all(again);
   fs::remove_all(full);
+}
+
+// A new run in a directory that holds a finished bed: until it ends, no
+// summary there vouches for the half-grown state of the other seed (an
+// impact or a sweep started meanwhile, or after a kill, would take it as
+// settled); killed part-way, the directory is not a ready bed.
+TEST(BedResume, ANewRunOverAFinishedBedLeavesNoSummaryUntilItEnds) {
+  const fs::path d = fresh_dir("over");
+  const Scene first = load_scene_from_string(std::string(kScene), "over.toml", {});
+  ASSERT_EQ(run(first, d, 1, false), 0);
+  ASSERT_TRUE(bed_ready(d));
+  const Scene other = load_scene_from_string(std::string(kScene), "over.toml", {"bed.seed=6"});
+  ASSERT_EQ(run(other, d, 1, false, 200), kExitKilled);  // killed in growth (the hook)
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  EXPECT_FALSE(bed_ready(d));
+  fs::remove_all(d);
 }
 
 TEST(BedResume, SigkillAtAnyMomentResumesIdentically) {

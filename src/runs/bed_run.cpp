@@ -278,6 +278,9 @@ int BedRun::run() {
   clock_ = RunClock{};
   const auto session_start = Clock::now();
   out_.emplace(opt_.out_dir);
+  // The summary of an earlier run here vouches for files this run is about
+  // to replace: gone (durably) before the first of them, back at the end.
+  remove_file_durably(out_->file("summary.json"));
   std::filesystem::create_directories(out_->file("vtk"));
   if (!note.empty() && opt_.progress) std::cerr << "impactdem: " << note << "\n";
   start_engine(ck);

@@ -533,6 +533,9 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   const auto wall_start = std::chrono::steady_clock::now();
   RunClock clock;
   OutputDir out(opt.out_dir);
+  // The summary of an earlier impact here vouches for files this run is
+  // about to replace: gone (durably) before the first of them, back at the end.
+  remove_file_durably(out.file("summary.json"));
   fs::create_directories(out.file("vtk"));
 
   EngineConfig config = engine_config(scene, threads);
