@@ -88,20 +88,23 @@ TEST_F(Durable, UnwritableDirectoryNamesThePathAndKeepsNothingHalfWritten) {
 }
 
 // The test seam IMPACTDEM_FAIL_WRITE_AFTER=1: the run's first file write
-// succeeds, the second fails half-way with ENOSPC, as on a full disk.
+// (trajectory.csv) succeeds, the second fails half-way with ENOSPC, as on a
+// full disk.
 TEST_F(Durable, InjectedFullDiskFailsTheRunAndKeepsEarlierOutputs) {
   const fs::path out = dir_ / "out";
   ASSERT_EQ(run(out).code, 0);
-  const std::string trajectory = slurp(out / "trajectory.csv"), summary = slurp(out / "summary.json");
-  ASSERT_FALSE(summary.empty());
-  // Rerun a longer scene into the same directory with the second write failing.
+  const std::string trajectory = slurp(out / "trajectory.csv"), provenance = slurp(out / "provenance.json");
+  ASSERT_FALSE(provenance.empty());
+  // Rerun a longer scene into the same directory with the second write
+  // (provenance.json, before the summary) failing.
   const Result r = run(out, "IMPACTDEM_FAIL_WRITE_AFTER=1", "--set run.duration=0.003");
   EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("cannot write " + (out / "summary.json").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (out / "provenance.json").string()), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
   EXPECT_TRUE(temporaries(out).empty());
   EXPECT_NE(slurp(out / "trajectory.csv"), trajectory);  // the first write did happen (the seam counted right)
-  EXPECT_EQ(slurp(out / "summary.json"), summary);      // the failed one left the old file
+  EXPECT_EQ(slurp(out / "provenance.json"), provenance);  // the failed one left the old file
+  EXPECT_FALSE(fs::exists(out / "summary.json"));         // and no summary vouches for the new trajectory
 }
 
 // A real full disk: a 64 KiB tmpfs (needs mount(2), i.e. root with

@@ -68,6 +68,7 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
   const FewBodyResult r = integrate(sys, make_initial_state(scene), scene.integrator, io);
 
   const OutputDir dir(options.out_dir);
+  remove_file_durably(dir.file("summary.json"));  // an earlier run's marker must not vouch for the files below
   dir.write("trajectory.csv", trajectory_csv(r));
   nlohmann::json summary;
   summary["integrator"] = std::string(to_string(scene.integrator.method));
