@@ -302,6 +302,18 @@ TEST_F(Sweep, ReproduceRunsThreeSweepsAsOnePoolAndReports) {
   // Run again: everything is finished, nothing reruns.
   ASSERT_EQ(sh(exe() + " reproduce --inputs " + in.string() + " -o " + (dir_ / "r").string() + " --jobs 2 --quiet", &log), 0);
   EXPECT_NE(log.find("6 cases (6 finished already), 0 beds to prepare"), std::string::npos) << log;
+  // The report is written last and whole: a fit whose second write (after
+  // fits.json) fails leaves no report beside the new fits — the old one is
+  // gone before fits.json is written — and no temporary of a plot or a file.
+  const fs::path r = dir_ / "r";
+  const std::string fit = exe() + " fit " + (r / "study").string() + " -o " + r.string();  // what reproduce ran
+  ASSERT_NE(sh("IMPACTDEM_FAIL_WRITE_AFTER=1 " + fit, &log), 0) << log;
+  EXPECT_NE(log.find("No space left on device"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(r / "report.md"));
+  for (const auto& e : fs::directory_iterator(r))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  ASSERT_EQ(sh(fit, &log), 0) << log;
+  EXPECT_EQ(slurp(r / "report.md").rfind("# Impact study report", 0), 0u);  // written again, whole
 }
 
 // The seed axis (docs/impact.md, "Ensembles"): derived seeds s + k or a

@@ -154,12 +154,17 @@ void sync_directory(const std::filesystem::path& dir, const std::filesystem::pat
 // renamed over NAME, then the directory fsync'ed so that the rename itself
 // survives a crash. On any error (or an exception from `produce`) the
 // temporary is removed and NAME is left as it was (docs/reliability.md).
-void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& produce) {
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
   static std::atomic<unsigned long> counter{0};
-  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   static const std::string host = host_name();
-  const auto tmp = dir / ("." + path.filename().string() + ".tmp." + host + "." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1)));
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  return dir / ("." + path.filename().string() + ".tmp." + host + "." + std::to_string(::getpid()) + "." +
+                std::to_string(counter.fetch_add(1)));
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& produce) {
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  const auto tmp = temporary_beside(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) write_error(path, "cannot create a temporary file in " + dir.string(), errno);
   FdStreamBuf buf(fd, injected_write_failure());
@@ -189,6 +194,11 @@ void write_file_atomic(const std::filesystem::path& path, const std::function<vo
     write_error(path, "renaming the temporary file", rename_err);
   }
   sync_directory(dir, path);
+}
+
+void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to) {
+  if (::rename(from.c_str(), to.c_str()) != 0) write_error(to, "renaming " + from.string(), errno);
+  sync_directory(to.parent_path().empty() ? "." : to.parent_path(), to);
 }
 
 void remove_file_durably(const std::filesystem::path& path) {

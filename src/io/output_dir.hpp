@@ -34,6 +34,14 @@ class OutputDir {
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 // The same, the content streamed by `write` (large files: nothing held in memory).
 void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
+// A name for a temporary of `path` unique to this host, process and call
+// (.NAME.tmp.HOST.PID.K, beside it): what remove_stale_temporaries clears
+// once its process is gone.
+std::filesystem::path temporary_beside(const std::filesystem::path& path);
+// Renames `from` over `to` (same directory) and fsyncs the directory: a file
+// another program wrote under a temporary name appears whole or not at all;
+// throws std::runtime_error naming `to` when it cannot.
+void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to);
 // Removes `path` (absent: nothing to do) and fsyncs its directory, so the
 // removal is on disk before whatever is written next; throws
 // std::runtime_error naming the path when it cannot.

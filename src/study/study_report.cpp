@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "io/gnuplot.hpp"
@@ -206,8 +208,12 @@ void write_density_figure(ReportWriter& out, const StudyFits& fits) {
 void write_splash_figure(ReportWriter& out, const ReportInputs& in) {
   const OutputDir& dir = out.dir;
   std::ostringstream& md = out.md;
-  std::filesystem::copy_file(in.splash_run / "splash.csv", dir.file("splash.csv"),
-                             std::filesystem::copy_options::overwrite_existing);
+  const std::filesystem::path splash = in.splash_run / "splash.csv";
+  write_file_atomic(dir.file("splash.csv"), [&](std::ostream& o) {
+    std::ifstream from(splash, std::ios::binary);
+    if (!from) throw std::runtime_error("cannot read " + splash.string());
+    o << from.rdbuf();
+  });
   md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
      << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
   out.image("fig2_splash", "splash",
@@ -338,6 +344,9 @@ ReportInputs report_inputs(const fs::path& dir) {
 StudyFits write_study_report(const ReportInputs& in) {
   const OutputDir dir(in.out_dir);
   const StudyFits fits = fit_study(in.runs);
+  // report.md is written last, from these fits: an older report goes first
+  // (durably), so no kill or full disk leaves a report beside other fits.
+  remove_file_durably(dir.file("report.md"));
   dir.write_json("fits.json", fits_to_json(fits));
   ReportWriter out{dir, {}, gnuplot_available()};
   write_intro(out, in);
