@@ -126,6 +126,31 @@ TEST_F(Sweep, BedIdsNotOfTheSweepAreRefusedBeforeAnythingIsCreated) {
   }
 }
 
+// A finished case vouches only for the scene that made it: after an edit of
+// a key the bed does not depend on ([impact] splash_time), rerunning the
+// sweep is refused naming the case and the key, before anything runs; the
+// scene restored, the case is finished again.
+TEST_F(Sweep, AFinishedCaseOfAnEditedSceneIsRefusedNamingTheKey) {
+  std::ofstream(dir_ / "one.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [3000.0]\n"
+                                      "speed = [0.5]\ngrain_density = [200.0]\n";
+  const std::string cmd = exe() + " sweep " + (dir_ / "one.toml").string() + " -o " + (dir_ / "o").string() +
+                          " --quiet --threads 1";
+  std::string log;
+  ASSERT_EQ(sh(cmd, &log), 0) << log;
+  std::string edited = kTinyImpactScene;
+  const std::string from = "splash_time = 0.005";
+  ASSERT_NE(edited.find(from), std::string::npos);
+  edited.replace(edited.find(from), from.size(), "splash_time = 0.004");
+  std::ofstream(dir_ / "bed.toml") << edited;
+  EXPECT_NE(sh(cmd, &log), 0) << log;
+  EXPECT_NE(log.find("case rho0200-m0.20g-u0.50"), std::string::npos) << log;
+  EXPECT_NE(log.find("splash_time = 0.005"), std::string::npos) << log;
+  EXPECT_NE(log.find("splash_time = 0.004"), std::string::npos) << log;
+  std::ofstream(dir_ / "bed.toml") << kTinyImpactScene;
+  ASSERT_EQ(sh(cmd, &log), 0) << log;
+  EXPECT_NE(log.find("1 cases (1 finished already)"), std::string::npos) << log;
+}
+
 TEST_F(Sweep, BadSweepFilesNameFileKeyAndLine) {
   auto error_of = [&](const std::string& text) {
     std::ofstream(dir_ / "bad.toml") << text;

@@ -23,6 +23,7 @@
 
 #include "checkpoint/checkpoint.hpp"
 #include "runs/bed_match.hpp"
+#include "scene/scene_error.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
 #include "io/exit_codes.hpp"
@@ -157,7 +158,38 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
 
 }  // namespace
 
-bool case_finished(const fs::path& case_dir) { return completed(case_dir); }
+namespace {
+
+// "[section] line (the run's) against line (this scene's)": the first line
+// where two resolved scenes differ, with the section it is in.
+std::string first_difference(const std::string& ran, const std::string& now) {
+  std::istringstream a(ran), b(now);
+  std::string la, lb, section;
+  while (true) {
+    const bool more_a = static_cast<bool>(std::getline(a, la)), more_b = static_cast<bool>(std::getline(b, lb));
+    if (!more_a && !more_b) return "";
+    if (!more_a) la = "(nothing)";
+    if (!more_b) lb = "(nothing)";
+    if (la != lb) return (section.empty() ? "" : section + " ") + la + " (the run's) against " + lb + " (this scene's)";
+    if (!la.empty() && la.front() == '[') section = la;
+  }
+}
+
+}  // namespace
+
+bool case_finished(const SweepSpec& spec, const SweepCase& c, const fs::path& case_dir) {
+  if (!completed(case_dir)) return false;
+  const nlohmann::json prov = read_json(case_dir / "provenance.json");
+  const std::string now = load_scene(spec.scene.string(), c.overrides).resolved_toml;
+  const std::string ran = prov.is_object() ? prov.value("scene_resolved", "") : "";
+  if (ran != now)
+    throw SceneError(spec.file.string() + ": case " + c.id + " in " + case_dir.string() +
+                     " was run from another scene: " +
+                     (ran.empty() ? std::string("its provenance.json names none") : first_difference(ran, now)) +
+                     ". Its results are not this scene's: remove " + case_dir.string() +
+                     " to run it again, or give the sweep another -o");
+  return true;
+}
 
 namespace {
 
@@ -217,7 +249,7 @@ fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const Swee
 int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const SweepOptions& o) {
   const SweepCase& c = spec.find(case_id);
   const fs::path case_dir = o.out_dir / "runs" / c.id;
-  if (case_finished(case_dir)) {
+  if (case_finished(spec, c, case_dir)) {
     std::fprintf(stderr, "sweep: %s is already finished\n", c.id.c_str());
     return 0;
   }
@@ -226,7 +258,7 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   // second waits, then finds it finished.
   fs::create_directories(case_dir.parent_path());
   const SweepLock lock(o.out_dir / "runs" / (c.id + ".lock"), "case " + c.id, o.lock_timeout);
-  if (case_finished(case_dir)) {
+  if (case_finished(spec, c, case_dir)) {
     std::fprintf(stderr, "sweep: %s was finished by another process\n", c.id.c_str());
     return 0;
   }
@@ -258,9 +290,11 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }
 
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
-  // every finished bed checked before anything is written or run
-  for (const SweepSpec* spec : specs)
+  // every finished bed and case checked before anything is written or run
+  for (const SweepSpec* spec : specs) {
     for (const auto& b : spec->bed_ids()) reusable_bed(sweep_bed_scene(*spec, b), o.out_dir / "beds" / b);
+    for (const auto& c : spec->cases) (void)case_finished(*spec, c, o.out_dir / "runs" / c.id);
+  }
   fs::create_directories(o.out_dir);
   std::vector<Task> beds, cases;
   std::set<std::string> seen;
@@ -281,7 +315,7 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
     for (const auto& c : spec->cases) {
       if (!seen.insert(c.id).second) continue;  // a case common to two sweeps runs once
       ++all;
-      if (case_finished(o.out_dir / "runs" / c.id)) ++skipped;
+      if (case_finished(*spec, c, o.out_dir / "runs" / c.id)) ++skipped;
       else cases.push_back({spec, "--case", c.id, c.bed_id, case_cost(c)});
     }
   }

@@ -48,6 +48,11 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
 // Prepares (or waits for) one bed; returns its directory.
 std::filesystem::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const SweepOptions& options);
 
-bool case_finished(const std::filesystem::path& case_dir);
+// Whether case `c` of `spec` is finished in `case_dir` (its summary.json
+// says completed); throws SceneError, naming the first line that differs and
+// what to do, when the finished case was run from another resolved scene
+// than the one `spec` now makes for it (an edited scene or `set`): a result
+// is never reported for a scene that did not make it.
+bool case_finished(const SweepSpec& spec, const SweepCase& c, const std::filesystem::path& case_dir);
 
 }  // namespace impactdem
