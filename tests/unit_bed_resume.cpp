@@ -9,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -217,6 +219,44 @@ TEST(BedResume, SettlingFurtherGivesTheFilesOfALongerSettlingFromTheStart) {
   EXPECT_THROW(run(other, further, 2, true), bed::CheckpointError);
   fs::remove_all(direct);
   fs::remove_all(further);
+}
+
+// A checkpoint that decodes (its checksum recomputed, as another writer's
+// would be) is still refused when a value later code relies on is wrong:
+// duplicate ids, history offsets that decrease or do not span it, a partner
+// id out of range, a non-finite position, a non-positive radius — each named.
+TEST(BedResume, ACheckpointWhoseValuesTheEngineCannotUseIsRefusedNamingWhy) {
+  const Scene scene = load_scene_from_string(kScene, "resume.toml");
+  const fs::path d = fresh_dir("values");
+  ASSERT_EQ(run(scene, d, 1, false, 500), kExitKilled);  // in settling: contacts in the history
+  const fs::path file = d / "checkpoint.bin";
+  const bed::Checkpoint good = bed::read_checkpoint(file);
+  ASSERT_GT(good.history.size(), 2u);
+  const auto refused = [&](const char* what, auto edit) {
+    bed::Checkpoint c = good;
+    edit(c);
+    bed::write_checkpoint(d / "edited.bin", c);
+    try {
+      bed::read_checkpoint(d / "edited.bin");
+      ADD_FAILURE() << "accepted a checkpoint where " << what;
+    } catch (const bed::CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  refused("a particle id appears twice", [](bed::Checkpoint& c) { c.state.id[1] = c.state.id[0]; });
+  refused("offsets decrease", [](bed::Checkpoint& c) {
+    auto& o = c.history.offset;
+    const auto at = std::adjacent_find(o.begin(), o.end(), [](bed::Index a, bed::Index b) { return b > a; });
+    ASSERT_NE(at, o.end());
+    *(at + 1) = *at - 1;  // the next owner's entries start before this one's
+  });
+  refused("do not span it", [](bed::Checkpoint& c) { c.history.offset.back() += 1; });
+  refused("partner id is out of range",
+          [](bed::Checkpoint& c) { c.history.partner_id[0] = static_cast<bed::Index>(c.state.id.size()); });
+  refused("is not finite", [](bed::Checkpoint& c) { c.state.x[3].z() = std::nan(""); });
+  refused("not a positive finite number", [](bed::Checkpoint& c) { c.state.radius[2] = 0.0; });
+  EXPECT_NO_THROW(bed::read_checkpoint(file));  // the untouched file decodes
+  fs::remove_all(d);
 }
 
 TEST(BedResume, RefusesAnotherSceneAndDamagedFiles) {

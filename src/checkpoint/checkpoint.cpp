@@ -1,5 +1,7 @@
 #include "checkpoint/checkpoint.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -82,6 +84,48 @@ void encode(std::ostream& out, const CheckpointView& c) {
   visit_payload(w, c);
 }
 
+// Ids are a permutation of 0…n−1 (the engine indexes by id), and the
+// history is a CSR table by owner id — offsets from 0, non-decreasing, ending
+// at its size — whose partners are ids: what NeighborList::restore indexes
+// without further checks.
+void check_ids_and_history(const Checkpoint& c, const Reader& r) {
+  const std::size_t n = c.state.id.size();
+  std::vector<char> seen(n, 0);
+  for (const Index id : c.state.id) {
+    if (id < 0 || static_cast<std::size_t>(id) >= n) r.fail("a particle id is out of range");
+    if (seen[static_cast<std::size_t>(id)]++) r.fail("a particle id appears twice");
+  }
+  const std::vector<Index>& off = c.history.offset;
+  if (off.front() != 0 || static_cast<std::size_t>(off.back()) != c.history.partner_id.size())
+    r.fail("the contact history's offsets do not span it");
+  for (std::size_t i = 0; i < n; ++i)
+    if (off[i + 1] < off[i]) r.fail("the contact history's offsets decrease");
+  for (const Index p : c.history.partner_id)
+    if (p < 0 || static_cast<std::size_t>(p) >= n) r.fail("a contact partner id is out of range");
+}
+
+// Every value the engine divides by or bins with is finite, and the box, the
+// radii, masses and inertias are positive (a NaN height would have no cell).
+void check_values(const Checkpoint& c, const Reader& r) {
+  const BedState& s = c.state;
+  auto finite = [](const std::vector<Vec3>& v) {
+    return std::all_of(v.begin(), v.end(), [](const Vec3& e) { return e.allFinite(); });
+  };
+  auto positive = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double e) { return std::isfinite(e) && e > 0.0; });
+  };
+  if (!(std::isfinite(c.box.lx) && c.box.lx > 0 && std::isfinite(c.box.ly) && c.box.ly > 0 &&
+        std::isfinite(c.box.height) && c.box.height > 0))
+    r.fail("the box is not a positive finite size");
+  if (c.counters.step < 0 || c.counters.builds < 0 || c.counters.sorts < 0 || c.scheduled_steps < 0)
+    r.fail("a step counter is negative");
+  if (!finite(s.x) || !finite(s.v) || !finite(s.w) || !finite(s.f) || !finite(s.t) || !finite(s.x_ref) ||
+      !finite(s.floor_spring) || !finite(s.lid_spring) || !finite(c.history.spring))
+    r.fail("a position, velocity, force or spring is not finite");
+  if (!positive(s.radius) || !positive(s.mass) || !positive(s.inertia))
+    r.fail("a radius, mass or inertia is not a positive finite number");
+}
+
 // The payload's arrays agree with each other (a checksum cannot tell a
 // well-formed file of another writer from ours).
 void check_consistent(Checkpoint& c, const Reader& r) {
@@ -93,8 +137,8 @@ void check_consistent(Checkpoint& c, const Reader& r) {
     if (m != n) r.fail("per-particle arrays of different lengths");
   if (c.history.offset.size() != n + 1 || c.history.spring.size() != c.history.partner_id.size())
     r.fail("contact history does not match the particle count");
-  for (const Index id : s.id)
-    if (id < 0 || static_cast<std::size_t>(id) >= n) r.fail("a particle id is out of range");
+  check_ids_and_history(c, r);
+  check_values(c, r);
   if (c.kind != kBedKind && c.kind != kImpactKind) r.fail("unknown kind '" + c.kind + "'");
   if ((c.kind == kImpactKind) == c.phase.empty()) r.fail("the phase section does not match the kind");
 }
