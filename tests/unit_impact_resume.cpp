@@ -225,21 +225,85 @@ TEST_F(ImpactResume, NoImpactCheckpointStartsAfresh) {
   for (const auto& p : {full, d, with}) fs::remove_all(p);
 }
 
+namespace {
+
+// A work directory for runs interrupted from outside: the scene, the run
+// command (its -o left to append) and an uninterrupted run's files in `full`.
+struct InterruptedRuns {
+  fs::path work, full;
+  std::string run;
+  int full_rc = -1;
+  std::int64_t impact_end = 0;  // the uninterrupted impact's steps
+};
+InterruptedRuns interrupted_runs(const std::string& name) {
+  InterruptedRuns w;
+  w.work = fresh_dir(name);
+  fs::create_directories(w.work);
+  std::ofstream(w.work / "impact.toml") << kScene;
+  // passive waiting: OpenMP's spinning barriers crawl on a loaded machine
+  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+  w.run = std::string(IMPACTDEM_EXE) + " run " + (w.work / "impact.toml").string() + " -q -o ";
+  w.full = w.work / "full";
+  w.full_rc = sh(w.run + w.full.string() + " --threads 2").code;
+  if (w.full_rc == 0) w.impact_end = json_of(w.full / "summary.json")["steps"].get<std::int64_t>();
+  return w;
+}
+
+// The step of the phase's last checkpoint in `d`: the bed's (DIR/bed) or the impact's (DIR).
+std::int64_t phase_checkpoint_step(const fs::path& d, bool in_bed) {
+  return in_bed ? bed_checkpoint_step(d / "bed") : checkpoint_step(d);
+}
+
+struct Child {
+  pid_t pid = -1;
+  bool ended = false;  // it ended by itself before the checkpoint was reached
+  int status = 0;      // its wait status, when ended
+};
+
+// `RUN d --threads 1` as a child process, waited on until the phase's
+// checkpoint has reached `after` steps (or the child ended, or 120 s).
+Child run_until_checkpoint(const std::string& run, const fs::path& d, bool in_bed, std::int64_t after) {
+  Child c;
+  c.pid = ::fork();
+  if (c.pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + run + d.string() + " --threads 1 >/dev/null 2>&1").c_str(), nullptr);
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (c.pid > 0 && phase_checkpoint_step(d, in_bed) < after &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
+    if (::waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
+      c.ended = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return c;
+}
+
+// `RUN d --resume` with two threads finishes the phase to `full`'s files,
+// and its provenance says it resumed from step `at`.
+void expect_resumes_to(const std::string& run, const fs::path& full, const fs::path& d, bool in_bed,
+                       std::int64_t at) {
+  const auto resumed = sh(run + d.string() + " --threads 2 --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  expect_same_outputs(full, d);
+  EXPECT_EQ(json_of((in_bed ? d / "bed" : d) / "provenance.json")["resumed_from_step"], at);
+}
+
+}  // namespace
+
 // A real kill: `impactdem run` (bed and impact) SIGKILLed from outside once
 // its checkpoint (the bed's in DIR/bed, or the impact's in DIR) has reached
 // a given step, a little after it; the test proves the kill came mid-phase
 // (the process died of SIGKILL, its last checkpoint is short of the end, no
 // summary), then `impactdem run --resume` with two threads finishes it.
 TEST(ImpactSigkill, RunKilledAtAnyMomentResumesIdentically) {
-  const fs::path work = fresh_dir("sigkill");
-  fs::create_directories(work);
-  std::ofstream(work / "impact.toml") << kScene;
-  // passive waiting: OpenMP's spinning barriers crawl on a loaded machine
-  ::setenv("OMP_WAIT_POLICY", "passive", 1);
-  const std::string run = std::string(IMPACTDEM_EXE) + " run " + (work / "impact.toml").string() + " -q -o ";
-  const fs::path full = work / "full";
-  ASSERT_EQ(sh(run + full.string() + " --threads 2").code, 0);
-  const std::int64_t impact_end = json_of(full / "summary.json")["steps"].get<std::int64_t>();
+  const InterruptedRuns w = interrupted_runs("sigkill");
+  ASSERT_EQ(w.full_rc, 0);
+  const fs::path &work = w.work, &full = w.full;
+  const std::string& run = w.run;
+  const std::int64_t impact_end = w.impact_end;
   struct Kill {
     bool in_bed;
     std::int64_t after;  // steps of that phase's checkpoint
@@ -249,35 +313,20 @@ TEST(ImpactSigkill, RunKilledAtAnyMomentResumesIdentically) {
     const fs::path d = work / ("kill-" + std::to_string(k.in_bed) + "-" + std::to_string(k.after));
     fs::create_directories(d);
     if (!k.in_bed) fs::copy(full / "bed", d / "bed", fs::copy_options::recursive);  // the bed is ready: the kill lands in the impact
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      execl("/bin/sh", "sh", "-c", ("exec " + run + d.string() + " --threads 1 >/dev/null 2>&1").c_str(), nullptr);
-      _exit(127);
-    }
-    auto step = [&] { return k.in_bed ? bed_checkpoint_step(d / "bed") : checkpoint_step(d); };
-    const auto t0 = std::chrono::steady_clock::now();
-    int status = 0;
-    pid_t ended = 0;  // the child, if it ended by itself (then the check below fails)
-    while (step() < k.after && (ended = ::waitpid(child, &status, WNOHANG)) == 0 &&
-           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const Child child = run_until_checkpoint(run, d, k.in_bed, k.after);
+    ASSERT_GT(child.pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(15));
-    if (ended == 0) {
-      ::kill(child, SIGKILL);
-      ::waitpid(child, &status, 0);
+    int status = child.status;
+    if (!child.ended) {
+      ::kill(child.pid, SIGKILL);
+      ::waitpid(child.pid, &status, 0);
     }
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child was not killed";
-    const std::int64_t at = step();
+    const std::int64_t at = phase_checkpoint_step(d, k.in_bed);
     ASSERT_GE(at, k.after);
     ASSERT_FALSE(fs::exists(d / "summary.json")) << "the child had finished before the kill";
     ASSERT_LT(at, k.in_bed ? kBedSteps : impact_end) << "the child had finished the phase before the kill";
-    const auto resumed = sh(run + d.string() + " --threads 2 --resume");
-    ASSERT_EQ(resumed.code, 0) << resumed.output;
-    expect_same_outputs(full, d);
-    // it did resume, from there
-    if (k.in_bed) EXPECT_EQ(json_of(d / "bed" / "provenance.json")["resumed_from_step"], at);
-    else EXPECT_EQ(json_of(d / "provenance.json")["resumed_from_step"], at);
+    expect_resumes_to(run, full, d, k.in_bed, at);
   }
   // the override only goes with --resume
   const auto alone = sh(run + (work / "alone").string() + " --resume-any-build");
@@ -292,14 +341,11 @@ TEST(ImpactSigkill, RunKilledAtAnyMomentResumesIdentically) {
 // the exit code proves the signal was handled, not fatal — and `--resume`
 // goes on to the files of an uninterrupted run.
 TEST(ImpactSigterm, StopsWithACheckpointAndExitCodeAndResumesIdentically) {
-  const fs::path work = fresh_dir("sigterm");
-  fs::create_directories(work);
-  std::ofstream(work / "impact.toml") << kScene;
-  ::setenv("OMP_WAIT_POLICY", "passive", 1);
-  const std::string run = std::string(IMPACTDEM_EXE) + " run " + (work / "impact.toml").string() + " -q -o ";
-  const fs::path full = work / "full";
-  ASSERT_EQ(sh(run + full.string() + " --threads 2").code, 0);
-  const std::int64_t impact_end = json_of(full / "summary.json")["steps"].get<std::int64_t>();
+  const InterruptedRuns w = interrupted_runs("sigterm");
+  ASSERT_EQ(w.full_rc, 0);
+  const fs::path &work = w.work, &full = w.full;
+  const std::string& run = w.run;
+  const std::int64_t impact_end = w.impact_end;
   struct Stop {
     bool in_bed;
     std::int64_t after;  // steps of that phase's checkpoint before the signal
@@ -311,34 +357,20 @@ TEST(ImpactSigterm, StopsWithACheckpointAndExitCodeAndResumesIdentically) {
     const fs::path d = work / ("stop-" + std::to_string(k.in_bed) + "-" + std::to_string(k.after));
     fs::create_directories(d);
     if (!k.in_bed) fs::copy(full / "bed", d / "bed", fs::copy_options::recursive);
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      execl("/bin/sh", "sh", "-c", ("exec " + run + d.string() + " --threads 1 >/dev/null 2>&1").c_str(), nullptr);
-      _exit(127);
-    }
-    auto step = [&] { return k.in_bed ? bed_checkpoint_step(d / "bed") : checkpoint_step(d); };
-    const auto t0 = std::chrono::steady_clock::now();
+    const Child child = run_until_checkpoint(run, d, k.in_bed, k.after);
+    ASSERT_GT(child.pid, 0);
+    ASSERT_FALSE(child.ended) << "the child ended before the signal";
+    const std::int64_t before = phase_checkpoint_step(d, k.in_bed);
+    ::kill(child.pid, k.signal);
     int status = 0;
-    pid_t ended = 0;
-    while (step() < k.after && (ended = ::waitpid(child, &status, WNOHANG)) == 0 &&
-           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    ASSERT_EQ(ended, 0) << "the child ended before the signal";
-    const std::int64_t before = step();
-    ::kill(child, k.signal);
-    ::waitpid(child, &status, 0);
+    ::waitpid(child.pid, &status, 0);
     ASSERT_TRUE(WIFEXITED(status)) << "the signal ended the child instead of stopping it";
     ASSERT_EQ(WEXITSTATUS(status), 128 + k.signal);
-    const std::int64_t at = step();
+    const std::int64_t at = phase_checkpoint_step(d, k.in_bed);
     ASSERT_GE(at, before);
     ASSERT_FALSE(fs::exists(d / "summary.json")) << "the child had finished before the signal";
     ASSERT_LT(at, k.in_bed ? kBedSteps : impact_end);
-    const auto resumed = sh(run + d.string() + " --threads 2 --resume");
-    ASSERT_EQ(resumed.code, 0) << resumed.output;
-    expect_same_outputs(full, d);
-    if (k.in_bed) EXPECT_EQ(json_of(d / "bed" / "provenance.json")["resumed_from_step"], at);
-    else EXPECT_EQ(json_of(d / "provenance.json")["resumed_from_step"], at);
+    expect_resumes_to(run, full, d, k.in_bed, at);
   }
   fs::remove_all(work);
 }
