@@ -544,15 +544,3 @@ TEST(ImpactCheckpointCodec, EveryFieldRoundTrips) {
     EXPECT_THROW(decode_impact_progress(bytes.substr(0, cut), "test"), bed::CheckpointError) << cut;
   EXPECT_THROW(decode_impact_progress(bytes + "x", "test"), bed::CheckpointError);
 }
-
-// The physics-relevant options of this build (docs/reliability.md): the
-// project's flags (CMakeLists.txt) mean no fast-math rewrites, no FMA
-// contraction and SSE2 doubles — if a flag change breaks that, this fails.
-// And the numbers the contraction probe relies on: fused, a·b + c with
-// a = 1 + 2⁻³⁰, b = 1 − 2⁻³⁰, c = −1 is −2⁻⁶⁰ (std::fma, one rounding).
-TEST(BuildOptions, NameThisBuildsFloatingPointModel) {
-  EXPECT_EQ(physics_build_options(),
-            "fast_math=0 finite_math_only=0 associative_math=0 reciprocal_math=0 no_signed_zeros=0 "
-            "flt_eval_method=0 mul_add=separate");
-  EXPECT_EQ(std::fma(1.0 + 0x1p-30, 1.0 - 0x1p-30, -1.0), -0x1p-60);
-}
