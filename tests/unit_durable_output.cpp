@@ -128,8 +128,9 @@ TEST_F(Durable, AFailedWriteAtAnyPointNeverLeavesASummaryThatVouchesForMissingFi
       if (!fs::exists(d / "summary.json")) continue;
       EXPECT_TRUE(fs::exists(d / "provenance.json")) << "write " << n << ": " << d << " has a summary, no provenance";
     }
-    if (fs::exists(out / "summary.json"))
+    if (fs::exists(out / "summary.json")) {
       EXPECT_FALSE(fs::exists(out / "checkpoint.bin")) << "write " << n << ": a summary beside the impact's checkpoint";
+    }
     fs::remove_all(out);
   }
   // the bed and the impact write more than a dozen files: each was a failure point

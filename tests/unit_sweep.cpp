@@ -114,7 +114,7 @@ TEST_F(Sweep, CaseIdsThatWouldCollideAreRefusedNamingBothCases) {
 TEST_F(Sweep, BedIdsNotOfTheSweepAreRefusedBeforeAnythingIsCreated) {
   const fs::path out = dir_ / "out";
   const fs::path outside = dir_ / "outside";
-  for (const std::string id : {std::string("rho9999"), outside.string()}) {
+  for (const std::string& id : {std::string("rho9999"), outside.string()}) {
     std::string said;
     EXPECT_NE(sh(exe() + " sweep " + (dir_ / "sweep.toml").string() + " -o " + out.string() + " --bed " + id, &said),
               0);
