@@ -283,21 +283,19 @@ TEST(CellGrid, StencilCellsAreDistinctAndCoverNeighbours) {
 // ⌊0.14/3e-6⌋² ≈ 2.2·10⁹ cells in a layer would wrap int: refused before any
 // cell exists, naming the count; a NaN position has no cell and is refused.
 TEST(CellGrid, RefusesGridsPastItsIndexRangeAndPositionsThatAreNotFinite) {
-  CellGrid g;
+  // The message of the runtime_error build throws, or "" if it builds.
+  auto refusal = [](const std::vector<Vec3>& x, const PeriodicBox& box, double cutoff) {
+    try {
+      CellGrid().build(x, box, cutoff);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
   std::vector<Vec3> x{Vec3(0.001, 0.001, 0.001)};
-  try {
-    g.build(x, PeriodicBox{0.14, 0.14, 0.01}, 3e-6);
-    ADD_FAILURE() << "a grid of 2.2e9 cells per layer was built";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cells per layer"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal(x, PeriodicBox{0.14, 0.14, 0.01}, 3e-6).find("cells per layer"), std::string::npos);
   x.push_back(Vec3(0.002, 0.002, std::nan("")));
-  try {
-    g.build(x, PeriodicBox{0.02, 0.02, 0.01}, 2.2e-3);
-    ADD_FAILURE() << "a NaN position was binned";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("index 1"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal(x, PeriodicBox{0.02, 0.02, 0.01}, 2.2e-3).find("index 1"), std::string::npos);
 }
 
 TEST(CellGrid, RefusesBoxesTooSmallForTheMinimumImage) {

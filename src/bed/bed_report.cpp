@@ -90,7 +90,7 @@ nlohmann::json summary_json(const BedAssessment& a, const BedRunFacts& f) {
   // process's own steps (a resumed run counts from its checkpoint):
   j["wall_seconds"] = f.wall_seconds;
   j["particle_steps_per_second"] =
-      f.wall_seconds > 0.0 ? static_cast<double>(f.grains) * static_cast<double>(f.session_steps) / f.wall_seconds
+      f.wall_seconds > 0.0 ? static_cast<double>(f.grains) * static_cast<double>(f.steps_this_process) / f.wall_seconds
                            : 0.0;
   return j;
 }

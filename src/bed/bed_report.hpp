@@ -45,7 +45,7 @@ struct BedRunFacts {
   double dt = 0.0, dt_critical = 0.0;
   std::int64_t builds = 0, sorts = 0;
   double wall_seconds = 0.0;       // of this process (a resumed run counts from its checkpoint)
-  std::int64_t session_steps = 0;  // steps this process ran
+  std::int64_t steps_this_process = 0;  // steps this process ran
   std::optional<RunFailure> failure;  // the run stopped early (empty: it ran to the end)
 };
 

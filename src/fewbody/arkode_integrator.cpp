@@ -142,8 +142,7 @@ bool ArkodeDriver::start(const FewBodyState& initial) {
   const auto initial_failure = arkode::initialise_modes(model_, t_, e_, sink_);
   model_.encode(e_, y_);
   res_.energy_initial = mechanical_energy(sys_, initial, model_.springs(e_));
-  energy_guard_ =
-      EnergyGuard(res_.energy_initial, std::max(std::abs(res_.energy_initial), kinetic_energy(sys_, initial)));
+  energy_guard_ = EnergyGuard::at_start(res_.energy_initial, kinetic_energy(sys_, initial));
   res_.samples.push_back({t_, initial});
   if (initial_failure) {
     res_.failure = *initial_failure;

@@ -45,7 +45,7 @@ class FixedStepRun {
     observe(0.0);
     stepper_.start(dt_);
     const double e0 = mechanical_energy(sys_, initial, stepper_.springs());
-    energy_ = EnergyGuard(e0, std::max(std::abs(e0), kinetic_energy(sys_, initial)));
+    energy_ = EnergyGuard::at_start(e0, kinetic_energy(sys_, initial));
     stepper_.keep_as_good();
     return e0;
   }

@@ -57,6 +57,8 @@ inline double body_kinetic_energy(double mass, double inertia, const Vec3& v, co
 class EnergyGuard {
  public:
   EnergyGuard(double reference, double scale) : reference_(reference), scale_(scale) {}
+  // At the start of a few-body run: E_ref = E₀, S = max(|E₀|, K₀) [J].
+  static EnergyGuard at_start(double e0, double kinetic0) { return {e0, std::max(std::abs(e0), kinetic0)}; }
   // The growth allowed above E_ref: tolerance · S [J].
   double allowed_growth(double tolerance) const { return tolerance * scale_; }
   // E finite and E − E_ref ≤ tolerance · S.

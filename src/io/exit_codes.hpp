@@ -1,5 +1,6 @@
 #pragma once
 // The process exit codes of impactdem (docs/scenes.md "Exit codes").
+#include <csignal>
 
 namespace impactdem {
 
@@ -12,5 +13,9 @@ inline constexpr int kExitKilled = 137;     // the test hook of bed runs: as if 
 // written: 128 + the signal, as a shell reports a process the signal ended
 // (SIGTERM 143, SIGINT 130); `run --resume` goes on from the checkpoint.
 inline constexpr int exit_code_for_signal(int sig) { return 128 + sig; }
+// Whether `rc` is such a stop (SIGTERM or SIGINT): the run resumes when run again.
+inline constexpr bool is_stop_by_signal(int rc) {
+  return rc == exit_code_for_signal(SIGTERM) || rc == exit_code_for_signal(SIGINT);
+}
 
 }  // namespace impactdem

@@ -223,11 +223,12 @@ bool BedRun::run_phase(std::int64_t& step, const BedPhase& phase) {
     const bool at_end = step == phase.end;
     if ((step % sample_every_ == 0 || at_end) && !sample(step, phase)) break;
     if ((vtk_every_ > 0 && step % vtk_every_ == 0) || at_end) snapshot(step);
-    if (ck_every_ > 0 && step % ck_every_ == 0 && step != total_) checkpoint();
+    const bool checkpointed = ck_every_ > 0 && step % ck_every_ == 0 && step != total_;
+    if (checkpointed) checkpoint();
     progress_.update(step, static_cast<double>(step) * dt_, phase.name);
     if (hooks_.kill_after_step == step) return false;
     if (const int sig = stop_requested(); sig != 0 && step < total_) {
-      checkpoint();
+      if (!checkpointed) checkpoint();
       stopped_by_ = sig;
       return false;
     }
@@ -276,7 +277,7 @@ int BedRun::run() {
     std::cerr << other_build_warning(build_match_, ck_path_);
   }
   clock_ = RunClock{};
-  const auto session_start = Clock::now();
+  const auto process_start = Clock::now();
   out_.emplace(opt_.out_dir);
   // The summary of an earlier run here vouches for files this run is about
   // to replace: gone (durably) before the first of them, back at the end.
@@ -299,7 +300,7 @@ int BedRun::run() {
   } catch (const EngineError& e) {
     failure_ = RunFailure{e.what(), static_cast<double>(engine_->counters().step) * dt_};
   }
-  return report(first_step, ck, std::chrono::duration<double>(Clock::now() - session_start).count());
+  return report(first_step, ck, std::chrono::duration<double>(Clock::now() - process_start).count());
 }
 
 // The final checkpoint (or, after a failure, the series) and the report
@@ -322,7 +323,7 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   if (!failure_) checkpoint();  // the final state: what export-lammps and later phases read
   else write_series();
   facts.wall_seconds = wall_seconds;
-  facts.session_steps = facts.steps - first_step;
+  facts.steps_this_process = facts.steps - first_step;
   out_->write("profile.csv", profile_csv(a.profile));
   out_->write("bed_report.md", report_markdown(a, facts));
   nlohmann::json prov = make_provenance(scene_, threads_, clock_, opt_.command_line);

@@ -329,13 +329,14 @@ ImpactOutcome run_impact_phase(ImpactLoop& l) {
       std::snprintf(status, sizeof status, "impact  depth %.2f cm  |v| %.3f m/s", 100.0 * l.rec.depth(), p.v.norm());
       progress.update(k, k * dt, status);
       if (l.rest.verdict() && when.stop_at_rest) break;
-      if (when.checkpoint_every > 0 && k % when.checkpoint_every == 0 && k < when.total) l.checkpoint();
+      const bool checkpointed = when.checkpoint_every > 0 && k % when.checkpoint_every == 0 && k < when.total;
+      if (checkpointed) l.checkpoint();
       if (k == l.kill_after_step) {
         out.killed = true;
         return out;
       }
       if (const int sig = stop_requested(); sig != 0 && k < when.total) {
-        l.checkpoint();
+        if (!checkpointed) l.checkpoint();
         l.rec.write_series();
         out.stopped_by = sig;
         return out;
@@ -437,7 +438,7 @@ struct ImpactFacts {
   const ImpactProgress& record;
   double dt, final_depth;
   double wall_seconds;          // of this process (a resumed run: since the resume)
-  std::int64_t session_steps;   // impact steps this process ran
+  std::int64_t steps_this_process;   // impact steps this process ran
   const ImpactOutcome& outcome;
   const RestDetector& rest;
 };
@@ -477,7 +478,7 @@ nlohmann::json impact_summary(const ImpactFacts& f) {
   s["simulated_time"] = k * f.dt;
   s["wall_seconds"] = f.wall_seconds;
   s["particle_steps_per_second"] =
-      f.wall_seconds > 0 ? static_cast<double>(f.session_steps) * (b.count + 1) / f.wall_seconds : 0.0;
+      f.wall_seconds > 0 ? static_cast<double>(f.steps_this_process) * (b.count + 1) / f.wall_seconds : 0.0;
   return s;
 }
 

@@ -209,10 +209,6 @@ bool reusable_bed(const Scene& bed_scene, const fs::path& bed_dir) {
   return true;
 }
 
-// The exit of a run that SIGTERM or SIGINT stopped with a checkpoint
-// (io/exit_codes.hpp): the case resumes when it is run again.
-bool stopped_by_signal(int rc) { return rc == exit_code_for_signal(SIGTERM) || rc == exit_code_for_signal(SIGINT); }
-
 }  // namespace
 
 // The bed under its lock (sweep_lock.hpp): whoever holds it prepares the bed,
@@ -283,7 +279,7 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
     throw std::runtime_error(std::string(e.what()) + "\nsweep: remove " + (case_dir / kImpactCheckpointFile).string() +
                              " to run case " + c.id + " afresh");
   }
-  ledger_note(o.out_dir, rc == 0 ? "end" : stopped_by_signal(rc) ? "stopped" : "failed", c.id);
+  ledger_note(o.out_dir, rc == 0 ? "end" : is_stop_by_signal(rc) ? "stopped" : "failed", c.id);
   return rc;
 }
 
@@ -291,9 +287,11 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps(
 
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
   // every finished bed and case checked before anything is written or run
+  std::set<std::string> finished;
   for (const SweepSpec* spec : specs) {
     for (const auto& b : spec->bed_ids()) reusable_bed(sweep_bed_scene(*spec, b), o.out_dir / "beds" / b);
-    for (const auto& c : spec->cases) (void)case_finished(*spec, c, o.out_dir / "runs" / c.id);
+    for (const auto& c : spec->cases)
+      if (case_finished(*spec, c, o.out_dir / "runs" / c.id)) finished.insert(c.id);
   }
   fs::create_directories(o.out_dir);
   std::vector<Task> beds, cases;
@@ -315,7 +313,7 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
     for (const auto& c : spec->cases) {
       if (!seen.insert(c.id).second) continue;  // a case common to two sweeps runs once
       ++all;
-      if (case_finished(*spec, c, o.out_dir / "runs" / c.id)) ++skipped;
+      if (finished.count(c.id)) ++skipped;
       else cases.push_back({spec, "--case", c.id, c.bed_id, case_cost(c)});
     }
   }
