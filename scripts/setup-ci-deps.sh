@@ -2,10 +2,12 @@
 # Everything scripts/setup-deps.sh installs, plus the tools only CI and the
 # reliability checks need (docs/reliability.md): clang with its sanitizer and
 # libFuzzer runtimes (and libomp, already a build dependency, for the TSan
-# build), and the real readers of the outputs — VTK's Python module and LAMMPS.
+# build), the real readers of the outputs — VTK's Python module and LAMMPS —
+# and strace for the crash harness.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-deps.sh \
   clang-14 libclang-rt-14-dev libomp-14-dev \
   python3-vtk9 python3-numpy \
-  lammps
+  lammps \
+  strace python3  # the crash and full-disk injection harness (scripts/crash-harness.py)

@@ -112,12 +112,16 @@ TEST(BedMatch, RunRefusesAStaleBedAndNamesTheKey) {
                           (dir / "out").string() + " -q --threads 1";
   const auto first = sh(run);
   ASSERT_EQ(first.code, 0) << first.output;
-  // the same scene again reuses its bed (not prepared again: its files stay)
+  // the same scene again (--force: the impact's files replaced) reuses its
+  // bed (not prepared again: its files stay)
   const std::string bed_summary = slurp(dir / "out" / "bed" / "summary.json");
-  const auto again = sh(run);
+  const auto again = sh(run + " --force");
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_EQ(slurp(dir / "out" / "bed" / "summary.json"), bed_summary);
-  const std::string summary = slurp(dir / "out" / "summary.json");
+  // DIR with its bed only (the impact's files removed): the bed alone is
+  // the impact's first phase, checked key by key
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    if (e.path().filename() != "bed") fs::remove_all(e.path());
   // every field the bed depends on beyond the grains (settle steps, skin,
   // gravity, box height, growth steps, Δt), each a clear refusal
   const std::vector<std::pair<std::string, std::string>> stale = {
@@ -137,7 +141,8 @@ TEST(BedMatch, RunRefusesAStaleBedAndNamesTheKey) {
     EXPECT_NE(r.output.find("use another output directory (-o), or remove " + (dir / "out" / "bed").string()),
               std::string::npos)
         << r.output;
-    EXPECT_EQ(slurp(dir / "out" / "summary.json"), summary) << set << ": the impact's outputs were touched";
+    EXPECT_FALSE(fs::exists(dir / "out" / "run.json")) << set << ": the refused impact started";
+    EXPECT_EQ(slurp(dir / "out" / "bed" / "summary.json"), bed_summary) << set << ": the bed was touched";
   }
   fs::remove_all(dir);
 }

@@ -87,23 +87,22 @@ TEST_F(Durable, UnwritableDirectoryNamesThePathAndKeepsNothingHalfWritten) {
   EXPECT_EQ(slurp(dir_ / "not-a-dir"), "x");
 }
 
-// The test seam IMPACTDEM_FAIL_WRITE_AFTER=1: the run's first file write
-// (trajectory.csv) succeeds, the second fails half-way with ENOSPC, as on a
-// full disk.
-TEST_F(Durable, InjectedFullDiskFailsTheRunAndKeepsEarlierOutputs) {
+// The test seam IMPACTDEM_FAIL_WRITE_AFTER=2: the run's first two file
+// writes (run.json, trajectory.csv) succeed, the third (provenance.json,
+// before the summary) fails half-way with ENOSPC, as on a full disk.
+TEST_F(Durable, InjectedFullDiskFailsTheRunAndLeavesNoHalfFile) {
   const fs::path out = dir_ / "out";
   ASSERT_EQ(run(out).code, 0);
-  const std::string trajectory = slurp(out / "trajectory.csv"), provenance = slurp(out / "provenance.json");
-  ASSERT_FALSE(provenance.empty());
-  // Rerun a longer scene into the same directory with the second write
-  // (provenance.json, before the summary) failing.
-  const Result r = run(out, "IMPACTDEM_FAIL_WRITE_AFTER=1", "--set run.duration=0.003");
+  const std::string trajectory = slurp(out / "trajectory.csv");
+  // A longer scene into the same directory (--force: the earlier run's
+  // files go first), its provenance failing.
+  const Result r = run(out, "IMPACTDEM_FAIL_WRITE_AFTER=2", "--force --set run.duration=0.003");
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("cannot write " + (out / "provenance.json").string()), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
   EXPECT_TRUE(temporaries(out).empty());
-  EXPECT_NE(slurp(out / "trajectory.csv"), trajectory);  // the first write did happen (the seam counted right)
-  EXPECT_EQ(slurp(out / "provenance.json"), provenance);  // the failed one left the old file
+  EXPECT_NE(slurp(out / "trajectory.csv"), trajectory);  // the second write did happen (the seam counted right)
+  EXPECT_FALSE(fs::exists(out / "provenance.json"));      // the failed one left no half file
   EXPECT_FALSE(fs::exists(out / "summary.json"));         // and no summary vouches for the new trajectory
 }
 
@@ -145,17 +144,18 @@ TEST_F(Durable, RealFullDiskOnASmallTmpfs) {
     GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno) << ")";
   const fs::path out = mnt / "out";
   const Result small = run(out);  // ≈ 20 KB of trajectory: fits
-  const std::string trajectory = slurp(out / "trajectory.csv");
-  // 0.2 s of trajectory (≈ 2 MB) cannot fit
-  const Result big = run(out, "", "--set run.duration=0.2");
-  const std::string after = slurp(out / "trajectory.csv");
+  const bool had_trajectory = fs::exists(out / "trajectory.csv");
+  // 0.2 s of trajectory (≈ 2 MB) cannot fit (--force: the small run's files go first)
+  const Result big = run(out, "", "--force --set run.duration=0.2");
+  const bool has_trajectory = fs::exists(out / "trajectory.csv");
   const auto left = temporaries(out);
   ::umount(mnt.c_str());
   ASSERT_EQ(small.code, 0) << small.output;
   EXPECT_NE(big.code, 0) << big.output;
   EXPECT_NE(big.output.find("cannot write " + (out / "trajectory.csv").string()), std::string::npos) << big.output;
   EXPECT_NE(big.output.find("No space left on device"), std::string::npos) << big.output;
-  EXPECT_EQ(after, trajectory);
+  EXPECT_TRUE(had_trajectory);
+  EXPECT_FALSE(has_trajectory) << "a trajectory.csv that did not fit is there";
   EXPECT_TRUE(left.empty());
 }
 

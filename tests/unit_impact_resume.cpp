@@ -98,8 +98,11 @@ nlohmann::json json_of(const fs::path& p) { return nlohmann::json::parse(slurp(p
 // provenance.json (times, threads, command line, resume facts) and in each
 // summary.json the wall-time fields (wall_seconds, particle_steps_per_second)
 // and bed_dir (an absolute path, which differs when the two runs have their
-// own beds).
-void expect_same_outputs(const fs::path& a, const fs::path& b) {
+// own beds). Runs of two scenes that must give the same results (with and
+// without checkpoints) differ in their record too: run.json and the
+// summary's scene_hash are then left out.
+enum class Scenes { same, differ };
+void expect_same_outputs(const fs::path& a, const fs::path& b, Scenes scenes = Scenes::same) {
   const std::vector<std::string> fa = impactdem::test::regular_files(a), fb = impactdem::test::regular_files(b);
   ASSERT_EQ(fa, fb);
   EXPECT_GT(fa.size(), 5u);
@@ -107,10 +110,13 @@ void expect_same_outputs(const fs::path& a, const fs::path& b) {
     SCOPED_TRACE(f);
     const std::string name = fs::path(f).filename().string();
     if (name == "provenance.json") continue;
+    if (name == "run.json" && scenes == Scenes::differ) continue;
     if (name == "summary.json") {
       auto ja = json_of(a / f), jb = json_of(b / f);
-      for (auto* j : {&ja, &jb})
+      for (auto* j : {&ja, &jb}) {
         for (const char* k : {"wall_seconds", "particle_steps_per_second", "bed_dir"}) j->erase(k);
+        if (scenes == Scenes::differ) j->erase("scene_hash");
+      }
       EXPECT_EQ(ja, jb);
       continue;
     }
@@ -221,7 +227,7 @@ TEST_F(ImpactResume, NoImpactCheckpointStartsAfresh) {
   expect_same_outputs(full, d);
   EXPECT_TRUE(json_of(d / "provenance.json")["resumed_from_step"].is_null());
   ASSERT_EQ(impact(load_scene_from_string(kScene, "impact.toml"), *bed_, with, 1, false), 0);
-  expect_same_outputs(full, with);
+  expect_same_outputs(full, with, Scenes::differ);
   for (const auto& p : {full, d, with}) fs::remove_all(p);
 }
 

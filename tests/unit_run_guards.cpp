@@ -446,9 +446,10 @@ TEST(ArkodeGuards, EnergyGrowthStopsALooseLowOrderRunAndNotTheOthers) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "bounce.toml") << kUndampedBounce;
-  const auto run = [&](const std::string& sets) {
-    return sh(std::string(IMPACTDEM_EXE) + " run " + (dir / "bounce.toml").string() + " -o " + (dir / "out").string() +
-              " -q " + sets);
+  int runs = 0;
+  const auto run = [&](const std::string& sets) {  // each into a directory of its own
+    return sh(std::string(IMPACTDEM_EXE) + " run " + (dir / "bounce.toml").string() + " -o " +
+              (dir / ("out" + std::to_string(++runs))).string() + " -q " + sets);
   };
   const auto heun = run("--set 'integrator.scheme=\"ARKODE_HEUN_EULER_2_1_2\"'");
   EXPECT_EQ(heun.code, 3) << heun.output;

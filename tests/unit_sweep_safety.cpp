@@ -323,3 +323,54 @@ TEST_F(SweepSafety, ImpactKilledMidCaseResumesFromItsCheckpoint) {
     for (const char* k : {"wall_seconds", "particle_steps_per_second", "bed_dir"}) j->erase(k);
   EXPECT_EQ(ja, jb);
 }
+
+// SIGTERM to a `sweep --jobs 2` (a cluster's time limit) is passed on to its
+// workers: the running case stops at a step boundary with its checkpoint
+// (ledger "stopped", no summary), the sweep exits 143 — not ended by the
+// signal, which would have killed the workers with it — and the same command
+// resumes the case to the results of an uninterrupted sweep.
+TEST_F(SweepSafety, Jobs2PassesSigtermToItsWorkersWhichStopWithACheckpoint) {
+  std::ofstream(dir_ / "bed.toml") << kScene << "checkpoint_every = 333\n";
+  std::ofstream(dir_ / "fast.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [6394.0]\n"
+                                       "speed = [5.0]\ngrain_density = [200.0]\n";
+  const std::string id = "rho0200-m0.42g-u5.00";
+  auto sweep_of = [&](const fs::path& out) {
+    return std::string(IMPACTDEM_EXE) + " sweep " + (dir_ / "fast.toml").string() + " -o " + out.string() +
+           " --threads 1 --jobs 2";
+  };
+  const fs::path ref = dir_ / "ref", out = dir_ / "s", run = out / "runs" / id;
+  ASSERT_EQ(sh(sweep_of(ref) + " --quiet"), 0);
+  auto step = [&]() -> std::int64_t {
+    try {
+      return impactdem::read_impact_checkpoint(run / impactdem::kImpactCheckpointFile).impact.impact_step;
+    } catch (const impactdem::bed::CheckpointError&) {
+      return -1;
+    }
+  };
+  const pid_t pid = start(sweep_of(out) + " --quiet > " + (dir_ / "a.log").string() + " 2>&1");
+  int status = 0;
+  pid_t ended = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (step() < 333 && (ended = ::waitpid(pid, &status, WNOHANG)) == 0 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_EQ(ended, 0) << "the sweep ended before the signal: " << slurp(dir_ / "a.log");
+  ::kill(pid, SIGTERM);
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 143) << "status " << status << ": " << slurp(dir_ / "a.log");
+  EXPECT_NE(slurp(dir_ / "a.log").find("passing it to 1 workers"), std::string::npos) << slurp(dir_ / "a.log");
+  const std::int64_t at = step();
+  ASSERT_GE(at, 333);
+  ASSERT_LT(at, 3000) << "the case had finished before the signal";
+  ASSERT_FALSE(fs::exists(run / "summary.json"));
+  auto n = ledger(out);
+  EXPECT_EQ(n.count("stopped " + id) ? n.at("stopped " + id) : 0, 1) << slurp(out / "ledger.txt");
+  std::string log;
+  ASSERT_EQ(sh(sweep_of(out), &log), 0) << log;
+  n = ledger(out);
+  EXPECT_EQ(n.count("resume " + id) ? n.at("resume " + id) : 0, 1) << slurp(out / "ledger.txt");
+  EXPECT_EQ(nlohmann::json::parse(slurp(run / "provenance.json"))["resumed_from_step"], at);
+  const fs::path a = ref / "runs" / id;
+  EXPECT_EQ(slurp(a / "series.csv"), slurp(run / "series.csv"));
+  EXPECT_EQ(slurp(a / "impact.pvd"), slurp(run / "impact.pvd"));
+}

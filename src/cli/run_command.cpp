@@ -1,9 +1,10 @@
-// impactdem run SCENE.toml -o DIR [--set section.key=value]... [--threads N] [--resume [--resume-any-build]]
+// impactdem run SCENE.toml -o DIR [--set section.key=value]... [--threads N] [--resume [--resume-any-build] | --force]
 #include <iostream>
 
 #include "runs/bed_run.hpp"
 #include "cli/commands.hpp"
 #include "runs/explicit_run.hpp"
+#include "runs/output_claim.hpp"
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
@@ -17,6 +18,7 @@ void add_run_command(CLI::App& app, const std::string& command_line) {
     int threads = 0;
     bool resume = false;
     bool resume_any_build = false;
+    bool force = false;
     bool quiet = false;
     std::string pair_kernel = "auto";
   };
@@ -33,6 +35,10 @@ void add_run_command(CLI::App& app, const std::string& command_line) {
                 "With --resume: accept a checkpoint of a build with other physics-relevant options "
                 "(docs/reliability.md), with a warning")
       ->needs("--resume");
+  run->add_flag("--force", args->force,
+                "Replace the files of an earlier run in the output directory (they are removed first; an impact "
+                "keeps DIR/bed when it is this scene's finished bed)")
+      ->excludes("--resume");
   run->add_flag("-q,--quiet", args->quiet, "No progress lines");
   run->add_option("--pair-kernel", args->pair_kernel,
                   "Bed pair kernel: auto (IMPACTDEM_PAIR_KERNEL, else the widest this CPU has), scalar, base, "
@@ -48,9 +54,11 @@ void add_run_command(CLI::App& app, const std::string& command_line) {
     opt.threads = args->threads;
     opt.resume = args->resume;
     opt.resume_any_build = args->resume_any_build;
+    opt.replace = args->force;
     opt.progress = !args->quiet;
     opt.pair_kernel = args->pair_kernel;
     opt.command_line = command_line;
+    claim_output_dir(scene, opt);  // another run's files in DIR: refused unless --resume or --force
     const int rc = scene.is_explicit() ? run_explicit_scene(scene, opt) : run_bed_scene(scene, opt);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

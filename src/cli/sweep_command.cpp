@@ -49,9 +49,14 @@ void add_sweep_command(CLI::App& app, const std::string& command_line) {
     o.lock_timeout = std::chrono::seconds(a->lock_timeout);
     o.resume_any_build = a->resume_any_build;
     int rc = 0;
-    if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
-    else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);
-    else rc = run_sweep(spec, o);
+    try {
+      if (!a->bed_id.empty()) ensure_bed(spec, a->bed_id, o);
+      else if (!a->case_id.empty()) rc = run_sweep_case(spec, a->case_id, o);
+      else rc = run_sweep(spec, o);
+    } catch (const StoppedBySignal& e) {
+      std::cerr << "sweep: " << e.what() << "\n";
+      rc = e.exit_code;
+    }
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

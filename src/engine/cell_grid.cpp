@@ -62,13 +62,25 @@ void CellGrid::build(const std::vector<Vec3>& x, const PeriodicBox& box, double 
   for (Index i = 0; i < n; ++i) members_[fill[cell_[i]]++] = i;
 }
 
+namespace {
+
+// ⌊q⌋ clamped to [0, n − 1], clamped before the conversion so that no
+// double outside int's range is converted (undefined behaviour); a NaN,
+// which the grid's build refuses, would give 0.
+int cell_index(double q, int n) {
+  const double f = std::floor(q);
+  if (!(f > 0.0)) return 0;
+  return f >= n - 1 ? n - 1 : static_cast<int>(f);
+}
+
+}  // namespace
+
 int CellGrid::cell_of(const Vec3& p) const {
   // ix = ⌊x/c_x⌋ clamped to [0, n_x − 1] (x is wrapped; the clamp only
-  // catches x = L − ε rounding up); iz clamped at the floor and the cap.
-  const int ix = std::clamp(static_cast<int>(p.x() / cx_), 0, nx_ - 1);
-  const int iy = std::clamp(static_cast<int>(p.y() / cy_), 0, ny_ - 1);
-  const double fz = std::floor(p.z() / cz_);
-  const int iz = fz < 0.0 ? 0 : (fz >= nz_ - 1 ? nz_ - 1 : static_cast<int>(fz));
+  // catches x = L − ε rounding up, or x = −0); iz clamped at the floor and the cap.
+  const int ix = cell_index(p.x() / cx_, nx_);
+  const int iy = cell_index(p.y() / cy_, ny_);
+  const int iz = cell_index(p.z() / cz_, nz_);
   return (iz * ny_ + iy) * nx_ + ix;
 }
 

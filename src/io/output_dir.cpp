@@ -58,7 +58,7 @@ void remove_stale_temporaries(const std::filesystem::path& dir) {
 }
 
 OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::filesystem::create_directories(dir_);
+  create_directories_durably(dir_);
   remove_stale_temporaries(dir_);
 }
 
@@ -194,6 +194,20 @@ void write_file_atomic(const std::filesystem::path& path, const std::function<vo
     write_error(path, "renaming the temporary file", rename_err);
   }
   sync_directory(dir, path);
+}
+
+void create_directories_durably(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> missing;  // innermost first
+  for (std::filesystem::path d = dir; !d.empty() && !std::filesystem::exists(d); d = d.parent_path()) {
+    missing.push_back(d);
+    if (d == d.parent_path()) break;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    std::error_code ec;
+    if (!std::filesystem::create_directory(*it, ec) && ec)
+      throw std::runtime_error("cannot create the directory " + it->string() + ": " + ec.message());
+    sync_directory(it->has_parent_path() ? it->parent_path() : ".", *it);
+  }
 }
 
 void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to) {

@@ -16,7 +16,7 @@ namespace impactdem {
 
 class OutputDir {
  public:
-  explicit OutputDir(std::filesystem::path dir);  // creates it (and parents)
+  explicit OutputDir(std::filesystem::path dir);  // creates it (and parents: create_directories_durably)
   const std::filesystem::path& path() const { return dir_; }
   std::filesystem::path file(const std::string& name) const { return dir_ / name; }
   // Atomic replace of DIR/name with `content`.
@@ -42,6 +42,12 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path);
 // another program wrote under a temporary name appears whole or not at all;
 // throws std::runtime_error naming `to` when it cannot.
 void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to);
+// fsync of `dir`, so that a rename, a creation or an unlink in it survives a
+// crash; throws std::runtime_error naming `path` when it cannot.
+void sync_directory(const std::filesystem::path& dir, const std::filesystem::path& path);
+// Creates `dir` and its missing parents, each fsync'ed in its parent, so
+// that the directories survive a crash with the files later written in them.
+void create_directories_durably(const std::filesystem::path& dir);
 // Removes `path` (absent: nothing to do) and fsyncs its directory, so the
 // removal is on disk before whatever is written next; throws
 // std::runtime_error naming the path when it cannot.

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/json_file.hpp"
+#include "runs/output_record.hpp"
 #include "scene/scene_error.hpp"
 
 namespace impactdem {
@@ -81,8 +81,11 @@ std::optional<std::string> bed_difference(const Scene& scene, const Scene& bed_s
 }
 
 void check_bed_matches(const Scene& scene, const std::filesystem::path& bed_dir, BedDt dt) {
-  const std::filesystem::path prov = bed_dir / "provenance.json";
-  const Scene bed_scene = load_scene_from_string(read_json_file(prov).value("scene_resolved", ""), prov.string());
+  const std::optional<OutputRecord> record = read_output_record(bed_dir);
+  if (!record)
+    throw SceneError(scene.path + ": " + bed_dir.string() + " has no " + kRunRecordFile +
+                     " (a bed of an older impactdem): remove it to prepare the bed afresh");
+  const Scene bed_scene = load_scene_from_string(record->scene_resolved, (bed_dir / kRunRecordFile).string());
   if (const auto d = bed_difference(scene, bed_scene, dt))
     throw SceneError(scene.path + ": the bed in " + bed_dir.string() + " was prepared with " + *d +
                      ": it is not this scene's bed; use another output directory (-o), or remove " +

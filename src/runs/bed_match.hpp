@@ -25,7 +25,7 @@ enum class BedDt { compared, may_differ };
 std::optional<std::string> bed_difference(const Scene& scene, const Scene& bed_scene, BedDt dt);
 
 // Reads the scene the bed in `bed_dir` was prepared from (its
-// provenance.json) and throws SceneError when it differs from `scene`: the
+// run.json, runs/output_record.hpp) and throws SceneError when it differs from `scene`: the
 // message names the scene file, the bed directory, the key, both values and
 // what to do (another output directory, or remove the bed).
 void check_bed_matches(const Scene& scene, const std::filesystem::path& bed_dir, BedDt dt);

@@ -26,6 +26,7 @@
 #include "physics/stability.hpp"
 #include "io/exit_codes.hpp"
 #include "runs/impact_run.hpp"
+#include "runs/output_record.hpp"
 #include "runs/settle_extension.hpp"
 #include "runs/resume_note.hpp"
 #include "runs/stop_signal.hpp"
@@ -282,7 +283,8 @@ int BedRun::run() {
   // The summary of an earlier run here vouches for files this run is about
   // to replace: gone (durably) before the first of them, back at the end.
   remove_file_durably(out_->file("summary.json"));
-  std::filesystem::create_directories(out_->file("vtk"));
+  write_output_record(opt_.out_dir, output_record(kBedRun, scene_));
+  create_directories_durably(out_->file("vtk"));
   if (!note.empty() && opt_.progress) std::cerr << "impactdem: " << note << "\n";
   start_engine(ck);
   const std::int64_t first_step = engine_->counters().step;
@@ -335,7 +337,9 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   out_->write_json("provenance.json", prov);
   // summary.json last: it is the completion marker of the files above, each
   // written durably before it.
-  out_->write_json("summary.json", summary_json(a, facts));
+  nlohmann::json summary = summary_json(a, facts);
+  add_vouched_files(summary, opt_.out_dir, scene_);
+  out_->write_json("summary.json", summary);
   std::cout << one_line_report(a) << "\n";
   if (failure_) {
     std::cerr << "impactdem: run stopped: " << failure_->message

@@ -16,6 +16,7 @@
 #include "fewbody/integrate.hpp"
 #include "schemes/integrator_names.hpp"
 #include "io/output_dir.hpp"
+#include "runs/output_record.hpp"
 #include "io/exit_codes.hpp"
 
 namespace impactdem {
@@ -69,6 +70,7 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
 
   const OutputDir dir(options.out_dir);
   remove_file_durably(dir.file("summary.json"));  // an earlier run's marker must not vouch for the files below
+  write_output_record(options.out_dir, output_record(kExplicitRun, scene));
   dir.write("trajectory.csv", trajectory_csv(r));
   nlohmann::json summary;
   summary["integrator"] = std::string(to_string(scene.integrator.method));
@@ -84,6 +86,8 @@ int run_explicit_scene(const Scene& scene, const RunOptions& options) {
   summary["status"] = r.failure ? "stopped" : "completed";
   if (r.failure) summary["error"] = r.failure->message;
   dir.write_json("provenance.json", make_provenance(scene, 1, clock, options.command_line));
+  summary["kind"] = kExplicitRun;
+  add_vouched_files(summary, options.out_dir, scene);
   dir.write_json("summary.json", summary);  // last: the completion marker
   if (r.failure) {
     std::cerr << "impactdem: " << scene.path << ": " << r.failure->message

@@ -45,6 +45,7 @@
 #include "runs/bed_run.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_guards.hpp"
+#include "runs/output_record.hpp"
 #include "io/exit_codes.hpp"
 #include "guards/run_guards.hpp"
 #include "physics/sphere.hpp"
@@ -72,9 +73,11 @@ struct SettledBed {
 SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
   if (!scene.bed || !scene.projectile || scene.impact.steps <= 0)
     throw SceneError(scene.path + ": an impact needs [bed], [projectile] and [impact] steps > 0");
-  if (!bed_ready(bed_dir))
-    throw std::runtime_error(bed_dir.string() + ": no settled bed here (run the bed first: its summary.json must "
-                             "report a finished settling and checkpoint.bin must exist)");
+  // The bed's checkpoint is read next: its contents are checked against the
+  // summary's hash, not only its size.
+  if (const auto why = bed_not_ready(bed_dir, {"checkpoint.bin"}))
+    throw std::runtime_error(bed_dir.string() + ": no settled bed of this build's records here (" + *why +
+                             "); run the bed first, or remove the directory to prepare it afresh");
   SettledBed bed;
   bed.summary = read_json_file(bed_dir / "summary.json");
   check_bed_matches(scene, bed_dir, BedDt::may_differ);  // Δt may differ: the Δt study
@@ -484,17 +487,22 @@ nlohmann::json impact_summary(const ImpactFacts& f) {
 
 }  // namespace
 
-bool bed_ready(const fs::path& bed_dir) {
-  if (!fs::exists(bed_dir / "checkpoint.bin") || !fs::exists(bed_dir / "summary.json")) return false;
+std::optional<std::string> bed_not_ready(const fs::path& bed_dir, const std::set<std::string>& hashed) {
+  if (!fs::exists(bed_dir / "summary.json")) return std::string("no summary.json: the bed has not finished");
   const auto s = try_read_json_file(bed_dir / "summary.json");
-  if (!s) return false;
+  if (!s) return std::string("summary.json is unreadable");
   try {
-    return s->value("kind", "") == "bed" && (*s)["failure"].is_null() &&
-           s->value("steps", -1) == s->value("growth_steps", -2) + s->value("settle_steps", -2);
+    if (s->value("kind", "") != kBedRun || !(*s)["failure"].is_null() ||
+        s->value("steps", -1) != s->value("growth_steps", -2) + s->value("settle_steps", -2))
+      return std::string("summary.json reports no finished settling");
   } catch (const std::exception&) {
-    return false;
+    return std::string("summary.json reports no finished settling");
   }
+  if (!fs::exists(bed_dir / "checkpoint.bin")) return std::string("checkpoint.bin is missing");
+  return vouch_mismatch(bed_dir, *s, {kBedRun, hashed});
 }
+
+bool bed_ready(const fs::path& bed_dir) { return !bed_not_ready(bed_dir); }
 
 int prepare_bed(const Scene& scene, const RunOptions& options) {
   Scene bed_scene = scene;
@@ -537,7 +545,8 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   // The summary of an earlier impact here vouches for files this run is
   // about to replace: gone (durably) before the first of them, back at the end.
   remove_file_durably(out.file("summary.json"));
-  fs::create_directories(out.file("vtk"));
+  write_output_record(opt.out_dir, output_record(kImpactRun, scene));
+  create_directories_durably(out.file("vtk"));
 
   EngineConfig config = engine_config(scene, threads);
   config.pair_kernel = opt.pair_kernel;
@@ -584,8 +593,10 @@ int run_impact_from_bed(const Scene& scene, const fs::path& bed_dir, const RunOp
   add_resume_facts(prov, resumed ? std::optional(first_step) : std::nullopt, build_match);
   out.write_json("provenance.json", prov);
   if (!outcome.failure) remove_file_durably(ck_path);
-  out.write_json("summary.json", impact_summary({scene, bed_dir, settled.summary, record, dt, final_depth, wall,
-                                                 record.impact_step - first_step, outcome, rest}));
+  nlohmann::json summary = impact_summary({scene, bed_dir, settled.summary, record, dt, final_depth, wall,
+                                           record.impact_step - first_step, outcome, rest});
+  add_vouched_files(summary, opt.out_dir, scene, {"bed"});  // bed/: the bed's own run
+  out.write_json("summary.json", summary);
   if (opt.progress)
     std::fprintf(stderr, "impactdem: impact %s: D = %.2f cm (%s), %.1f s\n", opt.out_dir.c_str(), final_depth * 100,
                  at_rest ? at_rest->rule.c_str() : "NOT at rest", wall);

@@ -3,6 +3,9 @@
 // kept as the settled bed, and an impact run that starts from it.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
 
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
@@ -13,8 +16,13 @@ namespace impactdem {
 // leaves DIR/checkpoint.bin, the settled state, and DIR/summary.json.
 // Returns the exit code.
 int prepare_bed(const Scene& scene, const RunOptions& options);
-// True when bed_dir holds a finished bed run (checkpoint.bin, and a
-// summary.json of a bed whose growth and settling ran to the end).
+// Why bed_dir holds no finished bed run, or nullopt when it does: a
+// summary.json of a bed whose growth and settling ran to the end, its
+// checkpoint.bin, and run.json and the summary's files as
+// runs/output_record.hpp checks them (`hashed`: files whose contents are
+// checked against the summary's hash too, not only their size).
+std::optional<std::string> bed_not_ready(const std::filesystem::path& bed_dir,
+                                         const std::set<std::string>& hashed = {});
 bool bed_ready(const std::filesystem::path& bed_dir);
 
 // Test hook: stop as if killed right after impact step `kill_after_step`

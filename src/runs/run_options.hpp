@@ -10,6 +10,7 @@ struct RunOptions {
   std::filesystem::path out_dir;
   int threads = 0;           // 0 = all cores
   bool resume = false;       // continue from DIR's last checkpoint
+  bool replace = false;      // --force: remove the run files DIR holds first (runs/output_claim.hpp)
   // Resume a checkpoint of other physics-relevant build options too
   // (checkpoint/checkpoint.hpp; --resume-any-build): with a warning, never silently.
   bool resume_any_build = false;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_file.hpp"
+#include "runs/output_record.hpp"
 
 namespace impactdem {
 namespace {
@@ -45,6 +46,11 @@ std::optional<ImpactRecord> read_impact_record(const std::filesystem::path& dir)
   if (s.value("status", "") != "completed" || !s.contains("projectile") || !s.contains("final_depth"))
     return std::nullopt;
   ImpactRecord r;
+  r.checked = std::filesystem::exists(dir / kRunRecordFile);
+  if (r.checked)
+    if (const auto why = vouch_mismatch(dir, s, {kImpactRun, {"series.csv"}}))
+      throw std::runtime_error(dir.string() + ": its finished files are not of one run: " + *why +
+                               "; run the impact again (remove the directory), or move it out of the fit's tree");
   r.dir = dir;
   r.id = dir.filename().string();
   const auto& p = s["projectile"];

@@ -25,6 +25,10 @@ struct ImpactRecord {
   std::string rest_rule;          // the rule that ended the run ("" if none)
   long long bed_seed = -1;        // the bed's seed (< 0: not recorded)
   double wall_seconds = 0.0;
+  // Whether DIR has a run record (run.json): then its summary and series
+  // were checked to be one run's (runs/output_record.hpp); a directory of
+  // an older impactdem has none and is read unchecked.
+  bool checked = false;
   // z(t), v(t) of the projectile from series.csv, t from the start of impact.
   std::vector<double> t, depth, vz;
 };
@@ -34,7 +38,9 @@ struct ImpactRecord {
 inline double record_key(double v) { return std::round(v * 1e9) / 1e9; }
 
 // Reads DIR/summary.json and DIR/series.csv; nullopt if DIR holds no
-// completed impact run (status != "completed" or no projectile).
+// completed impact run (status != "completed" or no projectile). Throws
+// std::runtime_error, naming DIR, what differs and what to do, when DIR's
+// run.json is there and the summary or series.csv is not that run's.
 std::optional<ImpactRecord> read_impact_record(const std::filesystem::path& dir);
 
 // Every completed impact run under ROOT (ROOT itself, ROOT/*, ROOT/runs/*),

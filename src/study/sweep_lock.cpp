@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <thread>
 
@@ -81,14 +82,22 @@ SweepLock::~SweepLock() {
 void ledger_note(const fs::path& sweep_dir, const std::string& event, const std::string& id) {
   const std::string line = iso_time(std::chrono::system_clock::now()) + " " + event + " " + id + " " + host_name() +
                            " " + std::to_string(::getpid()) + "\n";
-  const fs::path p = sweep_dir / "ledger.txt";
-  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(p.string() + ": cannot open the ledger: " + std::strerror(errno));
-  const ssize_t n = ::write(fd, line.data(), line.size());
-  const int err = errno;
+  const fs::path p = sweep_dir / "ledger.txt", lock = sweep_dir / "ledger.lock";
+  // Writers of one sweep take turns (flock, released by the kernel if the
+  // holder dies), each replacing the whole file atomically with one more line.
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(lock.string() + ": cannot open the ledger's lock: " + std::strerror(errno));
+  while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+  }
+  try {
+    std::ifstream in(p, std::ios::binary);
+    std::string ledger((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    write_file_atomic(p, ledger + line);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
   ::close(fd);
-  if (n != static_cast<ssize_t>(line.size()))
-    throw std::runtime_error(p.string() + ": cannot append to the ledger: " + std::strerror(err));
 }
 
 }  // namespace impactdem

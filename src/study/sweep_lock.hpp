@@ -32,9 +32,12 @@ class SweepLock {
 // What the current holder wrote into the lock file ("host pid since"), or "".
 std::string lock_holder(const std::filesystem::path& path);
 
-// Appends one line "TIME EVENT ID host pid" to DIR/ledger.txt (O_APPEND, one
-// write: lines of concurrent processes never interleave): every start and
-// end of a bed or a case, so a directory tells which process ran what.
+// Adds one line "TIME EVENT ID host pid" to DIR/ledger.txt: under
+// DIR/ledger.lock (flock), the whole file is replaced atomically
+// (write_file_atomic) with the line appended, so a kill or a full disk
+// leaves the ledger as it was or with the line, never half a line. Every
+// start and end of a bed or a case is noted, so a directory tells which
+// process ran what.
 void ledger_note(const std::filesystem::path& sweep_dir, const std::string& event, const std::string& id);
 
 }  // namespace impactdem

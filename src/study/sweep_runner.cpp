@@ -26,6 +26,8 @@
 #include "scene/scene_error.hpp"
 #include "runs/impact_checkpoint.hpp"
 #include "runs/impact_run.hpp"
+#include "runs/output_record.hpp"
+#include "runs/stop_signal.hpp"
 #include "io/exit_codes.hpp"
 #include "io/json_file.hpp"
 #include "io/output_dir.hpp"
@@ -38,10 +40,6 @@ namespace {
 
 nlohmann::json read_json(const fs::path& p) { return try_read_json_file(p).value_or(nullptr); }
 
-bool completed(const fs::path& dir) {
-  const auto s = read_json(dir / "summary.json");
-  return s.is_object() && s.value("status", "") == "completed";
-}
 
 int default_threads(const SweepOptions& o) {
   if (o.threads > 0) return o.threads;
@@ -80,19 +78,47 @@ struct Task {
 // both slots busy to the end).
 double case_cost(const SweepCase& c) { return (1.0 + c.projectile_mass * 1e3) * (1.0 + c.speed) / c.dt; }
 
-// Runs the tasks `jobs` at a time as child processes; returns failed ids.
-// Beds go first; a case starts once its bed is ready; among the runnable
-// cases the costliest starts first.
-std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOptions& o) {
+using Running = std::map<pid_t, std::pair<Task, std::chrono::steady_clock::time_point>>;
+
+// waitpid for any worker, polling every 50 ms so that a stop signal is seen
+// while workers run (StopSignals only sets a flag, and restarts waitpid):
+// the first time it is, every running worker gets the same signal, so each
+// writes its checkpoint at its next step boundary and exits 128 + signal.
+pid_t wait_for_worker(const Running& running, int& status, bool& forwarded) {
+  while (true) {
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid != 0) return pid;
+    if (const int sig = stop_requested(); sig && !forwarded) {
+      forwarded = true;
+      std::fprintf(stderr, "sweep: signal %d: passing it to %zu workers; they stop at their next checkpointable "
+                   "step\n", sig, running.size());
+      for (const auto& [worker, r] : running) ::kill(worker, sig);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+struct SweepOutcome {
+  std::vector<std::string> failed;
+  std::vector<std::string> stopped;  // ids of the workers a stop signal stopped (they resume)
+  int stopped_by = 0;                // the stop signal this sweep was sent (and passed on), or 0
+};
+
+// Runs the tasks `jobs` at a time as child processes. Beds go first; a case
+// starts once its bed is ready; among the runnable cases the costliest
+// starts first. After a stop signal nothing new starts.
+SweepOutcome run_parallel(std::vector<Task> tasks, const SweepOptions& o) {
+  const StopSignals signals;
+  bool forwarded = false;
   const fs::path logs = o.out_dir / "logs";
-  fs::create_directories(logs);
+  create_directories_durably(logs);
   std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) {
     if (a.kind != b.kind) return a.kind == "--bed";
     return a.cost > b.cost;
   });
-  std::map<pid_t, std::pair<Task, std::chrono::steady_clock::time_point>> running;
+  Running running;
   std::set<std::string> failed_beds;
-  std::vector<std::string> failed;
+  std::vector<std::string> failed, stopped;
   const std::size_t total = tasks.size();
   std::size_t done = 0;
   auto runnable = [&](const Task& t) {
@@ -112,6 +138,10 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
       } else {
         ++it;
       }
+    if (stop_requested()) {
+      done += tasks.size();
+      tasks.clear();
+    }
     while (static_cast<int>(running.size()) < o.jobs) {
       auto it = std::find_if(tasks.begin(), tasks.end(), runnable);
       if (it == tasks.end()) break;
@@ -127,6 +157,7 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
       const pid_t pid = spawn_self(args, logs / (t.id + ".log"));
       running[pid] = {t, std::chrono::steady_clock::now()};
     }
+    if (running.empty() && tasks.empty()) break;
     if (running.empty()) {
       // Nothing can start: the remaining cases wait for beds that are neither ready nor being made.
       for (const auto& t : tasks) {
@@ -136,7 +167,7 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
       break;
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    const pid_t pid = wait_for_worker(running, status, forwarded);
     if (pid < 0) break;
     auto it = running.find(pid);
     if (it == running.end()) continue;
@@ -145,6 +176,12 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
     running.erase(it);
     ++done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (WIFEXITED(status) && is_stop_by_signal(WEXITSTATUS(status))) {
+      std::fprintf(stderr, "sweep: %s %s stopped with its checkpoint (the same command resumes it)\n",
+                   t.kind == "--bed" ? "bed" : "case", t.id.c_str());
+      stopped.push_back(t.id);
+      continue;
+    }
     if (!ok) {
       failed.push_back(t.id);
       if (t.kind == "--bed") failed_beds.insert(t.bed_id);
@@ -153,41 +190,33 @@ std::vector<std::string> run_parallel(std::vector<Task> tasks, const SweepOption
                  t.id.c_str(), ok ? "finished" : "FAILED", secs,
                  ok ? "" : (" (log: " + (logs / (t.id + ".log")).string() + ")").c_str());
   }
-  return failed;
-}
-
-}  // namespace
-
-namespace {
-
-// "[section] line (the run's) against line (this scene's)": the first line
-// where two resolved scenes differ, with the section it is in.
-std::string first_difference(const std::string& ran, const std::string& now) {
-  std::istringstream a(ran), b(now);
-  std::string la, lb, section;
-  while (true) {
-    const bool more_a = static_cast<bool>(std::getline(a, la)), more_b = static_cast<bool>(std::getline(b, lb));
-    if (!more_a && !more_b) return "";
-    if (!more_a) la = "(nothing)";
-    if (!more_b) lb = "(nothing)";
-    if (la != lb) return (section.empty() ? "" : section + " ") + la + " (the run's) against " + lb + " (this scene's)";
-    if (!la.empty() && la.front() == '[') section = la;
-  }
+  return {failed, stopped, stop_requested()};
 }
 
 }  // namespace
 
 bool case_finished(const SweepSpec& spec, const SweepCase& c, const fs::path& case_dir) {
-  if (!completed(case_dir)) return false;
-  const nlohmann::json prov = read_json(case_dir / "provenance.json");
+  const nlohmann::json summary = read_json(case_dir / "summary.json");
+  if (!summary.is_object() || summary.value("status", "") != "completed") return false;
+  auto refuse = [&](const std::string& why) {
+    return SceneError(spec.file.string() + ": case " + c.id + " in " + case_dir.string() + " " + why +
+                      ". Its results are not this scene's: remove " + case_dir.string() +
+                      " to run it again, or give the sweep another -o");
+  };
+  // The record (run.json) says which scene made the case; the summary and
+  // the files it vouches for must be that run's (runs/output_record.hpp).
+  std::optional<OutputRecord> record;
+  try {
+    record = read_output_record(case_dir);
+  } catch (const std::exception& e) {
+    throw refuse(std::string("has a damaged record: ") + e.what());
+  }
+  if (!record) throw refuse(std::string("has no ") + kRunRecordFile + " (it was run by an older impactdem)");
   const std::string now = load_scene(spec.scene.string(), c.overrides).resolved_toml;
-  const std::string ran = prov.is_object() ? prov.value("scene_resolved", "") : "";
-  if (ran != now)
-    throw SceneError(spec.file.string() + ": case " + c.id + " in " + case_dir.string() +
-                     " was run from another scene: " +
-                     (ran.empty() ? std::string("its provenance.json names none") : first_difference(ran, now)) +
-                     ". Its results are not this scene's: remove " + case_dir.string() +
-                     " to run it again, or give the sweep another -o");
+  if (record->scene_resolved != now)
+    throw refuse("was run from another scene: " + first_scene_difference(record->scene_resolved, now));
+  if (const auto why = vouch_mismatch(case_dir, summary, {kImpactRun, {"series.csv"}}))
+    throw refuse("does not hold the files its summary.json vouches for: " + *why);
   return true;
 }
 
@@ -221,7 +250,7 @@ fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const Swee
   // refused before any directory or lock exists.
   const Scene scene = sweep_bed_scene(spec, bed_id);
   const fs::path bed_dir = o.out_dir / "beds" / bed_id;
-  fs::create_directories(bed_dir.parent_path());
+  create_directories_durably(bed_dir.parent_path());
   if (reusable_bed(scene, bed_dir)) return bed_dir;
   const SweepLock lock(o.out_dir / "beds" / (bed_id + ".lock"), "bed " + bed_id, o.lock_timeout);
   if (reusable_bed(scene, bed_dir)) return bed_dir;  // prepared by the holder we waited for
@@ -237,7 +266,8 @@ fs::path ensure_bed(const SweepSpec& spec, const std::string& bed_id, const Swee
                  bed_dir.c_str());
   ledger_note(o.out_dir, ro.resume ? "resume-bed" : "start-bed", bed_id);
   const int rc = prepare_bed(scene, ro);
-  ledger_note(o.out_dir, rc == 0 ? "end-bed" : "failed-bed", bed_id);
+  ledger_note(o.out_dir, rc == 0 ? "end-bed" : is_stop_by_signal(rc) ? "stopped-bed" : "failed-bed", bed_id);
+  if (is_stop_by_signal(rc)) throw StoppedBySignal(rc, "bed " + bed_id + " stopped by a signal with its checkpoint");
   if (rc != 0) throw std::runtime_error("bed " + bed_id + " failed (exit " + std::to_string(rc) + ")");
   return bed_dir;
 }
@@ -252,7 +282,7 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   const fs::path bed_dir = ensure_bed(spec, c.bed_id, o);
   // One process per case at a time (two sweeps, --jobs beside --case): the
   // second waits, then finds it finished.
-  fs::create_directories(case_dir.parent_path());
+  create_directories_durably(case_dir.parent_path());
   const SweepLock lock(o.out_dir / "runs" / (c.id + ".lock"), "case " + c.id, o.lock_timeout);
   if (case_finished(spec, c, case_dir)) {
     std::fprintf(stderr, "sweep: %s was finished by another process\n", c.id.c_str());
@@ -283,6 +313,57 @@ int run_sweep_case(const SweepSpec& spec, const std::string& case_id, const Swee
   return rc;
 }
 
+namespace {
+
+// The cases one after the other in this process; a stop signal ends the
+// case that runs (with its checkpoint) and the sweep.
+SweepOutcome run_serial(const std::vector<Task>& cases, const SweepOptions& o) {
+  const StopSignals signals;
+  SweepOutcome out;
+  std::size_t k = 0;
+  for (const auto& t : cases) {
+    ++k;
+    try {
+      const int rc = run_sweep_case(*t.spec, t.id, o);
+      if (is_stop_by_signal(rc)) {
+        out.stopped.push_back(t.id);
+        break;
+      }
+      if (rc != 0) out.failed.push_back(t.id);
+      std::fprintf(stderr, "sweep: case [%zu/%zu] %s %s\n", k, cases.size(), t.id.c_str(), rc ? "FAILED" : "finished");
+    } catch (const StoppedBySignal& e) {
+      out.stopped.push_back(t.id);
+      break;
+    } catch (const std::exception& e) {
+      out.failed.push_back(t.id);
+      std::fprintf(stderr, "sweep: case %s FAILED: %s\n", t.id.c_str(), e.what());
+    }
+    if (stop_requested()) break;
+  }
+  out.stopped_by = stop_requested();
+  return out;
+}
+
+// The sweep's exit code: 0 when every case finished, 128 + the signal when a
+// stop signal ended it, 1 when some failed (said, with the ids).
+int report_outcome(const SweepOutcome& out) {
+  auto ids = [](const std::vector<std::string>& v) {
+    std::string list;
+    for (const auto& f : v) list += " " + f;
+    return list;
+  };
+  if (!out.failed.empty())
+    std::fprintf(stderr, "sweep: %zu failed:%s — finished runs are kept; run the same command again to retry\n",
+                 out.failed.size(), ids(out.failed).c_str());
+  if (!out.stopped.empty())
+    std::fprintf(stderr, "sweep: %zu stopped by a signal with their checkpoints:%s — the same command resumes them\n",
+                 out.stopped.size(), ids(out.stopped).c_str());
+  if (out.stopped_by) return exit_code_for_signal(out.stopped_by);
+  return out.failed.empty() && out.stopped.empty() ? 0 : 1;
+}
+
+}  // namespace
+
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }
 
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
@@ -293,7 +374,7 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
     for (const auto& c : spec->cases)
       if (case_finished(*spec, c, o.out_dir / "runs" / c.id)) finished.insert(c.id);
   }
-  fs::create_directories(o.out_dir);
+  create_directories_durably(o.out_dir);
   std::vector<Task> beds, cases;
   std::set<std::string> seen;
   std::size_t skipped = 0, all = 0;
@@ -319,33 +400,15 @@ int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o
   }
   std::fprintf(stderr, "sweep: %zu cases (%zu finished already), %zu beds to prepare, %d at a time\n", all, skipped,
                beds.size(), o.jobs);
-  std::vector<std::string> failed;
+  SweepOutcome outcome;
   if (o.jobs <= 1) {
-    std::size_t k = 0;
-    for (const auto& t : cases) {
-      ++k;
-      try {
-        const int rc = run_sweep_case(*t.spec, t.id, o);
-        if (rc != 0) failed.push_back(t.id);
-        std::fprintf(stderr, "sweep: case [%zu/%zu] %s %s\n", k, cases.size(), t.id.c_str(), rc ? "FAILED" : "finished");
-      } catch (const std::exception& e) {
-        failed.push_back(t.id);
-        std::fprintf(stderr, "sweep: case %s FAILED: %s\n", t.id.c_str(), e.what());
-      }
-    }
+    outcome = run_serial(cases, o);
   } else {
     std::vector<Task> tasks = beds;
     tasks.insert(tasks.end(), cases.begin(), cases.end());
-    failed = run_parallel(tasks, o);
+    outcome = run_parallel(tasks, o);
   }
-  if (!failed.empty()) {
-    std::string list;
-    for (const auto& f : failed) list += " " + f;
-    std::fprintf(stderr, "sweep: %zu failed:%s — finished runs are kept; run the same command again to retry\n",
-                 failed.size(), list.c_str());
-    return 1;
-  }
-  return 0;
+  return report_outcome(outcome);
 }
 
 }  // namespace impactdem

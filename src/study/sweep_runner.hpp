@@ -13,12 +13,21 @@
 // DIR/ledger.txt records every start and end.
 #include <chrono>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "study/sweep_spec.hpp"
 
 namespace impactdem {
+
+// A bed that a stop signal (SIGTERM, SIGINT) ended at a step boundary with
+// its checkpoint (ensure_bed): `exit_code` is 128 + the signal; running the
+// same command again resumes it.
+struct StoppedBySignal : std::runtime_error {
+  StoppedBySignal(int code, const std::string& what) : std::runtime_error(what), exit_code(code) {}
+  int exit_code;
+};
 
 struct SweepOptions {
   std::filesystem::path out_dir;
@@ -35,7 +44,9 @@ struct SweepOptions {
 // All cases, `jobs` at a time: beds first, each case as soon as its bed is
 // ready, the costliest (smallest Δt, heaviest, fastest) first. Returns 0 when
 // every case finished, 1 if some failed (their messages are printed; the
-// finished ones stay).
+// finished ones stay), 128 + the signal when SIGTERM or SIGINT stopped it:
+// the signal is passed on to every running worker (`--jobs`), each stops at
+// its next step boundary with a checkpoint, and nothing new starts.
 int run_sweep(const SweepSpec& spec, const SweepOptions& options);
 
 // Several sweeps sharing one directory (reproduce) as one pool of runs: a

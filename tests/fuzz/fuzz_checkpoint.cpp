@@ -4,13 +4,16 @@
 // payload, wrapped here in a valid header with its true checksum (kind
 // "bed" for 1 mod 4, "impact" for 3 mod 4), so that the fuzzer reaches the
 // payload parser past the checksum. A damaged checkpoint must end in a
-// CheckpointError.
+// CheckpointError; one that decodes is resumed and stepped (resume_and_step).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "checkpoint/checkpoint.hpp"
+#include "engine/bed_engine.hpp"
 #include "provenance/fnv1a.hpp"
 #include "runs/impact_checkpoint.hpp"
 
@@ -23,6 +26,34 @@ void put_str(std::string& s, const std::string& v) {
   put<std::uint64_t>(s, v.size());
   s += v;
 }
+// What a resume does with a checkpoint that decoded: the engine built on
+// its state, BedEngine::resume (the list rebuilt from x_ref, the history
+// reattached), for an impact the projectile reattached to its candidate
+// grains, then two steps. Every value it reads was checked by the decoder;
+// an engine refusal (a box too small for the cutoff, an overlap past the
+// guard) is an EngineError or std::runtime_error naming why, never a crash.
+// Boxes of more than 10⁵ cells per layer are left out: a valid checkpoint of
+// such a box allocates its grid, which is no finding (the harness's memory).
+void resume_and_step(impactdem::bed::Checkpoint& c, std::optional<impactdem::ImpactProgress>& impact) {
+  using namespace impactdem;
+  using namespace impactdem::bed;
+  EngineConfig config;
+  config.field.box = c.box;
+  const double cutoff = 2.0 * config.max_radius + config.skin;
+  if (!(c.box.lx / cutoff * (c.box.ly / cutoff) <= 1e5)) return;
+  try {
+    BedEngine engine(std::move(c.state), config);
+    engine.resume(c.history, c.counters);
+    if (impact) {
+      reattach_projectile(impact->projectile, engine.state(), "fuzz.bin");
+      engine.set_projectile(&impact->projectile);
+    }
+    engine.advance(2);
+  } catch (const CheckpointError&) {
+  } catch (const std::runtime_error&) {  // EngineError and the grid's refusals
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -45,8 +76,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     bytes += rest;
   }
   try {
-    const impactdem::bed::Checkpoint c = impactdem::bed::decode_checkpoint(bytes, "fuzz.bin");
-    if (c.kind == impactdem::bed::kImpactKind) impactdem::decode_impact_progress(c.phase, "fuzz.bin");
+    impactdem::bed::Checkpoint c = impactdem::bed::decode_checkpoint(bytes, "fuzz.bin");
+    std::optional<impactdem::ImpactProgress> impact;
+    if (c.kind == impactdem::bed::kImpactKind) impact = impactdem::decode_impact_progress(c.phase, "fuzz.bin");
+    resume_and_step(c, impact);
   } catch (const impactdem::bed::CheckpointError&) {
   }
   return 0;
