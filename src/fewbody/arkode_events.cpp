@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "physics/contact_laws.hpp"
 #include "physics/tangential_law.hpp"
 
 namespace impactdem {
@@ -21,6 +22,8 @@ const char* to_string(ArkodeEventKind kind) {
     case ArkodeEventKind::slip_to_stick: return "slip_to_stick";
     case ArkodeEventKind::spring_cut: return "spring_cut";
     case ArkodeEventKind::overlap_guard: return "overlap_guard";
+    case ArkodeEventKind::force_separation: return "force_separation";
+    case ArkodeEventKind::force_touch: return "force_touch";
   }
   return "unknown";
 }
@@ -103,9 +106,19 @@ std::vector<Root> build_roots(const Model& model) {
     }
     roots.push_back({ki, RootKind::separation, -1});
     roots.push_back({ki, RootKind::overlap_guard, -1});
+    const bool walton_braun = model.system().law.model == ContactModel::walton_braun;
     switch (c.normal) {
-      case NormalMode::loading: roots.push_back({ki, RootKind::branch, -1}); break;
-      case NormalMode::unloading: roots.push_back({ki, RootKind::branch, +1}); break;
+      case NormalMode::loading: roots.push_back({ki, walton_braun ? RootKind::turnaround : RootKind::branch, -1}); break;
+      case NormalMode::unloading:
+        if (walton_braun) {
+          roots.push_back({ki, RootKind::force_separation, -1});
+          roots.push_back({ki, RootKind::reload, +1});
+        } else {
+          roots.push_back({ki, RootKind::branch, +1});
+        }
+        break;
+      case NormalMode::detached: roots.push_back({ki, RootKind::force_touch, +1}); break;
+      case NormalMode::smooth: break;
       case NormalMode::stuck:
         roots.push_back({ki, RootKind::stuck_high, -1});
         roots.push_back({ki, RootKind::stuck_low, -1});
@@ -132,8 +145,17 @@ void evaluate_roots(const Model& model, const std::vector<Root>& roots, const Ev
       case RootKind::stuck_high: g[r] = 1.0 - ce.s; break;
       case RootKind::stuck_low: g[r] = 1.0 + ce.s; break;
       // μ F_n − k_s|ξ_s| (F_n signed, as in the slip force)
-      case RootKind::cap_reached: g[r] = coulomb_cap(p, ce.fn) - p.ks * ce.spring.norm(); break;
+      case RootKind::cap_reached:
+        g[r] = model.paper() ? coulomb_cap(p, ce.fn) - p.ks * ce.spring.norm()
+                             : law_friction(p, model.system().law) * std::abs(ce.fn) - ce.kt * ce.spring.norm();
+        break;
       case RootKind::slip_ends: g[r] = Model::slip_indicator(ce); break;  // λ
+      case RootKind::turnaround: g[r] = ce.kin.overlap_rate; break;      // ξ̇_n
+      case RootKind::reload: g[r] = ce.kin.overlap - c.max_overlap; break;  // ξ_n − ξ_m
+      case RootKind::force_separation:
+      case RootKind::force_touch:  // ξ_n − ξ₀
+        g[r] = ce.kin.overlap - WaltonBraunLaw::plastic_overlap(model.system().law.walton_braun, c.max_overlap);
+        break;
     }
   }
 }
@@ -148,6 +170,24 @@ void track_max_overlap(const Model& model, const Evaluation& e,
     }
 }
 
+namespace {
+
+// The mode of a contact active at t = 0 (ξ_n > 0, no history): the paper
+// law by the sign of ξ̇_n (stuck at 0, if the stuck solve allows it); the
+// smooth laws' one mode; Walton–Braun on its virgin curve, loading while
+// ξ̇_n > 0, else unloading from ξ_m = ξ_n.
+NormalMode initial_normal_mode(const Model& model, double rate) {
+  switch (model.system().law.model) {
+    case ContactModel::spring_dashpot:
+    case ContactModel::hertz_mindlin: return NormalMode::smooth;
+    case ContactModel::walton_braun: return rate > 0.0 ? NormalMode::loading : NormalMode::unloading;
+    case ContactModel::paper: break;
+  }
+  return rate > 0.0 ? NormalMode::loading : rate < 0.0 ? NormalMode::unloading : NormalMode::stuck;
+}
+
+}  // namespace
+
 std::optional<RunFailure> initialise_modes(Model& model, double t, Evaluation& e, EventSink sink) {
   auto& contacts = model.contacts();
   model.evaluate(e);  // every contact open: kinematics only
@@ -157,7 +197,9 @@ std::optional<RunFailure> initialise_modes(Model& model, double t, Evaluation& e
     if (ce.kin.overlap <= 0.0) continue;
     if (ce.kin.overlap >= c.guard_overlap) return guard_failure(c, ce, t);
     const double rate = ce.kin.overlap_rate;
-    c.normal = rate > 0.0 ? NormalMode::loading : rate < 0.0 ? NormalMode::unloading : NormalMode::stuck;
+    c.normal = initial_normal_mode(model, rate);
+    // Walton–Braun: no history, so the contact is on its virgin curve, ξ_m = ξ_n
+    c.max_overlap = c.normal == NormalMode::unloading && !model.paper() ? ce.kin.overlap : 0.0;
     c.tangential = model.friction() ? TangentialMode::stick : TangentialMode::none;
     e.c[k].spring.setZero();
     open_episode(sink, t, c, ce);
@@ -183,12 +225,14 @@ struct FiredRoots {
 // touch → loading; slipping from the start iff d(k_s|ξ_s|)/dt = k_s|v_s|
 // exceeds d(μ F_n)/dt = μ k_n (1+γ_n) ξ̇_n at ξ_n = ξ_s = 0.
 void apply_touch(const Model& model, EventSink sink, double t, Contact& c, ContactEval& ce) {
-  const ContactParams& p = model.system().contact;
-  c.normal = NormalMode::loading;
+  const ContactModel law = model.system().law.model;
+  c.normal = law == ContactModel::spring_dashpot || law == ContactModel::hertz_mindlin ? NormalMode::smooth
+                                                                                        : NormalMode::loading;
+  c.max_overlap = 0.0;
   ce.spring.setZero();
   open_episode(sink, t, c, ce);
   if (model.friction()) {
-    const bool slip = p.ks * ce.kin.v_slip.norm() > p.mu * p.kn * (1.0 + p.gamma_n) * ce.kin.overlap_rate;
+    const bool slip = model.slips_at_touch(c, ce);
     c.tangential = slip ? TangentialMode::slip : TangentialMode::stick;
     if (slip) log_event(sink, t, c, ce, ArkodeEventKind::stick_to_slip);
   }
@@ -203,7 +247,27 @@ void apply_separation(EventSink sink, double t, Contact& c, ContactEval& ce) {
   c.normal = NormalMode::open;
   c.tangential = TangentialMode::none;
   c.episode = -1;
+  c.max_overlap = 0.0;
   ce.spring.setZero();
+}
+
+// Walton–Braun: force separation at ξ₀ → detached (no force, no spring);
+// force touch at ξ₀ → back on the unloading line with a new spring.
+void apply_force_separation(EventSink sink, double t, Contact& c, ContactEval& ce) {
+  log_event(sink, t, c, ce, ArkodeEventKind::force_separation);
+  c.normal = NormalMode::detached;
+  c.tangential = TangentialMode::none;
+  ce.spring.setZero();
+}
+void apply_force_touch(const Model& model, EventSink sink, double t, Contact& c, ContactEval& ce) {
+  log_event(sink, t, c, ce, ArkodeEventKind::force_touch);
+  c.normal = NormalMode::unloading;
+  ce.spring.setZero();
+  if (model.friction()) {
+    const bool slip = model.slips_at_touch(c, ce);
+    c.tangential = slip ? TangentialMode::slip : TangentialMode::stick;
+    if (slip) log_event(sink, t, c, ce, ArkodeEventKind::stick_to_slip);
+  }
 }
 
 // One fired root's immediate mode change (the stuck solve and the
@@ -234,6 +298,25 @@ void apply_root(const Model& model, EventSink sink, double t, const Root& root, 
       break;
     case RootKind::cap_reached: f.cap_root[k] = 1; break;
     case RootKind::slip_ends: f.slip_end_root[k] = 1; break;
+    case RootKind::turnaround:
+      c.normal = NormalMode::unloading;
+      c.max_overlap = ce.kin.overlap;  // ξ_m = ξ_n at ξ̇_n = 0
+      log_event(sink, t, c, ce, ArkodeEventKind::loading_to_unloading);
+      f.normal_changed[k] = 1;
+      break;
+    case RootKind::reload:
+      c.normal = NormalMode::loading;
+      log_event(sink, t, c, ce, ArkodeEventKind::unloading_to_loading);
+      f.normal_changed[k] = 1;
+      break;
+    case RootKind::force_separation:
+      apply_force_separation(sink, t, c, ce);
+      f.touched[k] = 1;
+      break;
+    case RootKind::force_touch:
+      apply_force_touch(model, sink, t, c, ce);
+      f.touched[k] = 1;
+      break;
   }
 }
 
@@ -263,10 +346,10 @@ void settle_normal_modes(Model& model, EventSink sink, double t, Evaluation& e, 
 // The tangential mode of one active contact after the events (μ > 0; see
 // the header: cut to a dropped cap, stick inside a raised one, back on the
 // cap while slipping). `cap_before`: the spring cap μ|F_n|/k_s before the events.
-void update_tangential_mode(const ContactParams& p, EventSink sink, double t, Contact& c, ContactEval& ce,
+void update_tangential_mode(const Model& model, EventSink sink, double t, Contact& c, ContactEval& ce,
                             const FiredRoots& f, int k, double cap_before) {
-  // cap on the spring length: c = μ|F_n|/k_s (with the new modes)
-  const double cap = coulomb_cap(p, std::max(ce.fn, 0.0)) / p.ks;
+  // cap on the spring length: c = μ|F_n|/k_s (with the new modes; the other laws μ|F_n|/k_t)
+  const double cap = model.spring_cap(ce);
   const double len = ce.spring.norm();
   const double lambda = Model::slip_indicator(ce);
   const TangentialMode before = c.tangential;
@@ -301,7 +384,6 @@ void update_tangential_mode(const ContactParams& p, EventSink sink, double t, Co
 
 std::optional<RunFailure> handle_events(Model& model, const std::vector<Root>& roots, const std::vector<int>& fired,
                                         double t, Evaluation& e, EventSink sink) {
-  const ContactParams& p = model.system().contact;
   auto& contacts = model.contacts();
   const std::size_t nc = contacts.size();
   model.evaluate(e);
@@ -315,7 +397,7 @@ std::optional<RunFailure> handle_events(Model& model, const std::vector<Root>& r
     }
   // caps before any change, to tell a dropped cap from a raised one
   std::vector<double> cap_before(nc, 0.0);
-  for (std::size_t k = 0; k < nc; ++k) cap_before[k] = coulomb_cap(p, std::max(e.c[k].fn, 0.0)) / p.ks;
+  for (std::size_t k = 0; k < nc; ++k) cap_before[k] = model.spring_cap(e.c[k]);
 
   FiredRoots f(nc);
   for (std::size_t r = 0; r < roots.size(); ++r)
@@ -323,8 +405,8 @@ std::optional<RunFailure> handle_events(Model& model, const std::vector<Root>& r
   settle_normal_modes(model, sink, t, e, f);
   if (model.friction())
     for (std::size_t k = 0; k < nc; ++k)
-      if (contacts[k].active() && !f.touched[k])
-        update_tangential_mode(p, sink, t, contacts[k], e.c[k], f, static_cast<int>(k), cap_before[k]);
+      if (contacts[k].active() && !f.touched[k] && contacts[k].tangential != TangentialMode::none)
+        update_tangential_mode(model, sink, t, contacts[k], e.c[k], f, static_cast<int>(k), cap_before[k]);
   model.assign_springs();
   model.evaluate(e);
   return std::nullopt;

@@ -11,6 +11,13 @@
 //   stuck              stuck exit    g = 1 − s*, g = 1 + s*  direction −1 each
 //   stick (μ > 0)      cap reached   g = μ F_n − k_s|ξ_s|    direction −1
 //   slip  (μ > 0)      slip ends     g = λ = ξ̂_s·v_s − ċ     direction −1
+// and for the Walton–Braun law's modes (arkode_model.hpp):
+//   loading            turnaround    g = ξ̇_n                 direction −1
+//   unloading          force sep.    g = ξ_n − ξ₀            direction −1
+//                      reload        g = ξ_n − ξ_m           direction +1
+//   detached           force touch   g = ξ_n − ξ₀            direction +1
+// (the spring–dashpot and Hertz laws' smooth mode has touch, separation
+// and the tangential roots only; their cap is μ|F_n| − k_t|ξ_s|).
 //
 // Sign bookkeeping at a restart: ARKODE returns a root at the far side of
 // the sign change (g has already crossed, or is 0), and every function set
@@ -30,6 +37,10 @@
 //                 stuck contacts whose s leaves [−1, 1] are released until
 //                 the stuck set is consistent
 //   stuck exit  → loading (s* reached +1) or unloading (−1)
+//   turnaround  → unloading, ξ_m = ξ_n (Walton–Braun)
+//   reload      → loading (Walton–Braun)
+//   force sep.  → detached; the spring is deleted (F_n = 0, so is the cap)
+//   force touch → unloading; ξ_s = 0, slipping iff k_t|v_s| > μ k₂ ξ̇_n
 //   cap reached → slip if λ > 0
 //   slip ends   → stick, spring on the cap
 //   a branch change moves the cap discontinuously: a spring longer than the
@@ -48,7 +59,10 @@
 
 namespace impactdem::arkode {
 
-enum class RootKind { touch, separation, overlap_guard, branch, stuck_high, stuck_low, cap_reached, slip_ends };
+enum class RootKind {
+  touch, separation, overlap_guard, branch, stuck_high, stuck_low, cap_reached, slip_ends,
+  turnaround, force_separation, reload, force_touch  // Walton–Braun
+};
 
 struct Root {
   int contact;

@@ -72,6 +72,10 @@ void check_inputs(const FewBodySystem& sys, const FewBodyState& s,
   if (!(options.duration > 0.0)) fail("duration must be > 0");
   if (!(settings.rtol > 0.0)) fail("rtol must be > 0");
   if (!(settings.atol > 0.0)) fail("atol must be > 0");
+  if (sys.law.model == ContactModel::spring_dashpot && sys.law.spring_dashpot.tangential_damping > 0.0 &&
+      sys.law.spring_dashpot.mu > 0.0)
+    fail("spring_dashpot with tangential_damping > 0 has no slip mode here (its capped spring depends on the "
+         "acceleration): set tangential_damping = 0 or use a fixed-step method");
   if (!find_arkode_table(settings.scheme))
     fail("unknown scheme \"" + settings.scheme + "\"; valid: " + arkode_scheme_list());
 }
@@ -141,7 +145,7 @@ bool ArkodeDriver::start(const FewBodyState& initial) {
   model_.load(initial, e_);
   const auto initial_failure = arkode::initialise_modes(model_, t_, e_, sink_);
   model_.encode(e_, y_);
-  res_.energy_initial = mechanical_energy(sys_, initial, model_.springs(e_));
+  res_.energy_initial = mechanical_energy(sys_, initial, model_.histories(e_));
   energy_guard_ = EnergyGuard::at_start(res_.energy_initial, kinetic_energy(sys_, initial));
   res_.samples.push_back({t_, initial});
   if (initial_failure) {
@@ -247,9 +251,9 @@ bool ArkodeDriver::on_roots() {
 }
 
 std::optional<RunFailure> ArkodeDriver::energy_growth(double t) {
-  if (!options_.energy_guard || !is_dissipative(sys_.contact)) return std::nullopt;
+  if (!options_.energy_guard || !law_is_dissipative(sys_.contact, sys_.law)) return std::nullopt;
   const FewBodyState now = model_.particles(e_);
-  const double e = mechanical_energy(sys_, now, model_.springs(e_));
+  const double e = mechanical_energy(sys_, now, model_.histories(e_));
   energy_guard_.widen_scale(kinetic_energy(sys_, now));
   if (energy_guard_.holds(e, kArkodeEnergyGrowthTolerance)) return std::nullopt;
   const double bound = energy_guard_.allowed_growth(kArkodeEnergyGrowthTolerance);
@@ -270,7 +274,7 @@ void ArkodeDriver::finish() {
   record();
   res_.final_time = t_good_;
   res_.final_state = model_.particles(e_);
-  res_.energy_final = mechanical_energy(sys_, res_.final_state, model_.springs(e_));
+  res_.energy_final = mechanical_energy(sys_, res_.final_state, model_.histories(e_));
   res_.steps = stepper_->steps();
   res_.force_evals = stepper_->rhs_evals();
 }

@@ -21,8 +21,8 @@ namespace impactdem {
 enum class ArkodeEventKind {
   touch,                 // contact starts (ξ_n = 0 upward), or active at t = 0
   separation,            // contact ends (ξ_n = 0 downward)
-  loading_to_unloading,  // ξ̇_n = 0, switch to the unloading branch
-  unloading_to_loading,  // ξ̇_n = 0, switch to the loading branch
+  loading_to_unloading,  // ξ̇_n = 0, switch to the unloading branch (Walton–Braun: the turnaround, ξ_m = ξ_n)
+  unloading_to_loading,  // ξ̇_n = 0, switch to the loading branch (Walton–Braun: ξ_n reached ξ_m again)
   enter_stuck,           // ξ̇_n = 0 and both branches push it back: Filippov mode
   stuck_to_loading,      // solved s reached +1
   stuck_to_unloading,    // solved s reached −1
@@ -30,6 +30,8 @@ enum class ArkodeEventKind {
   slip_to_stick,         // λ = ξ̂_s·v_s − ċ reached 0, or the cap rose past the spring
   spring_cut,            // the cap dropped at a branch switch: ξ_s cut to it
   overlap_guard,         // ξ_n reached kMaxOverlapFraction × smaller radius (run stops)
+  force_separation,      // Walton–Braun: ξ_n fell to ξ₀, F_n = 0 (detached until ξ_n = 0 or ξ₀ again)
+  force_touch,           // Walton–Braun: a detached contact's ξ_n rose to ξ₀ (back on the unloading line)
 };
 const char* to_string(ArkodeEventKind kind);
 

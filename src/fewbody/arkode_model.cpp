@@ -7,18 +7,20 @@
 
 #include "guards/overlap_guard.hpp"
 #include "physics/normal_law.hpp"
+#include "physics/contact_laws.hpp"
 #include "physics/stability.hpp"
 #include "physics/tangential_law.hpp"
 
 namespace impactdem::arkode {
 
-Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(sys.contact.mu > 0.0) {
+Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(law_friction(sys.contact, sys.law) > 0.0) {
   const int n = static_cast<int>(sys.size());
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       Contact c;
       c.id = ContactId{i, j, -1};
       c.guard_overlap = overlap_limit(std::min(sys.radius[i], sys.radius[j]));
+      c.scale = sys.pair_scale(c.id);
       contacts_.push_back(c);
     }
   for (int i = 0; i < n; ++i)
@@ -26,10 +28,11 @@ Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(sys.contact.mu > 0
       Contact c;
       c.id = ContactId{i, -1, w};
       c.guard_overlap = overlap_limit(sys.radius[i]);
+      c.scale = sys.pair_scale(c.id);
       contacts_.push_back(c);
     }
   // τ = 1/ω_max of the stiffest mode (normal loading or tangential spring).
-  tau_ = 1.0 / stability_limit(sys.contact, sys.lightest_effective_mass()).omega_max;
+  tau_ = 1.0 / law_stability_limit(sys.contact, sys.law, sys.stiffest_contact()).omega_max;
   assign_springs();
 }
 
@@ -37,7 +40,7 @@ int Model::assign_springs() {
   int offset = 9 * static_cast<int>(sys_.size());
   for (auto& c : contacts_) {
     c.spring = -1;
-    if (c.active() && friction_) {
+    if (c.active() && friction_ && c.normal != NormalMode::detached) {
       c.spring = offset;
       offset += 3;
     }
@@ -90,9 +93,103 @@ void Model::load(const FewBodyState& s, Evaluation& e) const {
 
 FewBodyState Model::particles(const Evaluation& e) const { return FewBodyState{e.x, e.v, e.w}; }
 
+// F_n of a law other than the paper's in the contact's mode (the file comment).
+double Model::law_normal_force(const Contact& c, const ContactEval& ce) const {
+  const LawSelection& law = sys_.law;
+  const double xi = ce.kin.overlap, rate = ce.kin.overlap_rate;
+  switch (law.model) {
+    case ContactModel::spring_dashpot:
+      return SpringDashpotLaw::normal_force(law.spring_dashpot, c.scale.m_eff, xi, rate);
+    case ContactModel::hertz_mindlin: return HertzMindlinLaw::normal_force(law.hertz_mindlin, c.scale, xi, rate);
+    case ContactModel::walton_braun: {
+      const WaltonBraunParams& p = law.walton_braun;
+      // loading k₁ξ; unloading k₂(ξ − ξ₀), continued linearly below ξ₀ (the force_separation root stops there)
+      if (c.normal == NormalMode::loading) return p.k_load * xi;
+      if (c.normal == NormalMode::unloading)
+        return p.k_unload * (xi - WaltonBraunLaw::plastic_overlap(p, c.max_overlap));
+      return 0.0;
+    }
+    case ContactModel::paper: break;
+  }
+  return 0.0;
+}
+
+double Model::law_tangential_stiffness(const Contact& c, const ContactEval& ce) const {
+  switch (sys_.law.model) {
+    case ContactModel::spring_dashpot: return sys_.law.spring_dashpot.kt;
+    case ContactModel::hertz_mindlin:
+      return HertzMindlinLaw::tangential_stiffness(sys_.law.hertz_mindlin, c.scale, ce.kin.overlap);
+    case ContactModel::walton_braun: return sys_.law.walton_braun.kt;
+    case ContactModel::paper: break;
+  }
+  return sys_.contact.ks;
+}
+
+// ċ = μ (d|F_n|/dt − |F_n| k̇_t/k_t)/k_t, d|F_n|/dt = sgn(F_n) dF_n/dt (needs ce.xi_ddot)
+double Model::law_cap_rate(const Contact& c, const ContactEval& ce) const {
+  const LawSelection& law = sys_.law;
+  const double xi = ce.kin.overlap, rate = ce.kin.overlap_rate;
+  double fn_rate = 0.0, kt_rate = 0.0, mu = 0.0;
+  switch (law.model) {
+    case ContactModel::spring_dashpot:
+      fn_rate = SpringDashpotLaw::normal_force_rate(law.spring_dashpot, c.scale, xi, rate, ce.xi_ddot);
+      mu = law.spring_dashpot.mu;
+      break;
+    case ContactModel::hertz_mindlin:
+      fn_rate = HertzMindlinLaw::normal_force_rate(law.hertz_mindlin, c.scale, xi, rate, ce.xi_ddot);
+      kt_rate = HertzMindlinLaw::tangential_stiffness_rate(law.hertz_mindlin, c.scale, xi, rate);
+      mu = law.hertz_mindlin.mu;
+      break;
+    case ContactModel::walton_braun:
+      // dF_n/dt = k₁ξ̇ (loading), k₂ξ̇ (unloading), 0 (detached)
+      fn_rate = c.normal == NormalMode::loading     ? law.walton_braun.k_load * rate
+                : c.normal == NormalMode::unloading ? law.walton_braun.k_unload * rate
+                                                    : 0.0;
+      mu = law.walton_braun.mu;
+      break;
+    case ContactModel::paper: break;
+  }
+  if (!(ce.kt > 0.0)) return 0.0;  // Hertz at ξ_n = 0: no spring yet
+  const double abs_rate = ce.fn >= 0.0 ? fn_rate : -fn_rate;
+  return mu * (abs_rate - std::abs(ce.fn) * kt_rate / ce.kt) / ce.kt;
+}
+
+double Model::spring_cap(const ContactEval& ce) const {
+  if (paper()) return coulomb_cap(sys_.contact, std::max(ce.fn, 0.0)) / sys_.contact.ks;
+  return ce.kt > 0.0 ? law_friction(sys_.contact, sys_.law) * std::abs(ce.fn) / ce.kt : 0.0;
+}
+
+bool Model::slips_at_touch(const Contact& c, const ContactEval& ce) const {
+  const double vs = ce.kin.v_slip.norm(), rate = ce.kin.overlap_rate;
+  const LawSelection& law = sys_.law;
+  switch (law.model) {
+    case ContactModel::spring_dashpot: return SpringDashpotLaw::slips_at_touch(law.spring_dashpot, vs, rate);
+    case ContactModel::hertz_mindlin: return HertzMindlinLaw::slips_at_touch(law.hertz_mindlin, vs, rate);
+    case ContactModel::walton_braun: {
+      const WaltonBraunParams& p = law.walton_braun;
+      return WaltonBraunLaw::slips_at_touch(p, c.normal == NormalMode::loading ? p.k_load : p.k_unload, vs, rate);
+    }
+    case ContactModel::paper: break;
+  }
+  const ContactParams& p = sys_.contact;
+  return p.ks * vs > p.mu * p.kn * (1.0 + p.gamma_n) * rate;
+}
+
 Model::Wrench Model::wrench(const Contact& c, const ContactEval& ce, double s) const {
   const ContactParams& p = sys_.contact;
   Wrench w;
+  if (!paper()) {
+    w.fn = law_normal_force(c, ce);
+    // stick: F_s = −k_t ξ_s;  slip: F_s = −μ|F_n| ξ̂_s
+    if (c.tangential == TangentialMode::stick) w.fs = -ce.kt * ce.spring;
+    else if (c.tangential == TangentialMode::slip)
+      w.fs = -(law_friction(p, sys_.law) * std::abs(w.fn)) * ce.slip_dir;
+    else w.fs.setZero();
+    w.f = w.fn * ce.kin.normal + w.fs;
+    w.ti = ce.kin.lever_i.cross(w.fs);
+    w.tj = ce.kin.lever_j.cross(-w.fs);
+    return w;
+  }
   // F_n = k_n ξ_n (1 + γ_n s)
   w.fn = normal_force_on_branch(p, ce.kin.overlap, s);
   if (c.tangential == TangentialMode::stick) {
@@ -215,6 +312,7 @@ void Model::evaluate(Evaluation& e) const {
     ce.slip_dir = len > 0.0 ? Vec3(ce.spring / len)
                             : (vs > 0.0 ? Vec3(ce.kin.v_slip / vs) : Vec3(Vec3::Zero()));
     ce.s = c.normal == NormalMode::loading ? 1.0 : c.normal == NormalMode::unloading ? -1.0 : 0.0;
+    ce.kt = paper() ? p.ks : law_tangential_stiffness(c, ce);
     const Wrench w = wrench(c, ce, ce.s);
     ce.fn = w.fn;
     ce.fs = w.fs;
@@ -228,6 +326,11 @@ void Model::evaluate(Evaluation& e) const {
     ContactEval& ce = e.c[k];
     // ċ = d(μ|F_n|/k_s)/dt = μ k_n ξ̇_n (1 + γ_n s)/k_s on the current branch
     // (F_n ≥ 0; continued smoothly to ξ_n < 0 like the slip force)
+    if (!paper()) {
+      ce.xi_ddot = xi_ddot(c, ce, e);
+      ce.cap_rate = friction_ ? law_cap_rate(c, ce) : 0.0;
+      continue;
+    }
     ce.cap_rate = friction_ ? p.mu * p.kn * ce.kin.overlap_rate * (1.0 + p.gamma_n * ce.s) / p.ks : 0.0;
     ce.xi_ddot = xi_ddot(c, ce, e);
   }
@@ -275,10 +378,15 @@ bool Model::rhs(const double* y, double* ydot) const {
   return true;
 }
 
-std::vector<std::pair<ContactId, Vec3>> Model::springs(const Evaluation& e) const {
-  std::vector<std::pair<ContactId, Vec3>> out;
-  for (std::size_t k = 0; k < contacts_.size(); ++k)
-    if (contacts_[k].spring >= 0) out.emplace_back(contacts_[k].id, e.c[k].spring);
+ContactHistories Model::histories(const Evaluation& e) const {
+  ContactHistories out;
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    // ξ_m of a loading contact is its overlap (the law takes max(ξ_m, ξ_n))
+    const double xi_m = c.normal == NormalMode::loading ? 0.0 : c.max_overlap;
+    if (c.spring >= 0 || xi_m > 0.0)
+      out.emplace_back(c.id, ContactHistory{c.spring >= 0 ? e.c[k].spring : Vec3(Vec3::Zero()), xi_m});
+  }
   return out;
 }
 

@@ -37,6 +37,17 @@
 //          on its length, and every event puts it back on the cap.
 //   Torques τ_i = r_c,i × F_s, τ_j = r_c,j × (−F_s) (as physics/contact_force.hpp).
 //
+// The other laws of the family (physics/contact_laws.hpp; docs/arkode.md
+// "Contact laws") use the same state and tangential modes with their own
+// F_n and k_t; their normal modes:
+//   spring_dashpot, hertz_mindlin  smooth: F_n(ξ_n, ξ̇_n) of the law, one mode
+//                                  from touch to separation at ξ_n = 0
+//   walton_braun   loading   F_n = k₁ ξ_n (virgin curve, ξ_m = ξ_n)
+//                  unloading F_n = k₂ (ξ_n − ξ₀), ξ₀ = ξ_m (1 − k₁/k₂)
+//                  detached  F_n = 0 while ξ₀ > ξ_n > 0 (no spring)
+//   stick: F_s = −k_t ξ_s;  slip: F_s = −μ|F_n| ξ̂_s, |ξ_s| on c = μ|F_n|/k_t,
+//   ċ = μ (d|F_n|/dt − |F_n| k̇_t/k_t)/k_t with dF_n/dt from ξ̇_n and ξ̈_n.
+//
 // Only the ARKODE path uses this file; the force law itself is the shared
 // evaluators' (normal_force_on_branch, coulomb_cap, spring_rate, the
 // contact kinematics).
@@ -47,7 +58,8 @@
 
 namespace impactdem::arkode {
 
-enum class NormalMode { open, loading, unloading, stuck };
+// smooth: the spring–dashpot and Hertz laws; detached: Walton–Braun between ξ₀ and 0.
+enum class NormalMode { open, loading, unloading, stuck, smooth, detached };
 enum class TangentialMode { none, stick, slip };  // none: open contact or μ = 0
 
 // One candidate contact (every particle pair and particle–wall combination)
@@ -59,6 +71,8 @@ struct Contact {
   TangentialMode tangential = TangentialMode::none;
   int spring = -1;             // offset of ξ_s in y, −1: none
   int episode = -1;            // index into FewBodyResult::contacts while active
+  PairScale scale{};           // m*, R* of the pair
+  double max_overlap = 0.0;    // Walton–Braun ξ_m [m], set at the turnaround
   bool active() const { return normal != NormalMode::open; }
 };
 
@@ -70,6 +84,7 @@ struct ContactEval {
   double s = 0.0;                // damping branch value in use
   double fn = 0.0;               // F_n [N]
   Vec3 fs = Vec3::Zero();        // F_s on i [N]
+  double kt = 0.0;               // k_t [N/m] (the paper law: k_s)
   double cap_rate = 0.0;         // ċ [m/s]
   double xi_ddot = 0.0;          // ξ̈_n [m/s²]
 };
@@ -115,8 +130,16 @@ class Model {
   // grow past the cap).
   static double slip_indicator(const ContactEval& ce);
 
-  // ½ k_s |ξ_s|² pairs for mechanical_energy().
-  std::vector<std::pair<ContactId, Vec3>> springs(const Evaluation& e) const;
+  // The contacts' histories (ξ_s, ξ_m) for mechanical_energy().
+  ContactHistories histories(const Evaluation& e) const;
+
+  // The spring cap c = μ|F_n|/k_t [m] of an evaluated active contact (the
+  // paper law: μ max(F_n, 0)/k_s).
+  double spring_cap(const ContactEval& ce) const;
+  // Whether a contact touching at F_n = 0 with ξ_s = 0 slips from the start
+  // (its trial spring force grows faster than the cap), in its new mode.
+  bool slips_at_touch(const Contact& c, const ContactEval& ce) const;
+  bool paper() const { return sys_.law.model == ContactModel::paper; }
 
   // Per-component error control for ARKODE. atol is a pure number, turned
   // into each component's units by the scene's characteristic length ℓ and
@@ -154,6 +177,9 @@ class Model {
   void add(const Contact& c, const Wrench& w, double scale, Evaluation& e) const;
   void solve_stuck(Evaluation& e, const std::vector<int>& stuck) const;
   double xi_ddot(const Contact& c, const ContactEval& ce, const Evaluation& e) const;
+  double law_normal_force(const Contact& c, const ContactEval& ce) const;
+  double law_cap_rate(const Contact& c, const ContactEval& ce) const;
+  double law_tangential_stiffness(const Contact& c, const ContactEval& ce) const;
 
   const FewBodySystem& sys_;
   bool friction_;

@@ -1,6 +1,6 @@
 #include "fewbody/few_body_dynamics.hpp"
 
-#include "physics/contact_force.hpp"
+#include "fewbody/law_evaluation.hpp"
 
 namespace impactdem {
 namespace {
@@ -19,7 +19,9 @@ void add3(schemes::Vector& v, std::size_t i, const Vec3& x) {
 
 }  // namespace
 
-FewBodyDynamics::FewBodyDynamics(const FewBodySystem& sys) : sys_(sys) {
+FewBodyDynamics::FewBodyDynamics(const FewBodySystem& sys)
+    : sys_(sys), springs_(law_friction(sys.contact, sys.law) > 0.0),
+      plastic_(sys.law.model == ContactModel::walton_braun), stride_((springs_ ? 3 : 0) + (plastic_ ? 1 : 0)) {
   const int n = static_cast<int>(sys.size());
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) ids_.push_back({i, j, -1});
@@ -41,22 +43,34 @@ ContactKinematics FewBodyDynamics::kinematics(const schemes::Vector& q, const sc
                                   get3(u, j), get3(u, i + 3), get3(u, j + 3));
 }
 
+ContactHistory FewBodyDynamics::history(const schemes::Vector& s, std::size_t c) const {
+  ContactHistory h;
+  if (springs_) h.spring = get3(s, stride_ * c);
+  if (plastic_) h.max_overlap = s[stride_ * c + stride_ - 1];
+  return h;
+}
+
+void FewBodyDynamics::put_history(schemes::Vector& s, std::size_t c, const ContactHistory& h) const {
+  if (springs_) put3(s, stride_ * c, h.spring);
+  if (plastic_) s[stride_ * c + stride_ - 1] = h.max_overlap;
+}
+
 void FewBodyDynamics::evaluate(const schemes::Vector& q, const schemes::Vector& u, schemes::Vector& s,
                                schemes::Vector& a, schemes::Vector& r) {
   const std::size_t n = sys_.size();
   a.assign(6 * n, 0.0);
   r.assign(spring_dof(), 0.0);
   for (std::size_t p = 0; p < n; ++p) put3(a, 6 * p, sys_.mass[p] * sys_.gravity);  // F = m g + Σ contacts
-  const bool springs = spring_dof() > 0;
+  const bool history = spring_dof() > 0;
   for (std::size_t c = 0; c < ids_.size(); ++c) {
     const ContactKinematics k = kinematics(q, u, c);
-    Vec3 spring = springs ? get3(s, 3 * c) : Vec3::Zero();
+    ContactHistory h = history ? this->history(s, c) : ContactHistory{};
     if (k.overlap <= 0.0) {
-      if (springs) put3(s, 3 * c, Vec3::Zero());  // the contact is open: no history
+      if (history) put_history(s, c, ContactHistory{});  // the contact is open: no history
       continue;
     }
     // Δt = 0: rotate into the tangent plane and cap; the scheme integrates ξ_s' = v_s
-    const ContactForce cf = evaluate_contact(sys_.contact, k, spring, 0.0);
+    const ContactForce cf = evaluate_law(sys_, ids_[c], k, h, 0.0);
     const ContactId& id = ids_[c];
     add3(a, 6 * id.i, cf.force_i);
     add3(a, 6 * id.i + 3, cf.torque_i);
@@ -64,9 +78,9 @@ void FewBodyDynamics::evaluate(const schemes::Vector& q, const schemes::Vector& 
       add3(a, 6 * id.j, -cf.force_i);
       add3(a, 6 * id.j + 3, cf.torque_j);
     }
-    if (springs) {
-      put3(s, 3 * c, spring);
-      put3(r, 3 * c, k.v_slip);  // ξ_s' = v_s
+    if (history) {
+      put_history(s, c, h);
+      if (springs_) put3(r, stride_ * c, k.v_slip);  // ξ_s' = v_s (ξ_m' = 0)
     }
   }
   for (std::size_t p = 0; p < n; ++p)
@@ -79,10 +93,10 @@ void FewBodyDynamics::evaluate(const schemes::Vector& q, const schemes::Vector& 
 void FewBodyDynamics::spring_rate(const schemes::Vector& q, const schemes::Vector& u, const schemes::Vector&,
                                   schemes::Vector& r) {
   r.assign(spring_dof(), 0.0);
-  if (r.empty()) return;
+  if (!springs_) return;
   for (std::size_t c = 0; c < ids_.size(); ++c) {
     const ContactKinematics k = kinematics(q, u, c);
-    if (k.overlap > 0.0) put3(r, 3 * c, k.v_slip);
+    if (k.overlap > 0.0) put3(r, stride_ * c, k.v_slip);
   }
 }
 
@@ -109,11 +123,11 @@ FewBodyState FewBodyDynamics::to_state(const schemes::Phase& p) const {
   return st;
 }
 
-std::vector<std::pair<ContactId, Vec3>> FewBodyDynamics::springs(const schemes::Phase& p) const {
-  std::vector<std::pair<ContactId, Vec3>> out;
-  for (std::size_t c = 0; c < ids_.size() && 3 * c < p.s.size(); ++c) {
-    const Vec3 s = get3(p.s, 3 * c);
-    if (s.squaredNorm() > 0.0) out.emplace_back(ids_[c], s);
+ContactHistories FewBodyDynamics::histories(const schemes::Phase& p) const {
+  ContactHistories out;
+  for (std::size_t c = 0; c < ids_.size() && stride_ * c < p.s.size(); ++c) {
+    const ContactHistory h = history(p.s, c);
+    if (!h.empty()) out.emplace_back(ids_[c], h);
   }
   return out;
 }

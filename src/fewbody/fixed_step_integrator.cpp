@@ -19,7 +19,7 @@ void check_scheme_time_step(const FewBodySystem& sys, const IntegratorSettings& 
   if (settings.method == IntegratorMethod::arkode || settings.allow_unstable_dt) return;
   if (settings.method == IntegratorMethod::verlet) return check_time_step(sys, settings);
   const schemes::SchemeInfo& info = schemes::scheme_info(settings.method);
-  const StabilityLimit lim = stability_limit(sys.contact, sys.lightest_effective_mass(), info.k_runtime);
+  const StabilityLimit lim = law_stability_limit(sys.contact, sys.law, sys.stiffest_contact(), info.k_runtime);
   if (settings.dt <= lim.dt_critical) return;
   std::ostringstream s;
   if (info.k_runtime <= 0.0) {
@@ -58,7 +58,7 @@ class SchemeStepper final : public FixedStepper {
   ContactKinematics kinematics(std::size_t c) const override { return dyn_.kinematics(p_.q, p_.u, c); }
   bool finite() const override { return finite_phase(p_); }
   const FewBodyState& state() override { return state_ = dyn_.to_state(p_); }
-  std::vector<std::pair<ContactId, Vec3>> springs() const override { return dyn_.springs(p_); }
+  ContactHistories histories() const override { return dyn_.histories(p_); }
   void keep_as_good() override { last_good_ = p_; }
   void restore_good() override { p_ = last_good_; }
   std::int64_t force_evals(std::int64_t) const override { return scheme_->force_evals(); }

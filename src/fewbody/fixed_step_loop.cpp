@@ -25,7 +25,7 @@ class FixedStepRun {
  public:
   FixedStepRun(const FewBodySystem& sys, FixedStepper& stepper, double dt, const IntegrateOptions& options)
       : sys_(sys), stepper_(stepper), dt_(dt), min_radius_(smallest_radius(sys)),
-        energy_guarded_(is_dissipative(sys.contact) && options.energy_guard) {}
+        energy_guarded_(law_is_dissipative(sys.contact, sys.law) && options.energy_guard) {}
 
   // ξ_n of every candidate at time t: the tracker's episodes, whether any
   // contact is open and the deepest overlap.
@@ -44,7 +44,7 @@ class FixedStepRun {
   double start(const FewBodyState& initial) {
     observe(0.0);
     stepper_.start(dt_);
-    const double e0 = mechanical_energy(sys_, initial, stepper_.springs());
+    const double e0 = mechanical_energy(sys_, initial, stepper_.histories());
     energy_ = EnergyGuard::at_start(e0, kinetic_energy(sys_, initial));
     stepper_.keep_as_good();
     return e0;
@@ -71,7 +71,7 @@ class FixedStepRun {
   // kContactEnergyTolerance of the scale.
   std::optional<std::string> energy_failure() {
     const FewBodyState& s = stepper_.state();
-    const double e = mechanical_energy(sys_, s, stepper_.springs());
+    const double e = mechanical_energy(sys_, s, stepper_.histories());
     energy_.widen_scale(kinetic_energy(sys_, s));
     const double tolerance = any_contact_ ? kContactEnergyTolerance : kFreeFlightEnergyTolerance;
     std::optional<std::string> failure;
@@ -141,7 +141,7 @@ FewBodyResult run_fixed_steps(const FewBodySystem& sys, const FewBodyState& init
   result.steps = step;
   result.force_evals = stepper.force_evals(step);
   result.contacts = run.tracker().episodes();
-  result.energy_final = mechanical_energy(sys, result.final_state, stepper.springs());
+  result.energy_final = mechanical_energy(sys, result.final_state, stepper.histories());
   result.final_time = t;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -34,9 +34,9 @@ class FixedStepper {
   virtual ContactId candidate(std::size_t c) const = 0;
   virtual ContactKinematics kinematics(std::size_t c) const = 0;
   virtual bool finite() const = 0;
-  // The particles now, and the non-zero springs (for mechanical_energy()).
+  // The particles now, and the contacts' non-empty histories (for mechanical_energy()).
   virtual const FewBodyState& state() = 0;
-  virtual std::vector<std::pair<ContactId, Vec3>> springs() const = 0;
+  virtual ContactHistories histories() const = 0;
   // Keep the state as the last good one / go back to it after a guard tripped.
   virtual void keep_as_good() = 0;
   virtual void restore_good() = 0;

@@ -6,30 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "physics/contact_history.hpp"
+#include "physics/contact_laws.hpp"
 #include "physics/contact_params.hpp"
 #include "guards/run_guards.hpp"
 #include "physics/vec3.hpp"
 #include "scene/scene.hpp"
 
 namespace impactdem {
-
-struct FewBodySystem {
-  ContactParams contact;
-  Vec3 gravity = Vec3(0.0, 0.0, -9.8);
-  std::vector<WallSpec> walls;
-  std::vector<double> radius, mass, inertia;  // I = (2/5) m R²
-
-  std::size_t size() const { return radius.size(); }
-  // Lightest effective mass of any contact the scene can form (for Δt_crit).
-  double lightest_effective_mass() const;
-};
-
-struct FewBodyState {
-  std::vector<Vec3> x, v, w;  // position [m], velocity [m/s], angular velocity [1/s]
-};
-
-FewBodySystem make_system(const Scene& scene);
-FewBodyState make_initial_state(const Scene& scene);
 
 // Identity of a contact: particle i against particle j (j > i) or wall w.
 struct ContactId {
@@ -38,6 +22,34 @@ struct ContactId {
   int wall = -1;  // −1 when a particle pair
   bool operator==(const ContactId&) const = default;
 };
+
+struct FewBodySystem {
+  ContactParams contact;  // the paper law's parameters
+  LawSelection law;       // which law acts, and the other laws' parameters
+  Vec3 gravity = Vec3(0.0, 0.0, -9.8);
+  std::vector<WallSpec> walls;
+  std::vector<double> radius, mass, inertia;  // I = (2/5) m R²
+
+  std::size_t size() const { return radius.size(); }
+  // Lightest effective mass of any contact the scene can form (for Δt_crit).
+  double lightest_effective_mass() const;
+  // Largest effective radius R* of any contact (a wall: R_i).
+  double largest_effective_radius() const;
+  // The stiffest contact for the law's stability limit: lightest m*, largest
+  // R*, and the deepest overlap before the overlap guard stops a run,
+  // kMaxOverlapFraction × the smallest radius (the bound of ξ for the Hertz
+  // law's stiffness, docs/model.md "Stability").
+  StiffestContact stiffest_contact() const;
+  // m* and R* of one contact.
+  PairScale pair_scale(const ContactId& id) const;
+};
+
+struct FewBodyState {
+  std::vector<Vec3> x, v, w;  // position [m], velocity [m/s], angular velocity [1/s]
+};
+
+FewBodySystem make_system(const Scene& scene);
+FewBodyState make_initial_state(const Scene& scene);
 
 // One contact episode, from first touch (ξ_n crosses 0 upward) to separation.
 struct ContactEpisode {
@@ -78,8 +90,11 @@ double kinetic_energy(const FewBodySystem& sys, const FewBodyState& s);
 //   E = Σ ½ m v² + ½ I ω² − m g·x + Σ_contacts ½ (1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²
 // (the unloading branch stores ½(1−γ_n)k_n ξ_n²: loading loses 2γ_n k_n ξ_n ξ̇_n,
 // unloading loses nothing; a sticking spring is conservative, slip dissipates).
-// `springs` pairs a ContactId with its ξ_s; absent contacts have ξ_s = 0.
-double mechanical_energy(const FewBodySystem& sys, const FewBodyState& s,
-                         const std::vector<std::pair<ContactId, Vec3>>& springs);
+// `histories` pairs a ContactId with its history (ξ_s, ξ_m); absent contacts
+// have none.
+// For a law other than the paper's, the stored energies are the law's
+// (physics/contact_laws.hpp: normal_energy, tangential_energy).
+using ContactHistories = std::vector<std::pair<ContactId, ContactHistory>>;
+double mechanical_energy(const FewBodySystem& sys, const FewBodyState& s, const ContactHistories& histories);
 
 }  // namespace impactdem

@@ -16,13 +16,13 @@
 
 #include "fewbody/fixed_step_loop.hpp"
 #include "fewbody/integrate.hpp"
-#include "physics/contact_force.hpp"
+#include "fewbody/law_evaluation.hpp"
 #include "physics/stability.hpp"
 
 namespace impactdem {
 
 void check_time_step(const FewBodySystem& sys, const IntegratorSettings& settings) {
-  const StabilityLimit lim = stability_limit(sys.contact, sys.lightest_effective_mass());
+  const StabilityLimit lim = law_stability_limit(sys.contact, sys.law, sys.stiffest_contact());
   if (settings.dt <= lim.dt_critical || settings.allow_unstable_dt) return;
   std::ostringstream s;
   s << "[integrator] dt = " << settings.dt << " s is above the velocity-Verlet stability limit "
@@ -37,16 +37,16 @@ namespace {
 // One candidate contact: particle pair (i, j) or particle i against wall w.
 struct Candidate {
   ContactId id;
-  Vec3 spring = Vec3::Zero();  // Cundall–Strack history ξ_s, zero when apart
+  ContactHistory history;  // ξ_s (and Walton–Braun's ξ_m), zero when apart
 };
 
 std::vector<Candidate> enumerate_candidates(const FewBodySystem& sys) {
   std::vector<Candidate> c;
   const int n = static_cast<int>(sys.size());
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) c.push_back({{i, j, -1}});
+    for (int j = i + 1; j < n; ++j) c.push_back({{i, j, -1}, {}});
   for (int i = 0; i < n; ++i)
-    for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) c.push_back({{i, -1, w}});
+    for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) c.push_back({{i, -1, w}, {}});
   return c;
 }
 
@@ -76,10 +76,10 @@ void compute_forces(const FewBodySystem& sys, const FewBodyState& s, std::vector
   for (Candidate& c : cand) {
     const ContactKinematics k = candidate_kinematics(sys, s, c.id);
     if (k.overlap <= 0.0) {
-      c.spring.setZero();  // the contact ended: its history is deleted
+      c.history = ContactHistory{};  // the contact ended: its history is deleted
       continue;
     }
-    const ContactForce cf = evaluate_contact(sys.contact, k, c.spring, dt);
+    const ContactForce cf = evaluate_law(sys, c.id, k, c.history, dt);
     out.f[c.id.i] += cf.force_i;
     out.t[c.id.i] += cf.torque_i;
     if (c.id.j >= 0) {
@@ -89,10 +89,10 @@ void compute_forces(const FewBodySystem& sys, const FewBodyState& s, std::vector
   }
 }
 
-std::vector<std::pair<ContactId, Vec3>> springs_of(const std::vector<Candidate>& cand) {
-  std::vector<std::pair<ContactId, Vec3>> s;
+ContactHistories histories_of(const std::vector<Candidate>& cand) {
+  ContactHistories s;
   for (const auto& c : cand)
-    if (c.spring.squaredNorm() > 0.0) s.emplace_back(c.id, c.spring);
+    if (!c.history.empty()) s.emplace_back(c.id, c.history);
   return s;
 }
 
@@ -136,7 +136,7 @@ class VerletStepper final : public FixedStepper {
   ContactKinematics kinematics(std::size_t c) const override { return candidate_kinematics(sys_, s_, cand_[c].id); }
   bool finite() const override { return finite_state(s_); }
   const FewBodyState& state() override { return s_; }
-  std::vector<std::pair<ContactId, Vec3>> springs() const override { return springs_of(cand_); }
+  ContactHistories histories() const override { return histories_of(cand_); }
   void keep_as_good() override { last_good_ = s_; }
   void restore_good() override { s_ = last_good_; }
   std::int64_t force_evals(std::int64_t steps) const override { return steps + 1; }  // the start's and one per step

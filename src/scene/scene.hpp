@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/contact_laws.hpp"
 #include "physics/contact_params.hpp"
 #include "physics/vec3.hpp"
 #include "schemes/integrator_method.hpp"
@@ -94,7 +95,8 @@ struct ProjectileSettings {
 struct Scene {
   std::string path;                  // file it came from
   std::string resolved_toml;         // the scene after --set overrides (provenance)
-  ContactParams contact;
+  ContactParams contact;             // [contact] keys of model = "paper"
+  LawSelection law;                  // [contact] model and the keys of the other laws (docs/scenes.md)
   Vec3 gravity = Vec3(0.0, 0.0, -9.8);
   IntegratorSettings integrator;
   RunSettings run;

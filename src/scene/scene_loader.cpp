@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "schemes/integrator_names.hpp"
 #include "scene/scene.hpp"
@@ -35,12 +36,96 @@ void check_step_count(TomlSection& s, std::string_view key, double seconds, doub
                     " s, more than a run can count (2^53): give a shorter duration");
 }
 
-void read_contact(const toml::table& t, const std::string& file, ContactParams& c) {
-  TomlSection s(t, "[contact]", file);
+// The keys each [contact] model takes (docs/scenes.md "[contact]").
+const std::vector<std::string_view>& model_keys(ContactModel m) {
+  static const std::vector<std::string_view> paper{"kn", "ks", "gamma_n", "mu"};
+  static const std::vector<std::string_view> dashpot{"kn", "kt", "restitution", "mu", "tangential_damping"};
+  static const std::vector<std::string_view> hertz{"youngs_modulus", "poisson_ratio", "restitution", "mu"};
+  static const std::vector<std::string_view> walton{"k_load", "k_unload", "kt", "mu"};
+  switch (m) {
+    case ContactModel::spring_dashpot: return dashpot;
+    case ContactModel::hertz_mindlin: return hertz;
+    case ContactModel::walton_braun: return walton;
+    case ContactModel::paper: break;
+  }
+  return paper;
+}
+
+// A key that another model takes but `model` does not is refused by name
+// (finish() refuses the keys no model takes).
+void refuse_keys_of_other_models(const toml::table& t, TomlSection& s, ContactModel model) {
+  const auto& mine = model_keys(model);
+  for (auto&& [key, node] : t) {
+    const std::string_view k = key.str();
+    if (k == "model" || std::find(mine.begin(), mine.end(), k) != mine.end()) continue;
+    std::string owners;
+    for (ContactModel m : kContactModels) {
+      const auto& keys = model_keys(m);
+      if (std::find(keys.begin(), keys.end(), k) != keys.end())
+        owners += (owners.empty() ? "\"" : ", \"") + std::string(to_string(m)) + "\"";
+    }
+    if (owners.empty()) continue;
+    std::string list;
+    for (std::string_view m : mine) list += (list.empty() ? "" : ", ") + std::string(m);
+    s.fail(k, "is a key of model " + owners + ", not of model = \"" + to_string(model) + "\" (its keys: " + list +
+                  ")");
+  }
+}
+
+void read_paper(TomlSection& s, ContactParams& c) {
   if (s.read("kn", c.kn)) s.check_positive("kn", c.kn);
   if (s.read("ks", c.ks)) s.check_non_negative("ks", c.ks);
   if (s.read("gamma_n", c.gamma_n)) s.check_range_half_open("gamma_n", c.gamma_n, 0.0, 1.0);
   if (s.read("mu", c.mu)) s.check_non_negative("mu", c.mu);
+}
+
+// 0 < e ≤ 1: e = 0 would need an infinite dashpot, e > 1 makes energy.
+void check_restitution(TomlSection& s, double e) {
+  if (!(e > 0.0 && e <= 1.0)) s.fail("restitution", "must be in (0, 1] (got " + std::to_string(e) + ")");
+}
+
+void read_spring_dashpot(TomlSection& s, SpringDashpotParams& c) {
+  if (s.read("kn", c.kn)) s.check_positive("kn", c.kn);
+  if (s.read("kt", c.kt)) s.check_positive("kt", c.kt);
+  if (s.read("restitution", c.restitution)) check_restitution(s, c.restitution);
+  if (s.read("mu", c.mu)) s.check_non_negative("mu", c.mu);
+  if (s.read("tangential_damping", c.tangential_damping))
+    s.check_non_negative("tangential_damping", c.tangential_damping);
+}
+
+void read_hertz_mindlin(TomlSection& s, HertzMindlinParams& c) {
+  if (s.read("youngs_modulus", c.youngs_modulus)) s.check_positive("youngs_modulus", c.youngs_modulus);
+  if (s.read("poisson_ratio", c.poisson_ratio) && !(c.poisson_ratio > -1.0 && c.poisson_ratio <= 0.5))
+    s.fail("poisson_ratio", "must be in (-1, 0.5] (got " + std::to_string(c.poisson_ratio) + ")");
+  if (s.read("restitution", c.restitution)) check_restitution(s, c.restitution);
+  if (s.read("mu", c.mu)) s.check_non_negative("mu", c.mu);
+}
+
+void read_walton_braun(TomlSection& s, WaltonBraunParams& c) {
+  if (s.read("k_load", c.k_load)) s.check_positive("k_load", c.k_load);
+  if (s.read("k_unload", c.k_unload)) s.check_positive("k_unload", c.k_unload);
+  // e = √(k₁/k₂) ≤ 1
+  if (c.k_unload < c.k_load)
+    s.fail("k_unload", "must be ≥ k_load (e = sqrt(k_load/k_unload) ≤ 1; got k_load = " + std::to_string(c.k_load) +
+                           " N/m, k_unload = " + std::to_string(c.k_unload) + " N/m)");
+  if (s.read("kt", c.kt)) s.check_positive("kt", c.kt);
+  if (s.read("mu", c.mu)) s.check_non_negative("mu", c.mu);
+}
+
+void read_contact(const toml::table& t, const std::string& file, ContactParams& c, LawSelection& law) {
+  TomlSection s(t, "[contact]", file);
+  std::string model = "paper";
+  if (s.read("model", model)) {
+    if (const auto m = parse_contact_model(model)) law.model = *m;
+    else s.fail("model", "unknown model \"" + model + "\"; valid: " + contact_model_list());
+  }
+  refuse_keys_of_other_models(t, s, law.model);
+  switch (law.model) {
+    case ContactModel::paper: read_paper(s, c); break;
+    case ContactModel::spring_dashpot: read_spring_dashpot(s, law.spring_dashpot); break;
+    case ContactModel::hertz_mindlin: read_hertz_mindlin(s, law.hertz_mindlin); break;
+    case ContactModel::walton_braun: read_walton_braun(s, law.walton_braun); break;
+  }
   s.finish();
 }
 
@@ -301,7 +386,7 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
       throw SceneError(file + ":" + std::to_string(node.source().begin.line) + ": unknown section or key '" +
                        std::string(key.str()) + "'");
 
-  if (auto* t = sub_table(root, "contact", file)) read_contact(*t, file, scene.contact);
+  if (auto* t = sub_table(root, "contact", file)) read_contact(*t, file, scene.contact, scene.law);
   if (auto* t = sub_table(root, "gravity", file)) {
     TomlSection s(*t, "[gravity]", file);
     s.read("g", scene.gravity);
@@ -347,11 +432,24 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
     s.finish();
   }
 
+  const SpringDashpotParams& sd = scene.law.spring_dashpot;
+  if (scene.law.model == ContactModel::spring_dashpot && sd.tangential_damping > 0.0 && sd.mu > 0.0 &&
+      scene.integrator.method == IntegratorMethod::arkode) {
+    const auto line = root["contact"]["tangential_damping"].node()->source().begin.line;
+    throw SceneError(file + ":" + std::to_string(line) +
+                     ": [contact] tangential_damping: > 0 with mu > 0 has no ARKODE slip mode (docs/arkode.md "
+                     "\"Contact laws\"): use a fixed-step [integrator] method, or tangential_damping = 0");
+  }
   if (scene.is_explicit()) {
     if (scene.particles.empty())
       throw SceneError(file + ": the scene has neither [[particle]] entries nor a [bed]");
     if (!root.get("run") || !root["run"]["duration"])
       throw SceneError(file + ": [run] duration: required value is missing");
+  } else if (scene.law.model != ContactModel::paper) {
+    const auto line = root["contact"]["model"].node()->source().begin.line;
+    throw SceneError(file + ":" + std::to_string(line) + ": [contact] model: \"" + to_string(scene.law.model) +
+                     "\" in a bed scene: the bed engine runs model = \"paper\" only for now (the other laws run "
+                     "in explicit [[particle]] scenes; docs/scenes.md \"[contact]\")");
   } else if (!scene.particles.empty()) {
     throw SceneError(file + ": a scene has either [[particle]] entries or a [bed], not both");
   } else if (!scene.walls.empty()) {
