@@ -30,18 +30,27 @@ void expect_close(const Vec3& toml, const Vec3& code, const std::string& what) {
   for (int d = 0; d < 3; ++d) expect_close(toml[d], code[d], what + "[" + std::to_string(d) + "]");
 }
 
+// Every law's cases: the paper's (validation/<case>/) and the others'
+// (validation/<law>-<case>/).
+std::vector<ContactCase> all_cases() {
+  std::vector<ContactCase> all;
+  for (ContactModel m : kContactModels)
+    for (ContactCase& c : law_contact_cases(m)) all.push_back(std::move(c));
+  return all;
+}
+
 }  // namespace
 
 TEST(ValidationScenes, EveryCaseHasAFolderAndEveryFolderACase) {
   std::set<std::string> cases, folders;
-  for (const ContactCase& c : contact_cases()) cases.insert(c.name);
+  for (const ContactCase& c : all_cases()) cases.insert(c.name);
   for (const auto& entry : fs::directory_iterator(kValidationDir))
     if (entry.is_directory()) folders.insert(entry.path().filename().string());
   EXPECT_EQ(cases, folders);
 }
 
 TEST(ValidationScenes, EachSceneDescribesItsCase) {
-  for (const ContactCase& c : contact_cases()) {
+  for (const ContactCase& c : all_cases()) {
     SCOPED_TRACE(c.name);
     const fs::path file = kValidationDir / c.name / "scene.toml";
     ASSERT_TRUE(fs::exists(file)) << file;
@@ -54,6 +63,22 @@ TEST(ValidationScenes, EachSceneDescribesItsCase) {
     EXPECT_EQ(sys.contact.ks, c.system.contact.ks);
     EXPECT_EQ(sys.contact.gamma_n, c.system.contact.gamma_n);
     EXPECT_EQ(sys.contact.mu, c.system.contact.mu);
+    const LawSelection& a = sys.law;
+    const LawSelection& b = c.system.law;
+    EXPECT_EQ(a.model, b.model);
+    EXPECT_EQ(a.spring_dashpot.kn, b.spring_dashpot.kn);
+    EXPECT_EQ(a.spring_dashpot.kt, b.spring_dashpot.kt);
+    EXPECT_EQ(a.spring_dashpot.restitution, b.spring_dashpot.restitution);
+    EXPECT_EQ(a.spring_dashpot.mu, b.spring_dashpot.mu);
+    EXPECT_EQ(a.spring_dashpot.tangential_damping, b.spring_dashpot.tangential_damping);
+    EXPECT_EQ(a.hertz_mindlin.youngs_modulus, b.hertz_mindlin.youngs_modulus);
+    EXPECT_EQ(a.hertz_mindlin.poisson_ratio, b.hertz_mindlin.poisson_ratio);
+    EXPECT_EQ(a.hertz_mindlin.restitution, b.hertz_mindlin.restitution);
+    EXPECT_EQ(a.hertz_mindlin.mu, b.hertz_mindlin.mu);
+    EXPECT_EQ(a.walton_braun.k_load, b.walton_braun.k_load);
+    EXPECT_EQ(a.walton_braun.k_unload, b.walton_braun.k_unload);
+    EXPECT_EQ(a.walton_braun.kt, b.walton_braun.kt);
+    EXPECT_EQ(a.walton_braun.mu, b.walton_braun.mu);
     expect_close(sys.gravity, c.system.gravity, "gravity");
 
     ASSERT_EQ(sys.walls.size(), c.system.walls.size());

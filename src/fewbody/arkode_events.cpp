@@ -118,7 +118,7 @@ std::vector<Root> build_roots(const Model& model) {
         }
         break;
       case NormalMode::detached: roots.push_back({ki, RootKind::force_touch, +1}); break;
-      case NormalMode::smooth: break;
+      case NormalMode::smooth: roots.push_back({ki, RootKind::peak, -1}); break;
       case NormalMode::stuck:
         roots.push_back({ki, RootKind::stuck_high, -1});
         roots.push_back({ki, RootKind::stuck_low, -1});
@@ -150,7 +150,8 @@ void evaluate_roots(const Model& model, const std::vector<Root>& roots, const Ev
                              : law_friction(p, model.system().law) * std::abs(ce.fn) - ce.kt * ce.spring.norm();
         break;
       case RootKind::slip_ends: g[r] = Model::slip_indicator(ce); break;  // λ
-      case RootKind::turnaround: g[r] = ce.kin.overlap_rate; break;      // ξ̇_n
+      case RootKind::turnaround:
+      case RootKind::peak: g[r] = ce.kin.overlap_rate; break;  // ξ̇_n
       case RootKind::reload: g[r] = ce.kin.overlap - c.max_overlap; break;  // ξ_n − ξ_m
       case RootKind::force_separation:
       case RootKind::force_touch:  // ξ_n − ξ₀
@@ -298,6 +299,7 @@ void apply_root(const Model& model, EventSink sink, double t, const Root& root, 
       break;
     case RootKind::cap_reached: f.cap_root[k] = 1; break;
     case RootKind::slip_ends: f.slip_end_root[k] = 1; break;
+    case RootKind::peak: break;  // handle_events has recorded the largest overlap
     case RootKind::turnaround:
       c.normal = NormalMode::unloading;
       c.max_overlap = ce.kin.overlap;  // ξ_m = ξ_n at ξ̇_n = 0

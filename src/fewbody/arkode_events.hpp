@@ -16,8 +16,9 @@
 //   unloading          force sep.    g = ξ_n − ξ₀            direction −1
 //                      reload        g = ξ_n − ξ_m           direction +1
 //   detached           force touch   g = ξ_n − ξ₀            direction +1
-// (the spring–dashpot and Hertz laws' smooth mode has touch, separation
-// and the tangential roots only; their cap is μ|F_n| − k_t|ξ_s|).
+//   smooth             peak          g = ξ̇_n                 direction −1
+//     (no mode change: the event records the episode's largest overlap)
+// (the spring–dashpot and Hertz laws' cap is μ|F_n| − k_t|ξ_s|).
 //
 // Sign bookkeeping at a restart: ARKODE returns a root at the far side of
 // the sign change (g has already crossed, or is 0), and every function set
@@ -61,7 +62,8 @@ namespace impactdem::arkode {
 
 enum class RootKind {
   touch, separation, overlap_guard, branch, stuck_high, stuck_low, cap_reached, slip_ends,
-  turnaround, force_separation, reload, force_touch  // Walton–Braun
+  turnaround, force_separation, reload, force_touch,  // Walton–Braun
+  peak                                                 // smooth laws: ξ̇_n = 0, the largest overlap (no mode change)
 };
 
 struct Root {

@@ -69,6 +69,44 @@ inline double elastic_contact_duration(const HertzMindlinParams& p, double v0, d
   const double es = HertzMindlinLaw::effective_modulus(p);
   return 2.8683 * std::pow(m_eff * m_eff / (r_eff * es * es * v0), 0.2);
 }
+// The exact constant of T: 2 (ξ_max/v₀) ∫₀¹ (1 − x^{5/2})^{−1/2} dx with the
+// integral (2/5) B(2/5, 1/2), times (15/16)^{2/5}: 2.86833… (the 2.8683 of
+// the literature).
+inline double elastic_time_constant() {
+  const double beta = std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
+  return 2.0 * 0.4 * beta * std::pow(15.0 / 16.0, 0.4);
+}
+inline double exact_elastic_contact_duration(const HertzMindlinParams& p, double v0, double m_eff, double r_eff) {
+  const double es = HertzMindlinLaw::effective_modulus(p);
+  return elastic_time_constant() * std::pow(m_eff * m_eff / (r_eff * es * es * v0), 0.2);
+}
+// Restitution of Tsuji's damping by its own definition: with ξ = L x,
+// t = T τ (T² = m*/(K √L), L = v₀T, K = (4/3)E*√R*) the law is
+//   x'' = −x^{3/2} − α x^{1/4} x',  x(0) = 0, x'(0) = 1,
+// free of v₀, m* and R*: e = −x'(τ_end) at x = 0 again. Integrated here by
+// classical RK4 at Δτ = 2×10⁻⁶ (the error falls as Δτ^{2.4} from the
+// x^{1/4} at the ends: below 10⁻¹⁰), the crossing interpolated linearly.
+// Tsuji's polynomial α(e) does not return e: α(0.5) gives 0.61608.
+inline double tsuji_restitution(double alpha) {
+  auto acc = [alpha](double x, double v) {
+    const double a = std::abs(x);
+    return -(x > 0.0 ? 1.0 : -1.0) * a * std::sqrt(a) - alpha * std::sqrt(std::sqrt(a)) * v;
+  };
+  const double h = 2e-6;
+  double x = 0.0, v = 1.0;
+  for (long n = 0; n < 100000000; ++n) {
+    const double k1x = v, k1v = acc(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+    const double xn = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+    const double vn = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    if (xn < 0.0 && n > 0) return -(v + x / (x - xn) * (vn - v));
+    x = xn;
+    v = vn;
+  }
+  return std::nan("");
+}
 // Static overlap under a load W: (4/3)E*√R* ξ^{3/2} = W.
 inline double static_overlap(const HertzMindlinParams& p, double load, double r_eff) {
   return std::pow(load / (4.0 / 3.0 * HertzMindlinLaw::effective_modulus(p) * std::sqrt(r_eff)), 2.0 / 3.0);

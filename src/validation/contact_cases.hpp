@@ -40,7 +40,11 @@ struct ContactCase {
   double arkode_tolerance = 1e-2;
 };
 
+// The paper law's cases (validation/<case>/).
 std::vector<ContactCase> contact_cases();
+// The cases of one law, named "<law>-<case>" (validation/<law>-<case>/,
+// validation/law_contact_cases.cpp); for the paper law, contact_cases().
+std::vector<ContactCase> law_contact_cases(ContactModel model);
 
 // Paper grain (R = 1 mm, ρ = 200 kg/m³) and projectile (D = 1.5 cm, 11.3 g).
 inline constexpr double grain_radius = 1e-3;
