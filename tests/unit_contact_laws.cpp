@@ -17,6 +17,9 @@ using namespace impactdem;
 
 namespace {
 
+// ζ = −ln e/√(π² + ln² e) of e = 0.5
+const double kZeta = -std::log(0.5) / std::sqrt(std::numbers::pi * std::numbers::pi + std::log(0.5) * std::log(0.5));
+
 void expect_rel(double got, double want, double tol = 1e-12) {
   EXPECT_LE(std::abs(got - want), tol * std::abs(want)) << "got " << got << ", want " << want;
 }
@@ -51,7 +54,7 @@ TEST(ContactLaws, SpringDashpotClosedFormsAreTheDampedOscillator) {
   // e = exp(−ζ ω₀ T) with T = π/ω_d gives back 0.5
   expect_rel(closed_form::spring_dashpot::restitution(p, m), 0.5, 1e-14);
   // ω₀ = √(1000/1e-6) = 31622.78; ω_d = ω₀ √(1 − ζ²); T = π/ω_d
-  const double zeta = 0.21545376221836178;
+  const double zeta = kZeta;
   expect_rel(closed_form::spring_dashpot::contact_duration(p, m),
              3.14159265358979 / (31622.776601683792 * std::sqrt(1.0 - zeta * zeta)), 1e-10);
 }
@@ -60,7 +63,7 @@ TEST(ContactLaws, SpringDashpotSlipCapsTheForceAndResetsTheSpring) {
   SpringDashpotParams p;
   p.mu = 0.1;
   p.tangential_damping = 0.5;
-  const double m = 1e-6, c = 2.0 * 0.21545376221836178 * std::sqrt(1e-3);
+  const double m = 1e-6, c = 2.0 * kZeta * std::sqrt(1e-3);
   ContactHistoryT<double> h{{0, 0, 0}, 0.0};
   const double dt = 1e-4;
   const ContactForceT<double> f = SpringDashpotLaw::evaluate(p, wall_contact(), {m, 1e-3}, h, dt);
@@ -112,6 +115,7 @@ TEST(ContactLaws, WaltonBraunLoadsUnloadsAndLeavesAtThePlasticOverlap) {
   WaltonBraunParams p;  // k₁ = 1000, k₂ = 4000
   ContactHistoryT<double> h{{0, 0, 0}, 0.0};
   Kinematics<double> k = wall_contact();
+  k.overlap = 1e-5;
   // loading at ξ = 1e-5: F = k₁ ξ = 0.01, ξ_m = 1e-5
   EXPECT_DOUBLE_EQ(WaltonBraunLaw::evaluate(p, k, {1e-6, 1e-3}, h, 0.0).normal, 1000.0 * 1e-5);
   EXPECT_EQ(h.max_overlap, 1e-5);
@@ -133,7 +137,7 @@ TEST(ContactLaws, StabilityLimitOfADampedMode) {
   SpringDashpotParams p;
   p.mu = 0.0;
   const StabilityLimit s = SpringDashpotLaw::stability(p, {1e-6, 1e-3}, 0.0);
-  const double zeta = 0.21545376221836178, w = std::sqrt(1e9);
+  const double zeta = kZeta, w = std::sqrt(1e9);
   expect_rel(s.dt_critical, 2.0 / w * (std::sqrt(1.0 + zeta * zeta) - zeta), 1e-12);
 }
 
@@ -151,7 +155,7 @@ TEST(ContactLaws, SceneSelectsAModelAndRefusesForeignKeys) {
     return std::string();
   };
   // a key of another model, naming file, line and key
-  EXPECT_NE(error_of("model = \"hertz_mindlin\"\nkn = 1.0\n").find("t.toml:8: [contact] kn: is a key of model"),
+  EXPECT_NE(error_of("model = \"hertz_mindlin\"\nkn = 1.0\n").find("t.toml:9:6: [contact] kn: is a key of model"),
             std::string::npos);
   // an unknown model lists the four
   EXPECT_NE(error_of("model = \"jkr\"\n").find("\"paper\", \"spring_dashpot\", \"hertz_mindlin\", \"walton_braun\""),

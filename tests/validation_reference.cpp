@@ -149,6 +149,7 @@ TEST(Reference, SmallImpactDepthSeries) {
 // ≈ 1e-10 of the exact one, the suite's own acceptance is 1e-6).
 TEST(Reference, ContactSuiteFigures) {
   ContactSuiteOptions o;
+  o.laws = {ContactModel::paper};  // the paper law's reference figures
   o.out_dir = work("contact");
   o.fast = true;
   ASSERT_EQ(run_contact_suite(o), 0);
