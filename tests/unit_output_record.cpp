@@ -96,17 +96,22 @@ TEST_F(OutputRecord, AnotherRunsFilesAreRefusedUnlessResumeOrForce) {
   EXPECT_NE(other.output.find("it is of a bed run, this scene makes a impact run"), std::string::npos) << other.output;
   EXPECT_FALSE(fs::exists(out / "bed")) << "the refused impact started its bed";
 
-  auto edited = run("bed.toml", out, "--resume --set settle.steps=3000");
+  auto edited = run("bed.toml", out, "--resume --set bed.seed=12");
   EXPECT_EQ(edited.code, 1) << edited.output;
-  EXPECT_NE(edited.output.find("from another scene: [settle] steps = 4000 (the run's) against steps = 3000"),
+  EXPECT_NE(edited.output.find("from another scene: [bed] seed = 11 (the run's) against seed = 12 (this scene's)"),
             std::string::npos)
       << edited.output;
   EXPECT_EQ(slurp(out / "summary.json"), summary);
 
+  // settling the bed further: the one edit --resume takes (docs/bed.md)
+  auto further = run("bed.toml", out, "--resume --set settle.steps=4500");
+  EXPECT_EQ(further.code, 0) << further.output;
+  EXPECT_EQ(json(out / "summary.json")["steps"], 5500);
+
   std::ofstream(out / "notes.txt") << "mine\n";  // not a run file: kept
   auto forced = run("bed.toml", out, "--force --set bed.seed=12");
   ASSERT_EQ(forced.code, 0) << forced.output;
-  EXPECT_NE(slurp(out / "summary.json"), summary);
+  EXPECT_EQ(json(out / "summary.json")["steps"], 5000);
   EXPECT_NE(json(out / "run.json")["scene_resolved"].get<std::string>().find("seed = 12"), std::string::npos);
   EXPECT_EQ(slurp(out / "notes.txt"), "mine\n");
 

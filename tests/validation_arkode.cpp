@@ -558,5 +558,59 @@ TEST(arkodeImplicit, MatchesExplicitOnStiffContact) {
   EXPECT_LT(std::abs(e_implicit - e_explicit), 1e-6) << e_implicit << " vs " << e_explicit;
 }
 
+
+// ---------------------------------------------------------------------------
+// Hertz–Mindlin gross sliding on a wall: the sphere slides through the whole
+// contact, so the friction impulse is μ ∫|F_n| dt — |F_n|, Tsuji's damping
+// pulls near the end — and Δv_t = μ∫|F_n|dt/m, Δ(ωR) = (5/2) Δv_t. ∫|F_n|
+// comes from an independent RK4 quadrature of the normal motion alone (the
+// wall's normal motion does not depend on the tangential one). A missed
+// stick→slip switch where F_n crosses 0 once left the spring stuck at 20×
+// its cap at some tolerances (v_t 0.8905 instead of 0.9163); every rtol
+// must now land on the quadrature's answer. (The 10⁻⁴ margin: the contact
+// sticks for its first instants, as damped Hertz starts stuck.)
+TEST(arkodeHertzMindlin, GrossSlidingTakesMuTimesTheImpulseOfAbsFnAtEveryTolerance) {
+  const double E = 1e7, nu = 0.3, R = 1e-3, rho = 200.0, mu = 0.1, e = 0.5, vn = 0.5, vt = 1.0;
+  const double m = rho * 4.0 / 3.0 * M_PI * R * R * R, Es = E / (2.0 * (1.0 - nu * nu));
+  const double alpha = 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
+                       18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+  auto fn = [&](double x, double v) {  // F_n = (4/3)E*a ξ + α√(m (4/3)E*a) ξ̇, a = √(Rξ)
+    if (x <= 0.0) return 0.0;
+    const double kn = 4.0 / 3.0 * Es * std::sqrt(R * x);
+    return kn * x + alpha * std::sqrt(m * kn) * v;
+  };
+  double x = 0.0, v = vn, impulse = 0.0;
+  const double h = 1e-9;
+  for (int k = 0; k < 1000000 && (k == 0 || x > 0.0); ++k) {
+    auto a = [&](double xx, double vv) { return -fn(xx, vv) / m; };
+    const double k1x = v, k1v = a(x, v), k2x = v + h / 2 * k1v, k2v = a(x + h / 2 * k1x, v + h / 2 * k1v);
+    const double k3x = v + h / 2 * k2v, k3v = a(x + h / 2 * k2x, v + h / 2 * k2v);
+    const double k4x = v + h * k3v, k4v = a(x + h * k3x, v + h * k3v);
+    const double x1 = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), v1 = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    impulse += h / 2 * (std::abs(fn(x, v)) + std::abs(fn(std::max(x1, 0.0), v1)));
+    x = x1, v = v1;
+  }
+  const double dvt = mu * impulse / m;  // 0.0838 m/s
+  ASSERT_GT(dvt, 0.08);
+  for (const double rtol : {1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12}) {
+    SCOPED_TRACE(rtol);
+    std::ostringstream toml;
+    toml << "[contact]\nmodel = \"hertz_mindlin\"\nyoungs_modulus = 1e7\npoisson_ratio = 0.3\nrestitution = 0.5\n"
+         << "mu = 0.1\n[gravity]\ng = [0.0, 0.0, 0.0]\n[integrator]\nmethod = \"arkode\"\nrtol = " << rtol
+         << "\natol = 1e-16\n[run]\nduration = 2.2e-4\n[output]\ninterval = 1e-5\n[[wall]]\npoint = [0.0, 0.0, 0.0]\n"
+         << "normal = [0.0, 0.0, 1.0]\n[[particle]]\nposition = [0.0, 0.0, 0.001001]\nvelocity = [" << vt
+         << ", 0.0, -" << vn << "]\nradius = 1e-3\ndensity = 200.0\n";
+    const Scene scene = load_scene_from_string(toml.str(), "hertz_sliding.toml");
+    IntegrateOptions opt;
+    opt.duration = scene.run.duration;
+    opt.output_interval = scene.run.duration;
+    const FewBodyResult r = integrate(make_system(scene), make_initial_state(scene), scene.integrator, opt);
+    ASSERT_FALSE(r.failure);
+    const double vt_after = r.final_state.v[0].x(), spin_r = r.final_state.w[0].y() * R;
+    EXPECT_LT(std::abs(vt_after - (vt - dvt)) / dvt, 2e-3) << vt_after << " against " << vt - dvt;
+    EXPECT_LT(std::abs(spin_r - 2.5 * dvt) / dvt, 5e-3) << spin_r << " against " << 2.5 * dvt;
+  }
+}
+
 }  // namespace
 }  // namespace impactdem

@@ -127,6 +127,10 @@ std::vector<Root> build_roots(const Model& model) {
     }
     if (c.tangential == TangentialMode::stick) roots.push_back({ki, RootKind::cap_reached, -1});
     if (c.tangential == TangentialMode::slip) roots.push_back({ki, RootKind::slip_ends, -1});
+    // the laws whose damping can pull (F_n < 0 near the end of a contact):
+    // their cap μ|F_n| has a kink at F_n = 0, which a step must not straddle
+    if (c.tangential != TangentialMode::none && !model.paper() && !walton_braun)
+      roots.push_back({ki, RootKind::force_zero, 0});
   }
   return roots;
 }
@@ -150,6 +154,7 @@ void evaluate_roots(const Model& model, const std::vector<Root>& roots, const Ev
                              : law_friction(p, model.system().law) * std::abs(ce.fn) - ce.kt * ce.spring.norm();
         break;
       case RootKind::slip_ends: g[r] = Model::slip_indicator(ce); break;  // λ
+      case RootKind::force_zero: g[r] = ce.fn; break;                     // F_n
       case RootKind::turnaround:
       case RootKind::peak: g[r] = ce.kin.overlap_rate; break;  // ξ̇_n
       case RootKind::reload: g[r] = ce.kin.overlap - c.max_overlap; break;  // ξ_n − ξ_m
@@ -218,8 +223,9 @@ namespace {
 
 // What the roots at one time did to each contact (handle_events' bookkeeping).
 struct FiredRoots {
-  explicit FiredRoots(std::size_t nc) : touched(nc, 0), normal_changed(nc, 0), cap_root(nc, 0), slip_end_root(nc, 0) {}
-  std::vector<char> touched, normal_changed, cap_root, slip_end_root;
+  explicit FiredRoots(std::size_t nc)
+      : touched(nc, 0), normal_changed(nc, 0), cap_root(nc, 0), slip_end_root(nc, 0), force_zero(nc, 0) {}
+  std::vector<char> touched, normal_changed, cap_root, slip_end_root, force_zero;
   std::vector<std::pair<int, NormalMode>> branch;  // contact, mode if it cannot stick
 };
 
@@ -299,6 +305,7 @@ void apply_root(const Model& model, EventSink sink, double t, const Root& root, 
       break;
     case RootKind::cap_reached: f.cap_root[k] = 1; break;
     case RootKind::slip_ends: f.slip_end_root[k] = 1; break;
+    case RootKind::force_zero: f.force_zero[k] = 1; break;  // the cap is 0: see update_tangential_mode
     case RootKind::peak: break;  // handle_events has recorded the largest overlap
     case RootKind::turnaround:
       c.normal = NormalMode::unloading;
@@ -355,7 +362,13 @@ void update_tangential_mode(const Model& model, EventSink sink, double t, Contac
   const double len = ce.spring.norm();
   const double lambda = Model::slip_indicator(ce);
   const TangentialMode before = c.tangential;
-  if (c.tangential == TangentialMode::stick) {
+  if (f.force_zero[k]) {
+    // F_n = 0: the cap is 0, so is the spring; as at a touch, it slips iff
+    // the trial spring grows faster than the cap, |v_s| > |ċ| = μ|Ḟ_n|/k_t
+    ce.spring.setZero();
+    c.tangential = ce.kin.v_slip.norm() > std::abs(ce.cap_rate) ? TangentialMode::slip
+                                                                 : TangentialMode::stick;
+  } else if (c.tangential == TangentialMode::stick) {
     if (f.cap_root[k] || len > cap) {
       // on the cap (its root fired) or past a cap that dropped: cut to
       // the cap; it slips while the trial spring would grow, λ > 0

@@ -18,6 +18,10 @@
 //   detached           force touch   g = ξ_n − ξ₀            direction +1
 //   smooth             peak          g = ξ̇_n                 direction −1
 //     (no mode change: the event records the episode's largest overlap)
+//   stick or slip      force zero    g = F_n                 both directions
+//     (spring–dashpot, Hertz: their damping pulls near the end of a contact;
+//     the cap μ|F_n| has a kink there, so g of cap reached or slip ends can
+//     cross zero and back within one step, and the event be missed)
 // (the spring–dashpot and Hertz laws' cap is μ|F_n| − k_t|ξ_s|).
 //
 // Sign bookkeeping at a restart: ARKODE returns a root at the far side of
@@ -43,6 +47,8 @@
 //   force sep.  → detached; the spring is deleted (F_n = 0, so is the cap)
 //   force touch → unloading; ξ_s = 0, slipping iff k_t|v_s| > μ k₂ ξ̇_n
 //   cap reached → slip if λ > 0
+//   force zero  → the tangential mode as after a branch change (below): the
+//                 spring is cut to the cap (0 there) and slips while λ > 0
 //   slip ends   → stick, spring on the cap
 //   a branch change moves the cap discontinuously: a spring longer than the
 //   new cap is cut to it (as the discrete law does) and slips while λ > 0;
@@ -63,7 +69,8 @@ namespace impactdem::arkode {
 enum class RootKind {
   touch, separation, overlap_guard, branch, stuck_high, stuck_low, cap_reached, slip_ends,
   turnaround, force_separation, reload, force_touch,  // Walton–Braun
-  peak                                                 // smooth laws: ξ̇_n = 0, the largest overlap (no mode change)
+  peak,                                                // smooth laws: ξ̇_n = 0, the largest overlap (no mode change)
+  force_zero                                           // spring–dashpot, Hertz: F_n = 0 (the cap μ|F_n| turns)
 };
 
 struct Root {

@@ -40,12 +40,12 @@ bool render_png(const std::filesystem::path& dir, const std::string& name, const
   const std::string cmd = "cd " + shell_quote(dir.string()) + " && gnuplot " + shell_quote(name + ".gp") +
                           " 2>" + shell_quote(name + ".gp.log");
   if (std::system(cmd.c_str()) != 0) {
-    std::filesystem::remove(dir / tmp);
+    std::filesystem::remove(tmp);
     std::cerr << "impactdem: warning: gnuplot failed on " << (dir / (name + ".gp")).string() << " (see "
               << name << ".gp.log)\n";
     return false;
   }
-  rename_durably(dir / tmp, dir / (name + ".png"));
+  rename_durably(tmp, dir / (name + ".png"));
   std::filesystem::remove(dir / (name + ".gp.log"));
   return true;
 }

@@ -72,6 +72,20 @@ void remove_run_files(const Scene& scene, const fs::path& dir) {
   sync_directory(dir, dir);
 }
 
+// --resume of a bed with nothing but settle.steps changed: settling it further
+// (or less far), which the bed run's settle extension judges against the
+// checkpoint (runs/settle_extension.hpp, docs/bed.md "Settling a bed further").
+bool settles_further(const OutputRecord& r, const Scene& scene) {
+  if (r.kind != kBedRun || run_kind(scene) != std::string(kBedRun)) return false;
+  try {
+    const Scene ran =
+        load_scene_from_string(r.scene_resolved, scene.path, {"settle.steps=" + std::to_string(scene.settle.steps)});
+    return ran.resolved_toml == scene.resolved_toml;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 const char* run_kind(const Scene& scene) {
@@ -95,7 +109,8 @@ void claim_output_dir(const Scene& scene, const RunOptions& opt) {
       record ? (record->kind != kind ? "it is of a " + record->kind + " run, this scene makes a " + kind + " run"
                                      : first_scene_difference(record->scene_resolved, scene.resolved_toml))
              : "";
-  if (opt.resume && damaged.empty() && differs.empty()) return;  // (no record: the checkpoint's own checks decide)
+  // (no record: the checkpoint's own checks decide)
+  if (opt.resume && damaged.empty() && (differs.empty() || settles_further(*record, scene))) return;
   const std::string why = !damaged.empty() ? damaged
                           : differs.empty() ? dir.string() + " holds " + whose(dir, record)
                                             : dir.string() + " holds " + whose(dir, record) +

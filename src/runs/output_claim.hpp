@@ -7,9 +7,10 @@
 //                                      alone is its own first phase: resumed,
 //                                      reused, or refused by the bed check)
 //   --resume                         → DIR's run.json must be of this run's kind
-//                                      and scene (else a refusal naming the
-//                                      first differing line); the run goes on
-//                                      from DIR's checkpoint
+//                                      and scene, or a bed's scene but for
+//                                      settle.steps (settling it further), else
+//                                      a refusal naming the first differing
+//                                      key; the run goes on from DIR's checkpoint
 //   --force                          → the run files in DIR are removed first
 //                                      (an impact keeps DIR/bed when it is this
 //                                      scene's finished bed)

@@ -32,7 +32,7 @@ struct OutputRecord {
   std::string kind;            // kBedRun, kImpactRun, kExplicitRun
   std::string scene_file;      // as given on the command line
   std::string scene_hash;      // scene_hash_text(scene_resolved)
-  std::string scene_resolved;  // the resolved scene (every key, defaults included)
+  std::string scene_resolved;  // the resolved scene (the file with its --set overrides, as TOML)
   std::string build;           // build_identity() of the writer
   std::string physics;         // physics_build_options() of the writer
 };
