@@ -76,3 +76,35 @@ TEST(CliIntegrators, UnknownSchemeIsRefusedWithTheValidNames) {
   EXPECT_NE(r.output.find("forest_ruth"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir));
 }
+
+// `--laws`: each law's study in DIR/<law>/ (the paper law only when named).
+// Verlet's predicted limit on the spring–dashpot binary is 2/ω_max of its
+// stiffest mode, the tangential spring: ω_max² = 3.5 k_t/m* (k_t = 1000 N/m,
+// m* = m/2 of a paper grain) — and no larger than the Δt measured on the
+// contact. Orders (Tuley et al. 2010): the damped law's force jumps by c ξ̇
+// at touch, so Verlet's restitution converges at first order; undamped
+// (e = 1) the force is continuous there and the order is at least 2.
+TEST(CliIntegrators, LawsGoToTheirOwnDirectoriesWithTheirLimitsAndOrders) {
+  const fs::path dir = fs::temp_directory_path() / "impactdem_cli_integrators_laws";
+  fs::remove_all(dir);
+  const Result r = sh(std::string(IMPACTDEM_EXE) + " integrators -o " + dir.string() +
+                      " --fast --schemes verlet,rk4 --cases binary,elastic --laws spring_dashpot");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "integrators.json")) << "the paper law was not asked for";
+  const auto j = nlohmann::json::parse(slurp(dir / "spring_dashpot" / "integrators.json"));
+  const auto& verlet = j["schemes"][0];
+  ASSERT_EQ(verlet["name"], "verlet");
+  const double m_eff = 0.5 * 200.0 * 4.0 / 3.0 * M_PI * 1e-9;
+  const double predicted = 2.0 / std::sqrt(3.5 * 1000.0 / m_eff);  // 2.19e-5 s
+  EXPECT_NEAR(verlet["dt_critical_predicted"].get<double>(), predicted, 1e-6 * predicted);
+  EXPECT_GE(verlet["dt_critical_measured"].get<double>(), predicted);
+  const double damped = verlet["orders"]["binary"], elastic = verlet["orders"]["elastic"];
+  EXPECT_GT(damped, 0.8);
+  EXPECT_LT(damped, 1.3);
+  EXPECT_GT(elastic, 1.8);
+  EXPECT_NE(slurp(dir / "spring_dashpot" / "report.md").find("Δt measured"), std::string::npos);
+  const Result bad = sh(std::string(IMPACTDEM_EXE) + " integrators -o " + (dir / "bad").string() + " --laws hooke");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("walton_braun"), std::string::npos) << bad.output;
+  fs::remove_all(dir);
+}

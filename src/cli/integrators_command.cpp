@@ -1,4 +1,4 @@
-// impactdem integrators [-o DIR] [--fast] [--schemes a,b,…] [--cases …]:
+// impactdem integrators [-o DIR] [--fast] [--schemes a,b,…] [--cases …] [--laws …]:
 // the integrator comparison (docs/integrators.md).
 #include "cli/commands.hpp"
 #include "integrators/integrator_study.hpp"
@@ -13,6 +13,10 @@ void add_integrators_command(CLI::App& app) {
   c->add_flag("--fast", opt->fast, "Shorter Δt and tolerance ladders");
   c->add_option("--schemes", opt->schemes, "Comma-separated schemes (default: all)")->delimiter(',');
   c->add_option("--cases", opt->cases, "Comma-separated cases (default: all)")->delimiter(',');
+  c->add_option("--laws", opt->laws,
+                "Comma-separated contact laws: paper (into -o), spring_dashpot, hertz_mindlin, walton_braun "
+                "(each into DIR/<law>/; default: paper)")
+      ->delimiter(',');
   c->callback([opt] {
     const int rc = run_integrator_study(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);

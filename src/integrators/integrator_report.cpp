@@ -1,5 +1,6 @@
 #include "integrators/integrator_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -63,7 +64,28 @@ std::string cheapest(const std::vector<StudyRun>& runs, const std::string& c, do
          ")";
 }
 
+// A law other than the paper's: the limit measured on its binary contact.
+void write_law_stability_table(std::ostringstream& md, const std::vector<SchemeSummary>& schemes) {
+  md << "## Schemes and measured stability limits\n\n"
+     << "Δt predicted = K/ω_max of the law's stiffest mode (docs/model.md \"Contact laws\", the scheme's "
+        "run-time K); Δt measured = the largest Δt at which one binary impact at 0.5 m/s still ends without a "
+        "guard stop and with at most 5 % more energy than it started with (up in factors of 1.25 from "
+        "Δt predicted/8, then bisection to 1 %; docs/integrators.md \"Per contact law\").\n\n"
+     << "| scheme | nominal order | force evals / step | Δt predicted [s] | Δt measured [s] | measured/predicted |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const auto& s : schemes) {
+    if (!s.dt_critical_predicted) continue;
+    const double p = *s.dt_critical_predicted, m = s.dt_critical_measured.value_or(NAN);
+    md << "| " << s.name << " | " << s.order_nominal << " | " << s.force_evals_per_step.value_or(0) << " | "
+       << format_finite(p, "%.3g") << " | " << format_finite(m, "%.3g") << " | " << format_finite(m / p, "%.2f")
+       << " |\n";
+  }
+  md << "\n";
+}
+
 void write_stability_table(std::ostringstream& md, const std::vector<SchemeSummary>& schemes) {
+  if (std::any_of(schemes.begin(), schemes.end(), [](const auto& s) { return s.dt_critical_predicted.has_value(); }))
+    return write_law_stability_table(md, schemes);
   md << "## Schemes and measured stability limits\n\n"
      << "K = ω Δt at the bounded-amplitude limit over 1000 periods (bisection to 1e-4): undamped x'' = −ω²x, "
         "and the hysteretic law with γ_n = 0.6 (K in units of the stiff branch ω+; docs/integrators.md §4). "

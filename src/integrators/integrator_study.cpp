@@ -15,6 +15,8 @@
 #include "schemes/scheme.hpp"
 #include "integrators/integrator_cases.hpp"
 #include "integrators/integrator_report.hpp"
+#include "integrators/law_study_cases.hpp"
+#include "physics/contact_laws.hpp"
 #include "integrators/stability_scan.hpp"
 
 namespace impactdem {
@@ -149,17 +151,12 @@ std::vector<double> rtol_ladder(bool fast) {
   return {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
 }
 
-// One loop over cases × schemes, then the summaries; kept together so the
-// order of the runs (and of integrators.json) is visible in one place.
-int run_integrator_study(const IntegratorStudyOptions& options) {
-  std::vector<StudyScheme> all;
-  for (IntegratorMethod m : schemes::fixed_step_methods()) all.push_back({std::string(to_string(m)), m});
-  all.push_back({"verlet_lagged_spring", std::nullopt});
-  all.push_back({"arkode", IntegratorMethod::arkode});
-  const auto methods = select_by_name(all, options.schemes, [](const StudyScheme& s) { return s.name; }, "scheme");
-  const auto cases = select_by_name(integrator_cases(), options.cases,
-                                    [](const StudyCase& c) { return c.name; }, "case");
-  std::vector<StudyRun> runs;
+namespace {
+
+// The schemes' summaries before the runs: nominal order, cost, the measured
+// stability limits (the paper law: K on the model oscillator; another law:
+// Δt on its binary contact).
+std::vector<SchemeSummary> scheme_summaries(const std::vector<StudyScheme>& methods, const StudyCase* law_binary) {
   std::vector<SchemeSummary> summaries;
   for (const StudyScheme& scheme : methods) {
     SchemeSummary s;
@@ -173,11 +170,25 @@ int run_integrator_study(const IntegratorStudyOptions& options) {
       s.force_evals_per_step = info.force_evals_per_step;
       s.doubles_per_particle = info.doubles_per_particle;
       s.k_theory = info.k_theory;
-      s.k_critical = measure_k_critical(m, 0.0).k_critical;
-      s.k_critical_damped = measure_k_critical(m, 0.6).k_critical;
+      if (law_binary && scheme.method) {
+        const LawStability l = measure_law_stability(*law_binary, m);
+        s.dt_critical_predicted = l.dt_predicted;
+        s.dt_critical_measured = l.dt_measured;
+      } else if (!law_binary) {
+        s.k_critical = measure_k_critical(m, 0.0).k_critical;
+        s.k_critical_damped = measure_k_critical(m, 0.6).k_critical;
+      }
     }
     summaries.push_back(s);
   }
+  return summaries;
+}
+
+// One loop over cases × schemes, then the summaries; kept together so the
+// order of the runs (and of integrators.json) is visible in one place.
+void run_cases(const IntegratorStudyOptions& options, const std::vector<StudyScheme>& methods,
+               const std::vector<StudyCase>& cases, std::vector<SchemeSummary>& summaries) {
+  std::vector<StudyRun> runs;
   for (const StudyCase& c : cases) {
     std::cerr << "integrators: " << c.name << "\n";
     IntegratorSettings ref_settings;
@@ -213,6 +224,32 @@ int run_integrator_study(const IntegratorStudyOptions& options) {
     }
   }
   write_integrator_report(options, cases, summaries, runs);
+}
+
+}  // namespace
+
+int run_integrator_study(const IntegratorStudyOptions& options) {
+  std::vector<StudyScheme> all;
+  for (IntegratorMethod m : schemes::fixed_step_methods()) all.push_back({std::string(to_string(m)), m});
+  all.push_back({"verlet_lagged_spring", std::nullopt});
+  all.push_back({"arkode", IntegratorMethod::arkode});
+  const auto methods = select_by_name(all, options.schemes, [](const StudyScheme& s) { return s.name; }, "scheme");
+  const std::vector<std::string> laws = options.laws.empty() ? std::vector<std::string>{"paper"} : options.laws;
+  for (const std::string& name : laws) {
+    const std::optional<ContactModel> model = parse_contact_model(name);
+    if (!model)
+      throw std::invalid_argument("integrators: unknown law \"" + name + "\"; valid: " + contact_model_list());
+    IntegratorStudyOptions o = options;
+    const bool paper = *model == ContactModel::paper;
+    if (!paper) o.out_dir = options.out_dir / name;
+    const std::vector<StudyCase> all_cases = paper ? integrator_cases() : law_study_cases(*model);
+    const auto cases = select_by_name(all_cases, options.cases, [](const StudyCase& c) { return c.name; },
+                                      "case of law " + name);
+    std::cerr << "integrators: law " << name << "\n";
+    const auto binary = std::find_if(all_cases.begin(), all_cases.end(), [](const StudyCase& c) { return c.name == "binary"; });
+    std::vector<SchemeSummary> summaries = scheme_summaries(methods, paper ? nullptr : &*binary);
+    run_cases(o, methods, cases, summaries);
+  }
   return 0;
 }
 
@@ -230,6 +267,8 @@ nlohmann::json study_json(const std::vector<SchemeSummary>& schemes, const std::
                                                                   : nlohmann::json(nullptr)},
                   {"k_critical", num(s.k_critical)},
                   {"k_critical_damped", num(s.k_critical_damped)},
+                  {"dt_critical_predicted", num(s.dt_critical_predicted)},
+                  {"dt_critical_measured", num(s.dt_critical_measured)},
                   {"orders", orders}});
   }
   nlohmann::json jr = nlohmann::json::array();

@@ -17,6 +17,10 @@ struct IntegratorStudyOptions {
   bool fast = false;                 // a shorter ladder (T/5 … T/640 in 4 rungs, 3 tolerances)
   std::vector<std::string> schemes;  // names (fixed-step methods and "arkode"); empty: all
   std::vector<std::string> cases;    // case names; empty: all
+  // contact laws (physics/contact_laws.hpp names); empty: the paper law. The
+  // paper law's study goes to out_dir, every other law's to out_dir/<law>/
+  // on its cases (integrators/law_study_cases.hpp).
+  std::vector<std::string> laws;
 };
 
 // One run of the study.
@@ -35,6 +39,9 @@ struct SchemeSummary {
   int order_nominal = 0;
   std::optional<int> force_evals_per_step;
   std::optional<double> k_critical, k_critical_damped, k_theory;
+  // a law other than the paper's: the limit measured on its binary contact
+  // (law_study_cases.hpp, measure_law_stability) [s]
+  std::optional<double> dt_critical_predicted, dt_critical_measured;
   int doubles_per_particle = 0;
   struct Order {
     std::string case_name;
