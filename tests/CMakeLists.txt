@@ -22,7 +22,7 @@ endforeach()
 
 # CLI end-to-end tests drive the built executable.
 foreach(t unit_cli unit_sweep unit_cli_integrators unit_durable_output unit_sweep_safety unit_impact_resume
-    unit_bed_match unit_run_guards unit_output_record)
+    unit_bed_match unit_run_guards unit_output_record unit_lammps_bed)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE IMPACTDEM_EXE="$<TARGET_FILE:impactdem>")
     add_dependencies(${t} impactdem)

@@ -57,6 +57,29 @@ BedState random_bed(const BedSettings& bed) {
   return s;
 }
 
+BedState lammps_bed(const BedSettings& bed) {
+  BedState s;
+  s.resize(static_cast<Index>(bed.count));
+  Index k = 0;
+  for (const LammpsAtom& a : bed.lammps->atoms) {
+    if (a.type != 1) continue;
+    const double r = 0.5 * a.diameter, m = sphere_mass(r, a.density);
+    s.id[k] = k;
+    s.x[k] = a.x;
+    s.v[k] = a.v;
+    s.w[k] = a.w;
+    s.radius[k] = r;
+    s.mass[k] = m;
+    s.inertia[k] = sphere_inertia(m, r);
+    ++k;
+  }
+  s.x_ref = s.x;
+  s.update_index_of_id();
+  return s;
+}
+
+BedState initial_bed(const BedSettings& bed) { return bed.lammps ? lammps_bed(bed) : random_bed(bed); }
+
 EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact, const Vec3& gravity,
                            double dt, int threads) {
   EngineConfig c;

@@ -29,6 +29,12 @@ std::vector<BedPhase> bed_phases(const BedSettings& bed, std::int64_t growth_ste
 // N grains with ids 0..N−1 at the project's random positions (bed_random.hpp),
 // radius 0, zero velocities, m = (4/3)πR³ρ and I = (2/5)mR² from the target R.
 BedState random_bed(const BedSettings& bed);
+// The grains (atom type 1) of a bed's from_lammps file, ids 0…N−1 in the
+// file's id order, with their positions, velocities, spins and full radii;
+// m = (4/3)πR³ρ and I = (2/5)mR² of each (docs/bed.md "A bed from LAMMPS").
+BedState lammps_bed(const BedSettings& bed);
+// The bed's first state: lammps_bed with from_lammps, else random_bed.
+BedState initial_bed(const BedSettings& bed);
 
 // Engine settings of a bed scene (contact law, box, Δt, skin, threads).
 EngineConfig engine_config(const Scene& scene, int threads);

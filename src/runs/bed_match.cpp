@@ -27,7 +27,7 @@ struct Compared {
 };
 
 // Every key that changes the settled bed (docs/impact.md lists them, with why):
-// the grains (count, radius, density, seed), the box (size, floor at 0, and
+// the grains (count, radius, density, seed; or the from_lammps file), the box (size, floor at 0, and
 // the lid at H during growth), the protocol (growth and settle steps), the
 // integration (Δt, skin and sort_every: the neighbour list's rebuild and
 // memory order fix the order of every force sum, so the bits), the forces
@@ -45,6 +45,8 @@ std::vector<Compared> compared_keys(const Scene& s, const Scene& b, BedDt dt) {
       {"bed.size[2]", false, g.size.z(), h.size.z()},
       {"bed.skin", false, g.skin, h.skin},
       {"bed.sort_every", true, L(g.sort_every), L(h.sort_every)},
+      // a bed from a LAMMPS file: which file, by the FNV-1a of its bytes (0: none)
+      {"bed.from_lammps (FNV-1a of the file)", true, L(g.lammps ? g.lammps->hash : 0), L(h.lammps ? h.lammps->hash : 0)},
       {"growth.steps", true, L(s.growth.steps), L(b.growth.steps)},
       {"settle.steps", true, L(s.settle.steps), L(b.settle.steps)},
       {"contact.kn", false, s.contact.kn, b.contact.kn},

@@ -57,7 +57,10 @@ std::string vtk_name(std::int64_t step) {
 void validate(const Scene& scene) {
   const BedSettings& b = *scene.bed;
   const std::string f = scene.path;
-  if (scene.growth.steps < 1) throw SceneError(f + ": [growth] steps: a bed needs at least 1 growth step");
+  if (b.lammps && scene.growth.steps != 0)
+    throw SceneError(f + ": [growth] steps: a bed from_lammps is grown already; set 0 (it settles for [settle] steps)");
+  if (!b.lammps && scene.growth.steps < 1)
+    throw SceneError(f + ": [growth] steps: a bed needs at least 1 growth step");
   // (impact scenes come here with [projectile] removed: prepare_bed)
   if (scene.impact.steps > 0 || scene.projectile)
     throw SceneError(f + ": [projectile]/[impact]: an impact needs both [projectile] and [impact] steps > 0; "
@@ -248,7 +251,7 @@ void BedRun::start_engine(std::optional<Checkpoint>& ck) {
       std::cerr << "impactdem: resuming " << out_->path().string() << " at step " << ck->counters.step << "/"
                 << total_ << "\n";
   } else {
-    engine_ = std::make_unique<BedEngine>(random_bed(bed_), config_);
+    engine_ = std::make_unique<BedEngine>(initial_bed(bed_), config_);
   }
 }
 
@@ -291,6 +294,12 @@ int BedRun::run() {
 
   try {
     std::int64_t step = engine_->counters().step;
+    // a bed from_lammps taken as it is (no growth, no settling): its list,
+    // forces and first sample all the same, for the report and the impact
+    if (total_ == 0 && !ck) {
+      enter_phase(*engine_, phases_.back(), bed_);
+      begin_phase(0, phases_.back());
+    }
     for (const BedPhase& phase : phases_) {
       if (phase.end == phase.begin || step >= phase.end) continue;
       enter_phase(*engine_, phase, bed_);

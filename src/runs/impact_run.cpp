@@ -138,6 +138,22 @@ PlacedProjectile place_projectile(const ProjectileSettings& ps, const BedSetting
   return placed;
 }
 
+// The projectile of a bed's from_lammps file (its atom of type 2) as it is
+// there: position, velocity, spin, size and density (docs/bed.md "A bed from
+// LAMMPS"); the start gap is its lowest point above h_s.
+PlacedProjectile lammps_projectile(const LammpsAtom& a, double h_s) {
+  PlacedProjectile placed;
+  Projectile& p = placed.body;
+  p.radius = 0.5 * a.diameter;
+  p.mass = sphere_mass_from_diameter(a.diameter, a.density);
+  p.inertia = sphere_inertia(p.mass, p.radius);
+  p.x = a.x;
+  p.v = a.v;
+  p.w = a.w;
+  placed.start_gap = a.x.z() - p.radius - h_s;
+  return placed;
+}
+
 // ---- The recording --------------------------------------------------------
 
 // What an impact writes while it runs: series.csv (kept in memory, with the
@@ -369,7 +385,9 @@ std::unique_ptr<BedEngine> start_impact(const Scene& scene, const SettledBed& se
   engine->resume(bed.history, bed.counters);
   enter_phase(*engine, impact_phase(scene, bed.counters.step), *scene.bed);
   r.surface_height = settled.summary.value("surface_height", 0.0);
-  const PlacedProjectile start = place_projectile(*scene.projectile, *scene.bed, *engine, r.surface_height);
+  const LammpsAtom* from_file = scene.bed->lammps_projectile();
+  const PlacedProjectile start = from_file ? lammps_projectile(*from_file, r.surface_height)
+                                           : place_projectile(*scene.projectile, *scene.bed, *engine, r.surface_height);
   r.projectile = start.body;
   r.start_position = start.body.x;
   r.start_gap = start.start_gap;
@@ -503,6 +521,14 @@ std::optional<std::string> bed_not_ready(const fs::path& bed_dir, const std::set
 }
 
 bool bed_ready(const fs::path& bed_dir) { return !bed_not_ready(bed_dir); }
+
+ImpactStart impact_start(const Scene& scene, const fs::path& bed_dir) {
+  const SettledBed settled = open_settled_bed(scene, bed_dir);
+  Checkpoint bed = read_checkpoint(bed_dir / "checkpoint.bin");
+  ImpactProgress r;
+  const std::unique_ptr<BedEngine> engine = start_impact(scene, settled, std::move(bed), engine_config(scene, 1), r);
+  return {engine->state(), engine->field().box, r.projectile};
+}
 
 int prepare_bed(const Scene& scene, const RunOptions& options) {
   Scene bed_scene = scene;

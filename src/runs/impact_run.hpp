@@ -7,6 +7,9 @@
 #include <set>
 #include <string>
 
+#include "engine/bed_state.hpp"
+#include "engine/periodic_box.hpp"
+#include "engine/projectile.hpp"
 #include "runs/run_options.hpp"
 #include "scene/scene.hpp"
 
@@ -44,5 +47,15 @@ int run_impact_from_bed(const Scene& scene, const std::filesystem::path& bed_dir
 // `impactdem run` on a scene with [projectile] and [impact]: the bed in
 // DIR/bed (prepared, resumed or reused), then the impact into DIR.
 int run_bed_and_impact(const Scene& scene, const RunOptions& options);
+
+// The scene's projectile as its impact on the settled bed of `bed_dir`
+// would start it (placed above the surface, or the from_lammps file's),
+// and that bed's final state: what `export-lammps --scene` writes.
+struct ImpactStart {
+  bed::BedState grains;
+  bed::PeriodicBox box;
+  bed::Projectile projectile;
+};
+ImpactStart impact_start(const Scene& scene, const std::filesystem::path& bed_dir);
 
 }  // namespace impactdem

@@ -3,6 +3,7 @@
 // place (docs/scenes.md). Filled by load_scene() from TOML; unknown keys, wrong
 // types and unphysical values are errors naming file, key and line.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "physics/contact_laws.hpp"
 #include "physics/contact_params.hpp"
 #include "physics/vec3.hpp"
+#include "scene/lammps_data.hpp"
 #include "schemes/integrator_method.hpp"
 
 namespace impactdem {
@@ -57,6 +59,14 @@ struct BedSettings {
   std::uint64_t seed = 1;
   double skin = 0.2e-3;              // Verlet-list skin [m]
   std::int64_t sort_every = 1;       // spatial sort every k-th neighbour-list build; 0 = never
+  // from_lammps: a bed made elsewhere (docs/bed.md "A bed from LAMMPS"): the
+  // file's absolute path and its atoms; count, radius (the largest grain's),
+  // density and size (the box) are then the file's.
+  std::string from_lammps;
+  std::shared_ptr<const LammpsData> lammps;
+  // The file's projectile (its atom of type 2), if it has one: the impact
+  // starts from it instead of placing the projectile above the bed.
+  const LammpsAtom* lammps_projectile() const;
 };
 
 struct PhaseSettings {

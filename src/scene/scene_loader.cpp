@@ -5,7 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -183,8 +185,53 @@ void read_array_of_tables(const toml::table& root, std::string_view key, const s
   }
 }
 
+// from_lammps relative to the scene file's directory, made absolute.
+std::string absolute_lammps_path(const std::string& path, const std::string& scene_file) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return std::filesystem::absolute(std::filesystem::path(scene_file).parent_path() / p).lexically_normal().string();
+}
+
+// [bed] from_lammps: the file read and checked, and the keys it decides
+// taken from it.
+void read_lammps_bed(const toml::table& t, TomlSection& s, BedSettings& b) {
+  for (const char* k : {"count", "radius", "density", "size", "seed"})
+    if (t.contains(k)) s.fail(k, "comes from the from_lammps file; remove it");
+  std::shared_ptr<LammpsData> d;
+  try {
+    d = std::make_shared<LammpsData>(read_lammps_data(b.from_lammps));
+  } catch (const std::runtime_error& e) {
+    s.fail("from_lammps", e.what());
+  }
+  if (d->lo[0] != 0.0 || d->lo[1] != 0.0 || d->lo[2] != 0.0)
+    s.fail("from_lammps", "the box must start at x = y = z = 0 (the floor is z = 0, the periods [0, L))");
+  double radius = 0.0, density = -1.0;
+  std::int64_t count = 0;
+  for (const LammpsAtom& a : d->atoms) {
+    if (a.type != 1) continue;
+    ++count;
+    radius = std::max(radius, 0.5 * a.diameter);
+    if (density >= 0.0 && a.density != density) s.fail("from_lammps", "the grains (type 1) must have one density");
+    density = a.density;
+  }
+  if (count == 0) s.fail("from_lammps", "the file has no grain (atom type 1)");
+  b.count = count;
+  b.radius = radius;
+  b.density = density;
+  b.size = Vec3(d->hi[0], d->hi[1], d->hi[2]);
+  b.lammps = std::move(d);
+}
+
 void read_bed(const toml::table& t, const std::string& file, BedSettings& b) {
   TomlSection s(t, "[bed]", file);
+  if (s.read("from_lammps", b.from_lammps)) {
+    b.from_lammps = absolute_lammps_path(b.from_lammps, file);
+    read_lammps_bed(t, s, b);
+    if (s.read("skin", b.skin)) s.check_positive("skin", b.skin);
+    if (s.read("sort_every", b.sort_every) && b.sort_every < 0) s.fail("sort_every", "must be ≥ 0");
+    s.finish();
+    return;
+  }
   s.require("count", b.count);
   if (b.count <= 0) s.fail("count", "must be > 0");
   if (s.read("radius", b.radius)) s.check_positive("radius", b.radius);
@@ -371,13 +418,38 @@ void read_rest(TomlSection& s, RestSettings& r) {
   if (s.read("rest_depth_window", r.depth_window)) s.check_positive("rest_depth_window", r.depth_window);
 }
 
+// A from_lammps file with a projectile (atom type 2): the impact starts from
+// it, so [projectile] takes none of the keys the file decides, and a scene
+// without an impact phase is refused rather than leave it out unsaid.
+void take_lammps_projectile(toml::table& root, const std::string& file, Scene& scene) {
+  const LammpsAtom* p = scene.bed ? scene.bed->lammps_projectile() : nullptr;
+  if (!p) return;
+  if (!scene.projectile || scene.impact.steps <= 0) {
+    const auto line = root["bed"]["from_lammps"].node()->source().begin.line;
+    throw SceneError(file + ":" + std::to_string(line) + ": [bed] from_lammps: the file has a projectile (atom " +
+                     std::to_string(p->id) + ", type 2): add [projectile] and [impact] steps, or remove it from the file");
+  }
+  TomlSection s(*root["projectile"].as_table(), "[projectile]", file);
+  for (const char* k : {"diameter", "density", "speed", "lateral_position"})
+    if (root["projectile"].as_table()->contains(k)) s.fail(k, "comes from the from_lammps file's projectile; remove it");
+  scene.projectile->diameter = p->diameter;
+  scene.projectile->density = p->density;
+  scene.projectile->speed = -p->v.z();
+}
+
 Scene build_scene(toml::table& root, const std::string& file, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(root, o, file);
   Scene scene;
   scene.path = file;
   {
+    // from_lammps absolute in the resolved scene, so that it names the same
+    // file wherever it is read back (a bed's run.json)
+    toml::table printed = root;
+    if (toml::table* bed = printed["bed"].as_table())
+      if (toml::node* f = bed->get("from_lammps"); f && f->is_string())
+        bed->insert_or_assign("from_lammps", absolute_lammps_path(f->as_string()->get(), file));
     std::ostringstream s;
-    print_table(s, root, "");
+    print_table(s, printed, "");
     scene.resolved_toml = s.str();
   }
   const auto& known = known_sections();
@@ -431,6 +503,8 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
     read_rest(s, scene.impact.rest);
     s.finish();
   }
+
+  take_lammps_projectile(root, file, scene);
 
   const SpringDashpotParams& sd = scene.law.spring_dashpot;
   if (scene.law.model == ContactModel::spring_dashpot && sd.tangential_damping > 0.0 && sd.mu > 0.0 &&
@@ -489,6 +563,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 Scene load_scene_from_string(const std::string& text, const std::string& name,
                              const std::vector<std::string>& overrides) {
   return parse_and_build(text, name, overrides);
+}
+
+const LammpsAtom* BedSettings::lammps_projectile() const {
+  if (!lammps) return nullptr;
+  for (const LammpsAtom& a : lammps->atoms)
+    if (a.type == 2) return &a;
+  return nullptr;
 }
 
 }  // namespace impactdem
