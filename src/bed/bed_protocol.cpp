@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bed/bed_random.hpp"
+#include "guards/overlap_guard.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/sphere.hpp"
 #include "physics/stability.hpp"
@@ -58,9 +59,10 @@ BedState random_bed(const BedSettings& bed) {
 }
 
 EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact, const Vec3& gravity,
-                           double dt, int threads) {
+                           double dt, int threads, const LawSelection& law) {
   EngineConfig c;
   c.field.contact = contact;
+  c.field.law = law;
   c.field.box.lx = bed.size.x();
   c.field.box.ly = bed.size.y();
   c.field.box.height = bed.size.z();
@@ -77,7 +79,7 @@ EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact,
 }
 
 EngineConfig engine_config(const Scene& scene, int threads) {
-  return engine_config(*scene.bed, scene.contact, scene.gravity, scene.integrator.dt, threads);
+  return engine_config(*scene.bed, scene.contact, scene.gravity, scene.integrator.dt, threads, scene.law);
 }
 
 void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& bed) {
@@ -87,6 +89,7 @@ void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& be
     BedState& s = engine.mutable_state();
     std::fill(s.lid_spring.begin(), s.lid_spring.end(), Vec3::Zero());
     std::fill(s.lid_touch.begin(), s.lid_touch.end(), 0);
+    std::fill(s.lid_max_overlap.begin(), s.lid_max_overlap.end(), 0.0);
   }
   f.lid_on = phase.lid;
   engine.set_field(f);
@@ -96,6 +99,34 @@ void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& be
   g.steps = phase.end - phase.begin;
   g.target = bed.radius;
   engine.set_growth(g);
+}
+
+std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, const LawSelection& law,
+                                double dt, bool allow_unstable) {
+  if (law.model == ContactModel::paper) return check_bed_time_step(bed, contact, dt, allow_unstable);
+  // The stiffest contact a bed can form (physics/contact_laws.hpp): the
+  // lightest m* (grain–grain, m/2), the largest R* (a grain on a wall, R)
+  // and, for a law stiffening with overlap (Hertz), the deepest overlap the
+  // per-step guard lets through, overlap_limit(R) (guards/overlap_guard.hpp).
+  const double m = sphere_mass(bed.radius, bed.density);
+  const StiffestContact stiffest{closed_form::effective_mass(m, m), bed.radius, overlap_limit(bed.radius)};
+  const StabilityLimit lim = law_stability_limit(contact, law, stiffest);
+  std::ostringstream s;
+  if (dt > lim.dt_critical) {
+    s << "[integrator] dt = " << dt << " s is above the stability limit of velocity Verlet for this bed with [contact] "
+      << "model = \"" << to_string(law.model) << "\": dt_crit = 2/omega_max = " << lim.dt_critical << " s ("
+      << lim.mode << "; grain-grain m* = " << m / 2 << " kg, R* = " << bed.radius
+      << " m, overlap = " << stiffest.deepest_overlap << " m, the guard's limit); a safe value is " << lim.dt_safe
+      << " s";
+    if (!allow_unstable) throw StabilityError(s.str() + " (or set [integrator] allow_unstable_dt = true)");
+    return "warning: " + s.str() + "; running anyway (allow_unstable_dt)";
+  }
+  if (dt > lim.dt_safe) {
+    // the period 2π/ω_max of the stiffest mode
+    s << "note: dt = " << dt << " s is stable (dt_crit = " << lim.dt_critical << " s, " << lim.mode
+      << ") but coarse: " << 2.0 * std::numbers::pi / lim.omega_max / dt << " steps per period of the stiffest mode";
+  }
+  return s.str();
 }
 
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,

@@ -33,7 +33,7 @@ BedState random_bed(const BedSettings& bed);
 // Engine settings of a bed scene (contact law, box, Δt, skin, threads).
 EngineConfig engine_config(const Scene& scene, int threads);
 EngineConfig engine_config(const BedSettings& bed, const ContactParams& contact, const Vec3& gravity,
-                           double dt, int threads);
+                           double dt, int threads, const LawSelection& law = {});
 
 // Switches the engine to `phase` (gravity, lid, growth schedule). A lid
 // that goes away takes its springs with it.
@@ -44,5 +44,9 @@ void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& be
 // allowed; returns a note when Δt is stable but coarse (empty otherwise).
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,
                                 bool allow_unstable);
+// The same for the law `law` (the paper's: the call above): Δt_crit of its
+// stiffest mode (the law's `stability`) at the stiffest contact of a bed.
+std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, const LawSelection& law,
+                                double dt, bool allow_unstable);
 
 }  // namespace impactdem::bed

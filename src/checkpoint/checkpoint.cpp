@@ -57,6 +57,21 @@ void visit_payload(Io& io, C& c) {
   io.field(c.phase);
 }
 
+// After the payload, only for a law that keeps a plastic state per contact
+// (ξ_m, physics/contact_laws.hpp; Walton–Braun): the history's ξ_m beside
+// its springs and the walls' ξ_m per particle. Absent for every other law,
+// so their checkpoints are the bytes of format 2 without it; a reader takes
+// it when the payload goes on after the phase section.
+template <class Io, class C>
+void visit_plastic_state(Io& io, C& c) {
+  io.field(c.history.max_overlap);
+  io.field(c.state.floor_max_overlap);
+  io.field(c.state.lid_max_overlap);
+}
+
+template <class C>
+bool has_plastic_state(const C& c) { return !c.state.floor_max_overlap.empty(); }
+
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
   s << std::hex << v;
@@ -69,6 +84,7 @@ void encode(std::ostream& out, const CheckpointView& c) {
   HashSink payload;
   Writer<HashSink> hashing(payload);
   visit_payload(hashing, c);
+  if (has_plastic_state(c)) visit_plastic_state(hashing, c);
   StreamSink sink{out};
   Writer<StreamSink> w(sink);
   w.raw(kMagic, kMagicSize);
@@ -82,6 +98,7 @@ void encode(std::ostream& out, const CheckpointView& c) {
   w.field<std::uint64_t>(payload.size);
   w.field(payload.hash);
   visit_payload(w, c);
+  if (has_plastic_state(c)) visit_plastic_state(w, c);
 }
 
 // Ids are a permutation of 0…n−1 (the engine indexes by id), and the
@@ -137,6 +154,15 @@ void check_consistent(Checkpoint& c, const Reader& r) {
     if (m != n) r.fail("per-particle arrays of different lengths");
   if (c.history.offset.size() != n + 1 || c.history.spring.size() != c.history.partner_id.size())
     r.fail("contact history does not match the particle count");
+  if (has_plastic_state(c) &&
+      (c.history.max_overlap.size() != c.history.partner_id.size() || s.floor_max_overlap.size() != n ||
+       s.lid_max_overlap.size() != n))
+    r.fail("the contacts' plastic state does not match the history or the particle count");
+  auto non_negative = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double e) { return std::isfinite(e) && e >= 0.0; });
+  };
+  if (!non_negative(c.history.max_overlap) || !non_negative(s.floor_max_overlap) || !non_negative(s.lid_max_overlap))
+    r.fail("a contact's largest overlap is negative or not finite");
   check_ids_and_history(c, r);
   check_values(c, r);
   if (c.kind != kBedKind && c.kind != kImpactKind) r.fail("unknown kind '" + c.kind + "'");
@@ -181,6 +207,7 @@ Checkpoint decode_checkpoint(const std::string& b, const std::string& where) {
   if (size != b.size() - r.pos()) r.fail("the file is truncated or has trailing bytes");
   if (fnv1a(b.data() + r.pos(), size) != sum) r.fail("checksum mismatch (the file is corrupt)");
   visit_payload(r, c);
+  if (!r.at_end()) visit_plastic_state(r, c);
   if (!r.at_end()) r.fail("the payload has trailing bytes");
   check_consistent(c, r);
   c.state.update_index_of_id();

@@ -31,7 +31,10 @@
 namespace impactdem::bed {
 
 // 2: the header gained the kind and the physics-relevant build options, the
-// payload the phase section (impact checkpoints).
+// payload the phase section (impact checkpoints). A law with a plastic state
+// per contact (Walton–Braun's ξ_m) appends it after the phase section
+// (checkpoint.cpp, visit_plastic_state); the other laws' checkpoints have
+// no such section.
 inline constexpr std::uint32_t kCheckpointFormat = 2;
 inline const std::string kBedKind = "bed";
 inline const std::string kImpactKind = "impact";

@@ -12,8 +12,16 @@
 namespace impactdem::bed {
 
 BedEngine::BedEngine(BedState state, const EngineConfig& config)
-    : state_(std::move(state)), config_(config), kernel_(resolve_pair_kernel(config.pair_kernel)) {
+    : state_(std::move(state)), config_(config),
+      kernel_(resolve_pair_kernel(config.pair_kernel, config.field.law.model)) {
   if (config_.threads < 1) config_.threads = 1;
+  // a law's plastic state ξ_m per contact, where it keeps one (zero: no contact)
+  const bool plastic = law_keeps_max_overlap(config_.field.law);
+  list_.keeps_max_overlap = plastic;
+  for (auto* a : {&state_.floor_max_overlap, &state_.lid_max_overlap}) {
+    if (!plastic) a->clear();
+    else if (a->size() != static_cast<std::size_t>(state_.size())) a->assign(state_.size(), 0.0);
+  }
   state_.set_time_step(config_.dt);
   state_.update_index_of_id();
   state_.prefer_huge_pages();

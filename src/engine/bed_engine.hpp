@@ -52,8 +52,9 @@ struct EngineConfig {
   double max_radius = 1e-3;  // largest radius any grain reaches: cutoff = 2 R_max + skin
   int threads = 1;
   int sort_every = 1;        // spatial sort every k-th list build; 0 = never
-  // The pair kernel (engine/pair_kernel.hpp): "auto" or a kernel name.
-  // Every kernel gives the same bits; this only chooses the speed.
+  // The pair kernel (engine/pair_kernel.hpp): "auto" or a kernel name,
+  // instantiated for the law field.law.model. Every kernel gives the same
+  // bits; this only chooses the speed.
   std::string pair_kernel = "auto";
 };
 

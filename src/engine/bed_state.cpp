@@ -59,6 +59,8 @@ void BedState::permute(const std::vector<Index>& order, int threads) {
   permute_array(lid_spring, order, threads);
   permute_array(floor_touch, order, threads);
   permute_array(lid_touch, order, threads);
+  permute_array(floor_max_overlap, order, threads);  // (empty unless the law keeps ξ_m)
+  permute_array(lid_max_overlap, order, threads);
   permute_array(kick_v, order, threads);
   permute_array(kick_w, order, threads);
   update_index_of_id();
@@ -67,7 +69,7 @@ void BedState::permute(const std::vector<Index>& order, int threads) {
 void BedState::prefer_huge_pages() {
   rehome_huge(id);
   for (auto* a : {&x, &v, &w, &f, &t, &x_ref, &floor_spring, &lid_spring}) rehome_huge(*a);
-  for (auto* a : {&radius, &mass, &inertia, &kick_v, &kick_w}) rehome_huge(*a);
+  for (auto* a : {&radius, &mass, &inertia, &kick_v, &kick_w, &floor_max_overlap, &lid_max_overlap}) rehome_huge(*a);
   rehome_huge(floor_touch);
   rehome_huge(lid_touch);
   rehome_huge(index_of_id);
@@ -93,7 +95,7 @@ void BedState::update_index_of_id() {
 std::size_t BedState::bytes() const {
   return held(id) + held(x) + held(v) + held(w) + held(f) + held(t) + held(radius) + held(mass) +
          held(inertia) + held(x_ref) + held(floor_spring) + held(lid_spring) + held(floor_touch) +
-         held(lid_touch) + held(kick_v) + held(kick_w) + held(index_of_id);
+         held(lid_touch) + held(floor_max_overlap) + held(lid_max_overlap) + held(kick_v) + held(kick_w) + held(index_of_id);
 }
 
 }  // namespace impactdem::bed

@@ -30,6 +30,9 @@ struct BedState {
   // that says whether the particle touched that wall at the last evaluation.
   std::vector<Vec3> floor_spring, lid_spring;
   std::vector<std::uint8_t> floor_touch, lid_touch;
+  // ξ_m of each wall contact [m] (0 when not touching), only for a law that
+  // keeps it (physics/contact_laws.hpp; Walton–Braun): empty otherwise.
+  std::vector<double> floor_max_overlap, lid_max_overlap;
   // Derived, not state: Δt/(2m), Δt/(2I) for the half kicks; id → index.
   std::vector<double> kick_v, kick_w;
   std::vector<Index> index_of_id;

@@ -63,7 +63,7 @@ struct PassContext {
       : list(list), view(pair_slots(s, list, field, out)), force_sum(s, list, out, field, settings.dt_spring),
         kick_drift(s, field, settings.finish.dt, settings.finish.new_radius),
         finish_particles(finish_particles_for_this_cpu()), drift(settings.finish.drift), kernel(settings.kernel),
-        contact(field.contact), dt_spring(settings.dt_spring), particles(s.size()), slots(list.padded_slots()),
+        contact(field.contact), law(field.law), dt_spring(settings.dt_spring), particles(s.size()), slots(list.padded_slots()),
         chunk(std::max<Index>(1, settings.chunk)), padding_reads(static_cast<Index>(list.pairs()) < slots ? 0 : -1),
         tails(settings.threads) {}
   const NeighborList& list;
@@ -74,6 +74,7 @@ struct PassContext {
   const bool drift;
   const PairKernel kernel;
   const ContactParams& contact;
+  const LawSelection& law;
   const double dt_spring;
   const Index particles, slots;
   const Index chunk;  // particles per kernel call
@@ -133,7 +134,7 @@ class ThreadSweep {
 
  private:
   void evaluate(Index from, Index to) {
-    if (to > from) deepest_ = std::max(deepest_, pass_.kernel(pass_.view, from, to, pass_.contact, pass_.dt_spring));
+    if (to > from) deepest_ = std::max(deepest_, pass_.kernel(pass_.view, from, to, pass_.contact, pass_.law, pass_.dt_spring));
   }
   // particles [from, to), or listed[from..to), finished (particle_finish.hpp)
   void finish(const Index* listed, Index from, Index to) {

@@ -83,6 +83,7 @@ Index NeighborList::lay_out_rows(Index n) {
   // list's size drifts by a few slots from build to build)
   for (auto* a : {&owner, &partner}) reserve_huge(*a, padded, padded / 8);
   for (auto& component : spring) reserve_huge(component, padded, padded / 8);
+  if (keeps_max_overlap) reserve_huge(max_overlap, padded, padded / 8);
   reserve_huge(touching, padded, padded / 8);
   reserve_huge(incoming, static_cast<std::size_t>(total), static_cast<std::size_t>(total) / 8);
   return padded;
@@ -114,6 +115,8 @@ void NeighborList::fill_slots(const std::vector<Index>& id, Index padded, int ra
   }
   max_span_ = span;
   for (auto& component : spring) component.assign(padded, 0.0);
+  if (keeps_max_overlap) max_overlap.assign(padded, 0.0);
+  else max_overlap.clear();
   touching.assign(padded, 0);
 }
 
@@ -144,12 +147,14 @@ ContactHistory NeighborList::history(const std::vector<Index>& id) const {
   for (Index k = 0; k < n; ++k) h.offset[k + 1] += h.offset[k];
   h.partner_id.resize(h.offset[n]);
   h.spring.resize(h.offset[n]);
+  if (!max_overlap.empty()) h.max_overlap.resize(h.offset[n]);
   std::vector<Index> fill(h.offset.begin(), h.offset.end() - 1);
   for (Index p = 0; p < real; ++p) {
     if (!touching[p]) continue;
     const Index q = fill[id[owner[p]]]++;
     h.partner_id[q] = id[partner[p]];
     h.spring[q] = spring_at(p);
+    if (!max_overlap.empty()) h.max_overlap[q] = max_overlap[p];
   }
   return h;
 }
@@ -164,6 +169,7 @@ std::size_t NeighborList::restore(const ContactHistory& h, const std::vector<Ind
       for (Index q = h.offset[oid]; q < h.offset[oid + 1]; ++q) {
         if (h.partner_id[q] == pid) {
           for (int d = 0; d < 3; ++d) spring[d][p] = h.spring[q][d];
+          if (!max_overlap.empty() && !h.max_overlap.empty()) max_overlap[p] = h.max_overlap[q];
           touching[p] = 1;
           ++found;
           break;
@@ -180,6 +186,7 @@ std::size_t NeighborList::bytes() const {
                       sizeof(Index) +
                   touching.capacity();
   for (const auto& component : spring) b += component.capacity() * sizeof(double);
+  b += max_overlap.capacity() * sizeof(double);
   for (const auto& s : scratch_) b += s.capacity() * sizeof(Index);
   return b;
 }

@@ -17,6 +17,9 @@
 //                the two that is not k)
 //   spring[d][p] component d of the tangential spring ξ_s of the contact
 //                (i = owner), the history; zero when not touching
+//   max_overlap[p]  ξ_m of the contact (the law's plastic state), only for a
+//                law that keeps it (keeps_max_overlap; Walton–Braun): else
+//                empty; zero when not touching
 //   touching[p]  1 if the pair was in contact at the last force evaluation
 // The per-slot arrays are padded to a whole number of kSlotBlock slots with
 // self-pairs (owner = partner = 0: distance 0, never a contact) so the pair
@@ -38,12 +41,13 @@
 namespace impactdem::bed {
 
 // Contact history by particle id, independent of indices: for each owner id
-// the (partner id, spring) of every pair that was touching. It is what a
-// rebuild, a spatial sort and a checkpoint carry.
+// the (partner id, spring, ξ_m) of every pair that was touching. It is what
+// a rebuild, a spatial sort and a checkpoint carry.
 struct ContactHistory {
   std::vector<Index> offset;      // by owner id, size N+1
   std::vector<Index> partner_id;
   std::vector<Vec3> spring;
+  std::vector<double> max_overlap;  // ξ_m [m] beside each spring, or empty (a law without it)
   std::size_t size() const { return partner_id.size(); }
 };
 
@@ -73,9 +77,11 @@ class NeighborList {
   std::size_t bytes() const;
 
   double cutoff = 0.0;
+  bool keeps_max_overlap = false;  // the law keeps ξ_m per contact (set before build)
   std::vector<Index> offset;  // owners()+1 (rows, by index)
   std::vector<Index> owner, partner;
   std::array<std::vector<double>, 3> spring;
+  std::vector<double> max_overlap;
   std::vector<std::uint8_t> touching;
   std::vector<Index> incoming_offset;  // owners()+1
   std::vector<Index> incoming;         // slots, by the higher-index particle

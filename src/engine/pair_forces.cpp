@@ -39,6 +39,8 @@ PairSlots pair_slots(const BedState& s, NeighborList& list, const ForceField& fi
   v.v = s.v.data()->data();
   v.w = s.w.data()->data();
   v.radius = s.radius.data();
+  v.mass = s.mass.data();
+  v.max_overlap = list.max_overlap.empty() ? nullptr : list.max_overlap.data();
   v.lx = field.box.lx;
   v.ly = field.box.ly;
   v.touching = list.touching.data();
@@ -64,7 +66,7 @@ double evaluate_pairs(const BedState& s, NeighborList& list, const ForceField& f
     const auto block_start = [&](Index i) { return list.offset[i] / NeighborList::kSlotBlock * NeighborList::kSlotBlock; };
     const std::int64_t begin = mine.begin == 0 ? 0 : block_start(mine.begin);
     const std::int64_t end = mine.end == n ? slots : block_start(mine.end);
-    if (end > begin) deepest = kernel(v, begin, end, field.contact, dt_spring);
+    if (end > begin) deepest = kernel(v, begin, end, field.contact, field.law, dt_spring);
   }
   return deepest;
 }

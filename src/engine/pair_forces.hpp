@@ -31,12 +31,14 @@
 #include "engine/pair_kernel.hpp"
 #include "engine/periodic_box.hpp"
 #include "engine/wall_forces.hpp"
+#include "physics/contact_laws.hpp"
 #include "physics/contact_params.hpp"
 
 namespace impactdem::bed {
 
 struct ForceField {
-  ContactParams contact;
+  ContactParams contact;  // the paper law's parameters
+  LawSelection law;       // the contact law (model) and the other laws' parameters (physics/contact_laws.hpp)
   PeriodicBox box;
   Vec3 gravity = Vec3(0.0, 0.0, -9.8);
   bool gravity_on = false;
@@ -99,7 +101,9 @@ class ParticleForceSum {
                    double dt_spring)
       : x_(s.x.data()), v_(s.v.data()), w_(s.w.data()), f_(s.f.data()), t_(s.t.data()), radius_(s.radius.data()),
         floor_spring_(s.floor_spring.data()), lid_spring_(s.lid_spring.data()), floor_touch_(s.floor_touch.data()),
-        lid_touch_(s.lid_touch.data()), contact_(&field.contact), floor_on_(field.floor_on), lid_on_(field.lid_on),
+        lid_touch_(s.lid_touch.data()), mass_(s.mass.data()), floor_max_overlap_(optional_data(s.floor_max_overlap)),
+        lid_max_overlap_(optional_data(s.lid_max_overlap)), contact_(&field.contact), law_(&field.law),
+        paper_(field.law.model == ContactModel::paper), floor_on_(field.floor_on), lid_on_(field.lid_on),
         floor_(floor_wall()), lid_(lid_wall(field.box.height)), dt_(dt_spring), offset_(list.offset.data()),
         in_offset_(list.incoming_offset.data()), incoming_(list.incoming.data()), slot_(pf.slot.data()) {}
 
@@ -117,8 +121,8 @@ class ParticleForceSum {
     const double ri = radius_[i];
     // the floor only when near it or still touching (add_wall_contact's own test, inlined)
     if (floor_on_ && (xi.z() < ri || floor_touch_[i]))
-      add_wall_contact(*contact_, floor_, xi, ri, v_[i], w_[i], dt_, floor_spring_[i], floor_touch_[i], fw, tw);
-    if (lid_on_) add_wall_contact(*contact_, lid_, xi, ri, v_[i], w_[i], dt_, lid_spring_[i], lid_touch_[i], fw, tw);
+      wall_contact(floor_, i, floor_spring_[i], floor_max_overlap_, floor_touch_[i], fw, tw);
+    if (lid_on_) wall_contact(lid_, i, lid_spring_[i], lid_max_overlap_, lid_touch_[i], fw, tw);
     // whole records (the padding element is 0 and unused): vector adds
     Sums own, other;
     for (Index q = offset_[i]; q < offset_[i + 1]; ++q) own.add(slot_[q]);  // stored with i: F on i
@@ -137,12 +141,32 @@ class ParticleForceSum {
   }
 
  private:
+  static double* optional_data(std::vector<double>& a) { return a.empty() ? nullptr : a.data(); }
+  // One wall contact of particle i with the scene's law: the paper's
+  // inline, another law's out of line (wall_forces.hpp); ξ_m only where the
+  // law keeps it (`max_overlap` non-null).
+  inline __attribute__((always_inline)) void wall_contact(const FlatWall& wall, Index i, Vec3& spring,
+                                                          double* max_overlap, std::uint8_t& touch, Vec3& f,
+                                                          Vec3& t) const {
+    if (paper_) {
+      add_wall_contact(*contact_, wall, x_[i], radius_[i], v_[i], w_[i], dt_, spring, touch, f, t);
+    } else {
+      const WallBody body{x_[i], radius_[i], mass_[i], v_[i], w_[i]};
+      add_wall_contact(*contact_, *law_, wall, body, dt_, spring, max_overlap ? &max_overlap[i] : nullptr, touch,
+                       f, t);
+    }
+  }
+
   const Vec3 *x_, *v_, *w_;
   Vec3 *f_, *t_;
   const double* radius_;
   Vec3 *floor_spring_, *lid_spring_;
   std::uint8_t *floor_touch_, *lid_touch_;
+  const double* mass_;
+  double *floor_max_overlap_, *lid_max_overlap_;  // null unless the law keeps ξ_m
   const ContactParams* contact_;
+  const LawSelection* law_;
+  bool paper_;  // the law is the paper's
   bool floor_on_, lid_on_;
   FlatWall floor_, lid_;
   double dt_;

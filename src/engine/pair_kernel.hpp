@@ -5,10 +5,14 @@
 // every slot — touching or not, no filter and no compaction — and writes
 // the slot's results into its record (SlotResult), zero where the pair does not
 // touch; each particle then sums its slots (engine/pair_forces.hpp). The
-// kernel is the foundation's evaluator (physics/contact_force.hpp)
-// instantiated on a SIMD type — no second copy of the law — and gives
+// kernel is the scene's contact law (physics/contact_laws.hpp: the paper's
+// evaluator, physics/contact_force.hpp, or a law unit's evaluate<T>)
+// instantiated on a SIMD type — no second copy of any law — and gives
 // bitwise the same results on every instruction set, lane by lane
-// (simd/lanes.hpp), so the choice below never changes a trajectory.
+// (simd/lanes.hpp), so the choice below never changes a trajectory. Each
+// kernel is compiled once per law (compile-time dispatch: the paper's
+// instantiation reads no masses and no plastic state); the law picks the
+// instantiation when the engine resolves its kernel.
 //
 // Kernels (pair_kernel_*.cpp):
 //   scalar   T = double, one slot at a time (the reference)
@@ -25,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/contact_laws.hpp"
 #include "physics/contact_params.hpp"
 
 namespace impactdem::bed {
@@ -52,44 +57,52 @@ struct PairSlots {
   const double* v = nullptr;              // velocities [m/s]
   const double* w = nullptr;              // angular velocities [1/s]
   const double* radius = nullptr;         // [m]
+  const double* mass = nullptr;           // [kg] (m* of the laws other than the paper's)
   double lx = 0.0, ly = 0.0;              // periods of the box [m] (minimum image)
   double* spring[3] = {};                 // in: ξ_s (history); out: updated, 0 where not touching
+  double* max_overlap = nullptr;          // in/out: ξ_m (laws that keep it, e.g. Walton–Braun), 0 where not touching
   std::uint8_t* touching = nullptr;       // out: 1 if ξ_n > 0 (and |x_ij| > 0)
   SlotResult* result = nullptr;           // out: F and u of each slot
 };
 
-// Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock.
+// Evaluates slots [begin, end); both multiples of NeighborList::kSlotBlock,
+// with the law the kernel was resolved for: `paper` are the paper law's
+// parameters, `law` the other laws' (only the resolved law's are read).
 // Returns the largest overlap ξ_n of a touching slot [m] (0 if none).
-using PairKernel = double (*)(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                              double dt);
+using PairKernel = double (*)(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& paper,
+                              const LawSelection& law, double dt);
 
 struct PairKernelInfo {
   std::string name;
   PairKernel run = nullptr;
   int lanes = 1;
+  ContactModel model = ContactModel::paper;  // the law `run` evaluates
 };
 
-// The kernels this build has and this CPU can run, narrowest first.
-std::vector<PairKernelInfo> available_pair_kernels();
+// The kernels this build has and this CPU can run, narrowest first, for
+// the law `model`.
+std::vector<PairKernelInfo> available_pair_kernels(ContactModel model = ContactModel::paper);
 // The named kernel; throws (naming the available ones) if this build or CPU
 // has no such kernel.
-PairKernelInfo find_pair_kernel(const std::string& name);
+PairKernelInfo find_pair_kernel(const std::string& name, ContactModel model = ContactModel::paper);
 // "auto" (see above) or a kernel name → the kernel.
-PairKernelInfo resolve_pair_kernel(const std::string& choice);
+PairKernelInfo resolve_pair_kernel(const std::string& choice, ContactModel model = ContactModel::paper);
 // "auto, scalar, base, ..." — for messages.
 std::string pair_kernel_names();
-// Runs one named kernel (returns its largest overlap); throws if it is not available.
+// Runs one named kernel of the paper law (returns its largest overlap);
+// throws if it is not available.
 double evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
                       const ContactParams& p, double dt);
+// The same for the law law.model.
+double evaluate_slots(const std::string& kernel, const PairSlots& s, std::int64_t begin, std::int64_t end,
+                      const ContactParams& paper, const LawSelection& law, double dt);
 
-// The instantiations, one per translation unit (pair_kernel_*.cpp).
-double pair_kernel_scalar(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                          double dt);
-double pair_kernel_base(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
+// Each translation unit's instantiation for a law (pair_kernel_*.cpp).
+PairKernel pair_kernel_scalar(ContactModel model);
+PairKernel pair_kernel_base(ContactModel model);
 #if defined(IMPACTDEM_X86_KERNELS)
-double pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt);
-double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                          double dt);
+PairKernel pair_kernel_avx2(ContactModel model);
+PairKernel pair_kernel_avx512(ContactModel model);
 #endif
 
 }  // namespace impactdem::bed

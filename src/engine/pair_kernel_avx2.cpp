@@ -46,9 +46,7 @@ struct Gather4 : SlotGather<Lanes4> {
   }
 };
 
-double pair_kernel_avx2(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p, double dt) {
-  return evaluate_slot_range<Lanes4, Gather4>(s, begin, end, p, dt);
-}
+PairKernel pair_kernel_avx2(ContactModel model) { return SlotRangeKernels<Lanes4, Gather4>::for_model(model); }
 #endif
 
 }  // namespace impactdem::bed

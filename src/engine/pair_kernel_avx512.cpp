@@ -69,9 +69,8 @@ struct Gather8 {
   }
 };
 
-double pair_kernel_avx512(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& p,
-                          double dt) {
-  return evaluate_slot_range<InterleavedPair<Lanes8>, InterleavedPairGather<Lanes8, Gather8>>(s, begin, end, p, dt);
+PairKernel pair_kernel_avx512(ContactModel model) {
+  return SlotRangeKernels<InterleavedPair<Lanes8>, InterleavedPairGather<Lanes8, Gather8>>::for_model(model);
 }
 #endif
 

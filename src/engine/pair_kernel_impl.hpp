@@ -1,13 +1,17 @@
 #pragma once
-// The body of every pair kernel: contact_force.hpp's evaluator on a scalar
-// type T (double or a std::experimental::simd of doubles), over neighbour-
-// list slots in steps of W = lanes(T). Included only by pair_kernel_*.cpp,
-// each built with its own instruction-set flags.
+// The body of every pair kernel: a contact law's evaluator (the paper's,
+// contact_force.hpp, or a law unit's, physics/contact_laws.hpp) on a
+// scalar type T (double or a std::experimental::simd of doubles), over
+// neighbour-list slots in steps of W = lanes(T). Included only by
+// pair_kernel_*.cpp, each built with its own instruction-set flags.
 #include <cstdint>
+#include <type_traits>
 
 #include "engine/pair_kernel.hpp"
 #include "engine/periodic_box.hpp"
 #include "physics/contact_force.hpp"
+#include "physics/contact_history.hpp"
+#include "physics/contact_laws.hpp"
 #include "physics/contact_kinematics.hpp"
 #include "simd/interleaved_pair.hpp"
 #include "simd/lanes.hpp"
@@ -114,17 +118,41 @@ template <class V, class G> struct InterleavedPairGather {
   }
 };
 
+// One slot's law on lanes T: the paper's evaluator on the spring alone (its
+// operations as before the family existed); another law's evaluate<T> with
+// m* and R* of the pair (physics/contact_history.hpp) and the history
+// (spring, and ξ_m where the law keeps it: loaded from and stored to
+// s.max_overlap, 0 where not touching). `in`: the slot touches.
+template <class Law, class T, class G>
+IMPACTDEM_LANES_INLINE ContactForceT<T> evaluate_slot_law(const PairSlots& s, std::int64_t c, const std::int32_t* i,
+                                                          const std::int32_t* j, const T& ri, const T& rj,
+                                                          const Kinematics<T>& k, const Mask<T>& in,
+                                                          const typename Law::Params& p, V3<T>& spring, const T& dt) {
+  if constexpr (std::is_same_v<Law, PaperLaw>) {
+    return evaluate_contact(p, k, spring, dt);
+  } else {
+    using IO = LaneIO<T>;
+    const PairScaleT<T> scale = pair_scale(G::one(s.mass, i), G::one(s.mass, j), ri, rj);
+    ContactHistoryT<T> h{spring, T(0.0)};
+    if constexpr (Law::keeps_max_overlap) h.max_overlap = IO::load(s.max_overlap + c);
+    const ContactForceT<T> f = Law::evaluate(p, k, scale, h, dt);
+    spring = h.spring;
+    if constexpr (Law::keeps_max_overlap) IO::store(select(in, h.max_overlap, T(0.0)), s.max_overlap + c);
+    return f;
+  }
+}
+
 // Slots [begin, end): x_ij = x_i − x_j of the nearest images, the
-// kinematics, the evaluator; a slot touches when ξ_n > 0 and |x_ij| > 0 (a
+// kinematics, the law's evaluator; a slot touches when ξ_n > 0 and |x_ij| > 0 (a
 // padding self-pair has |x_ij| = 0). Outside contact every output is 0 and
-// the spring is deleted (docs/model.md "Tangential force"). The force is
+// the history is deleted (docs/model.md "Tangential force"). The force is
 // stored as s F_i with s = G::row_sign: the force on the slot's lower-index
 // particle (×(±1) is exact, so it is the evaluator's F_i or −F_i bit for bit).
 // Returns the largest ξ_n of a touching slot (0 if none) for the engine's
 // per-step overlap guard: one max per W slots, on values already in registers.
-template <class T, class G = SlotGather<T>>
+template <class Law, class T, class G = SlotGather<T>>
 IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64_t begin, std::int64_t end,
-                                                const ContactParams& p, double dt) {
+                                                const typename Law::Params& p, double dt) {
   using IO = LaneIO<T>;
   const auto load3 = [](double* const (&a)[3], std::int64_t c) {
     return V3<T>{IO::load(a[0] + c), IO::load(a[1] + c), IO::load(a[2] + c)};
@@ -141,12 +169,12 @@ IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64
     const std::int32_t* j = s.partner + c;
     const V3<T> xi = G::three(s.x, i), xj = G::three(s.x, j);
     const V3<T> dx{min_image(xi.x - xj.x, s.lx), min_image(xi.y - xj.y, s.ly), xi.z - xj.z};
-    const Kinematics<T> k = sphere_sphere_kinematics(dx, G::one(s.radius, i), G::one(s.radius, j),
-                                                     G::three(s.v, i), G::three(s.v, j), G::three(s.w, i),
-                                                     G::three(s.w, j));
-    V3<T> spring = load3(s.spring, c);
-    const ContactForceT<T> f = evaluate_contact(p, k, spring, T(dt));
+    const T ri = G::one(s.radius, i), rj = G::one(s.radius, j);
+    const Kinematics<T> k =
+        sphere_sphere_kinematics(dx, ri, rj, G::three(s.v, i), G::three(s.v, j), G::three(s.w, i), G::three(s.w, j));
     const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
+    V3<T> spring = load3(s.spring, c);
+    const ContactForceT<T> f = evaluate_slot_law<Law, T, G>(s, c, i, j, ri, rj, k, in, p, spring, T(dt));
     store3(select(in, spring, none), s.spring, c);
     G::store_results(select(in, G::row_sign(i, j) * f.force_i, none), select(in, f.n_cross_fs, none), s.result + c);
     G::store_flags(in, s.touching + c);
@@ -154,5 +182,25 @@ IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64
   }
   return lane_hmax(deepest);
 }
+
+// The kernels of one lane type: run<Law> has the PairKernel signature;
+// for_model picks the instantiation of a law (the one switch on the model).
+template <class T, class G = SlotGather<T>>
+struct SlotRangeKernels {
+  template <class Law>
+  static double run(const PairSlots& s, std::int64_t begin, std::int64_t end, const ContactParams& paper,
+                    const LawSelection& law, double dt) {
+    return evaluate_slot_range<Law, T, G>(s, begin, end, law_params<Law>(paper, law), dt);
+  }
+  static PairKernel for_model(ContactModel model) {
+    switch (model) {
+      case ContactModel::spring_dashpot: return &run<SpringDashpotLaw>;
+      case ContactModel::hertz_mindlin: return &run<HertzMindlinLaw>;
+      case ContactModel::walton_braun: return &run<WaltonBraunLaw>;
+      case ContactModel::paper: break;
+    }
+    return &run<PaperLaw>;
+  }
+};
 
 }  // namespace impactdem::bed

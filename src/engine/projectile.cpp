@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 
 #include "engine/bed_engine.hpp"
 #include "engine/wall_forces.hpp"
 #include "physics/contact_force.hpp"
 #include "physics/contact_kinematics.hpp"
+#include "physics/contact_laws.hpp"
 
 namespace impactdem::bed {
 
@@ -21,6 +23,8 @@ void build_projectile_candidates(Projectile& p, const BedState& s, const Periodi
   // Old history by id (ascending ids: merge).
   const std::vector<Index> old_id = p.candidate_id;
   const std::vector<Vec3> old_spring = p.spring;
+  std::vector<double> old_max = p.max_overlap;
+  old_max.resize(old_id.size(), 0.0);  // (a projectile restored without ξ_m: none)
   const std::vector<std::uint8_t> old_touch = p.touching;
   std::vector<Index> ids;
   const Index n = s.size();
@@ -33,6 +37,7 @@ void build_projectile_candidates(Projectile& p, const BedState& s, const Periodi
   p.candidate_id = ids;
   p.candidate_index.resize(ids.size());
   p.spring.assign(ids.size(), Vec3::Zero());
+  p.max_overlap.assign(ids.size(), 0.0);
   p.touching.assign(ids.size(), 0);
   std::size_t k = 0;
   for (std::size_t c = 0; c < ids.size(); ++c) {
@@ -45,6 +50,7 @@ void build_projectile_candidates(Projectile& p, const BedState& s, const Periodi
     }
     if (k < old_id.size() && old_id[k] == ids[c]) {
       p.spring[c] = old_spring[k];
+      p.max_overlap[c] = old_max[k];
       p.touching[c] = old_touch[k];
       ++k;
     }
@@ -56,13 +62,36 @@ void build_projectile_candidates(Projectile& p, const BedState& s, const Periodi
   p.x_ref = p.x;
 }
 
-double add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, double dt) {
-  const ContactParams& law = field.contact;
-  p.f = field.gravity_on ? Vec3(p.mass * field.gravity) : Vec3::Zero();
-  p.t = Vec3::Zero();
+namespace {
+
+// One projectile–grain contact with the law `Law` (i = projectile, j = grain):
+// F_i, τ_i on the projectile, −F_i and τ_j on the grain. The paper law
+// through its own evaluator (its operations as before the family existed).
+template <class Law>
+void add_grain_contact(const typename Law::Params& law, Projectile& p, std::size_t c, BedState& s, Index j,
+                       const ContactKinematics& k, double dt) {
+  ContactForce cf;
+  if constexpr (std::is_same_v<Law, PaperLaw>) {
+    cf = evaluate_contact(law, k, p.spring[c], dt);
+  } else {
+    ContactHistoryT<double> h{to_v3(p.spring[c]), p.max_overlap[c]};
+    const ContactForceT<double> f =
+        Law::evaluate(law, to_lanes(k), pair_scale(p.mass, s.mass[j], p.radius, s.radius[j]), h, dt);
+    p.spring[c] = to_vec3(h.spring);
+    if constexpr (Law::keeps_max_overlap) p.max_overlap[c] = h.max_overlap;
+    cf = {to_vec3(f.force_i), to_vec3(f.torque_i), to_vec3(f.torque_j), f.normal, f.slipping};
+  }
+  p.f += cf.force_i;
+  p.t += cf.torque_i;
+  // on the grain: −F_i and τ_j
+  s.f[j] -= cf.force_i;
+  s.t[j] += cf.torque_j;
+}
+
+template <class Law>
+double add_grain_contacts(const typename Law::Params& law, Projectile& p, BedState& s, const ForceField& field,
+                          double dt) {
   double deepest = 0.0;
-  if (field.floor_on)
-    add_wall_contact(law, floor_wall(), p.x, p.radius, p.v, p.w, dt, p.floor_spring, p.floor_touch, p.f, p.t);
   for (std::size_t c = 0; c < p.candidate_id.size(); ++c) {
     const Index j = p.candidate_index[c];
     // x_ij = x_p − x_j, nearest periodic images
@@ -71,12 +100,7 @@ double add_projectile_forces(Projectile& p, BedState& s, const ForceField& field
     if (dx.squaredNorm() < reach * reach * (1.0 + 1e-12)) {
       const ContactKinematics k = sphere_sphere_kinematics(dx, p.radius, s.radius[j], p.v, s.v[j], p.w, s.w[j]);
       if (k.overlap > 0.0) {
-        const ContactForce cf = evaluate_contact(law, k, p.spring[c], dt);
-        p.f += cf.force_i;
-        p.t += cf.torque_i;
-        // on the grain: −F_i and τ_j
-        s.f[j] -= cf.force_i;
-        s.t[j] += cf.torque_j;
+        add_grain_contact<Law>(law, p, c, s, j, k, dt);
         p.touching[c] = 1;
         deepest = std::max(deepest, k.overlap);
         continue;
@@ -84,10 +108,32 @@ double add_projectile_forces(Projectile& p, BedState& s, const ForceField& field
     }
     if (p.touching[c]) {
       p.spring[c].setZero();
+      p.max_overlap[c] = 0.0;
       p.touching[c] = 0;
     }
   }
   return deepest;
+}
+
+}  // namespace
+
+double add_projectile_forces(Projectile& p, BedState& s, const ForceField& field, double dt) {
+  p.f = field.gravity_on ? Vec3(p.mass * field.gravity) : Vec3::Zero();
+  p.t = Vec3::Zero();
+  const bool paper = field.law.model == ContactModel::paper;
+  if (field.floor_on) {
+    if (paper) {
+      add_wall_contact(field.contact, floor_wall(), p.x, p.radius, p.v, p.w, dt, p.floor_spring, p.floor_touch, p.f,
+                       p.t);
+    } else {
+      add_wall_contact(field.contact, field.law, floor_wall(), WallBody{p.x, p.radius, p.mass, p.v, p.w}, dt,
+                       p.floor_spring, &p.floor_max_overlap, p.floor_touch, p.f, p.t);
+    }
+  }
+  p.max_overlap.resize(p.candidate_id.size(), 0.0);
+  return visit_law(field.contact, field.law, [&](auto l, const auto& law) {
+    return add_grain_contacts<decltype(l)>(law, p, s, field, dt);
+  });
 }
 
 void kick_projectile(Projectile& p, double dt) {

@@ -6,8 +6,9 @@
 // last build (one O(N) pass per neighbour-list build, a few hundred grains
 // kept); the same skin criterion as the grains makes the list exact: the
 // separation of a pair changes by at most |Δx_p| + |Δx_g| ≤ skin between
-// builds. Contact law, spring history and walls: the same evaluators as
-// every other contact, with i = projectile and j = grain.
+// builds. Contact law, history and walls: the same law and evaluators as
+// every other contact, with i = projectile and j = grain (m*, R* of the
+// pair; the floor: m* = m_p, R* = R_p).
 //
 // Determinism: the projectile's reactions are added to the grains' forces
 // serially, in ascending grain id, after the grains' own pass and before the
@@ -28,8 +29,10 @@ struct Projectile {
   // Candidate grains, ascending id, with their contact history.
   std::vector<Index> candidate_id, candidate_index;
   std::vector<Vec3> spring;
+  std::vector<double> max_overlap;  // ξ_m of each candidate's contact [m] (0 unless the law keeps it)
   std::vector<std::uint8_t> touching;
   Vec3 floor_spring = Vec3::Zero();
+  double floor_max_overlap = 0.0;
   std::uint8_t floor_touch = 0;
 
   int contact_count() const;

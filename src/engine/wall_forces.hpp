@@ -1,12 +1,15 @@
 #pragma once
 // Particle–wall contacts of the bed: the floor (z = 0, normal +z) always, the
 // lid (z = H, normal −z) during growth only. Flat, infinite mass, no
-// rotation — the same evaluator as every other contact (R_j → ∞,
-// physics/contact_kinematics.hpp), with one spring per particle and wall.
+// rotation — the same law and evaluator as every other contact (R_j → ∞,
+// physics/contact_kinematics.hpp; m* = m_i, R* = R_i,
+// physics/contact_history.hpp), with one history per particle and wall
+// (the spring, and ξ_m where the law keeps it).
 #include <cstdint>
 
 #include "physics/contact_force.hpp"
 #include "physics/contact_kinematics.hpp"
+#include "physics/contact_laws.hpp"
 
 namespace impactdem::bed {
 
@@ -40,5 +43,19 @@ inline void add_wall_contact(const ContactParams& p, const FlatWall& wall, const
     touch = 0;
   }
 }
+
+// The body of a wall contact (SI).
+struct WallBody {
+  const Vec3& x;
+  double radius, mass;
+  const Vec3& v;
+  const Vec3& w;
+};
+
+// The same with the law law.model (not the paper's: the call above is its
+// own), out of line (wall_forces.cpp). `max_overlap`: ξ_m of the contact,
+// null unless the law keeps it.
+void add_wall_contact(const ContactParams& paper, const LawSelection& law, const FlatWall& wall, const WallBody& b,
+                      double dt, Vec3& spring, double* max_overlap, std::uint8_t& touch, Vec3& f, Vec3& t);
 
 }  // namespace impactdem::bed

@@ -35,4 +35,12 @@ struct PairScaleT {
 };
 using PairScale = PairScaleT<double>;
 
+// m* and R* of two spheres (the bed's pair kernels and projectile; the
+// same expressions as closed_form::effective_mass and the few-body
+// FewBodySystem::pair_scale, so both paths give the same bits).
+template <class T>
+IMPACTDEM_LANES_INLINE PairScaleT<T> pair_scale(const T& mi, const T& mj, const T& ri, const T& rj) {
+  return {mi * mj / (mi + mj), ri * rj / (ri + rj)};
+}
+
 }  // namespace impactdem

@@ -9,6 +9,8 @@
 //   normal_energy, tangential_energy       stored energy [J]
 //   stability(params, pair scale, ξ_b)     the stiffest mode, Δt_crit
 //   dissipative, friction
+//   keeps_max_overlap                      the history carries ξ_m (the bed
+//                                          stores it per slot only then)
 // plus the continuous-time forms its ARKODE switches need
 // (fewbody/arkode_model.cpp, arkode_events.cpp). The paper law keeps its
 // own headers (normal_law, tangential_law, contact_force, contact_energy,
@@ -17,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "physics/contact_energy.hpp"
 #include "physics/law_hertz_mindlin.hpp"
@@ -58,6 +61,7 @@ inline std::string contact_model_list() {
 struct PaperLaw {
   using Params = ContactParams;
   static constexpr const char* name = "paper";
+  static constexpr bool keeps_max_overlap = false;
   template <class T>
   IMPACTDEM_LANES_INLINE static ContactForceT<T> evaluate(const Params& p, const Kinematics<T>& k,
                                                           const PairScaleT<T>&, ContactHistoryT<T>& h,
@@ -94,6 +98,20 @@ decltype(auto) visit_law(const ContactParams& paper, const LawSelection& law, F&
     case ContactModel::paper: break;
   }
   return f(PaperLaw{}, paper);
+}
+
+// The parameters of `Law` in a selection (the paper's are ContactParams).
+template <class Law>
+const typename Law::Params& law_params(const ContactParams& paper, const LawSelection& law) {
+  if constexpr (std::is_same_v<Law, SpringDashpotLaw>) return law.spring_dashpot;
+  else if constexpr (std::is_same_v<Law, HertzMindlinLaw>) return law.hertz_mindlin;
+  else if constexpr (std::is_same_v<Law, WaltonBraunLaw>) return law.walton_braun;
+  else return paper;
+}
+
+// Whether the selected law's history carries ξ_m besides the spring.
+inline bool law_keeps_max_overlap(const LawSelection& law) {
+  return visit_law(ContactParams{}, law, [](auto l, const auto&) { return decltype(l)::keeps_max_overlap; });
 }
 
 // The contact of a scene that is stiffest for the stability limit: the

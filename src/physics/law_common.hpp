@@ -29,7 +29,7 @@ IMPACTDEM_LANES_INLINE ContactForceT<T> assemble_contact(const Kinematics<T>& k,
 
 // ζ of a linear spring–dashpot whose binary restitution is e:
 //   e = exp(−π ζ/√(1 − ζ²))  ⇔  ζ = −ln e/√(π² + ln² e),  ζ = 0 at e = 1.
-inline double damping_ratio_of_restitution(double e) {
+IMPACTDEM_LANES_INLINE double damping_ratio_of_restitution(double e) {
   const double l = std::log(e);
   return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }

@@ -28,14 +28,16 @@ struct HertzMindlinParams {
 struct HertzMindlinLaw {
   using Params = HertzMindlinParams;
   static constexpr const char* name = "hertz_mindlin";
+  static constexpr bool keeps_max_overlap = false;
 
-  static double effective_modulus(const Params& p) {
+  // (always inline: evaluate<T> runs in the bed's ISA-specific kernels, simd/lanes.hpp)
+  IMPACTDEM_LANES_INLINE static double effective_modulus(const Params& p) {
     return p.youngs_modulus / (2.0 * (1.0 - p.poisson_ratio * p.poisson_ratio));
   }
-  static double effective_shear_modulus(const Params& p) {
+  IMPACTDEM_LANES_INLINE static double effective_shear_modulus(const Params& p) {
     return p.youngs_modulus / (4.0 * (2.0 - p.poisson_ratio) * (1.0 + p.poisson_ratio));
   }
-  static double tsuji_alpha(double e) {
+  IMPACTDEM_LANES_INLINE static double tsuji_alpha(double e) {
     if (e == 1.0) return 0.0;
     return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * e * e * e + 27.467 * e * e * e * e -
            18.022 * e * e * e * e * e + 4.8218 * e * e * e * e * e * e;

@@ -24,6 +24,7 @@ struct SpringDashpotParams {
 struct SpringDashpotLaw {
   using Params = SpringDashpotParams;
   static constexpr const char* name = "spring_dashpot";
+  static constexpr bool keeps_max_overlap = false;
 
   // c = 2 ζ √(m* k_n) [kg/s]
   template <class T>

@@ -24,6 +24,8 @@ struct WaltonBraunParams {
 struct WaltonBraunLaw {
   using Params = WaltonBraunParams;
   static constexpr const char* name = "walton_braun";
+  // the history carries ξ_m (ContactHistory::max_overlap) besides the spring
+  static constexpr bool keeps_max_overlap = true;
 
   // ξ₀ = ξ_m (1 − k₁/k₂)
   template <class T>

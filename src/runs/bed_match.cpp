@@ -31,7 +31,40 @@ struct Compared {
 // the lid at H during growth), the protocol (growth and settle steps), the
 // integration (Δt, skin and sort_every: the neighbour list's rebuild and
 // memory order fix the order of every force sum, so the bits), the forces
-// (contact law, gravity).
+// (contact law: its model, compared first, and the keys of that model;
+// gravity).
+std::vector<Compared> law_keys(const Scene& s, const Scene& b) {
+  switch (s.law.model) {
+    case ContactModel::spring_dashpot: {
+      const SpringDashpotParams &p = s.law.spring_dashpot, &q = b.law.spring_dashpot;
+      return {{"contact.kn", false, p.kn, q.kn},
+              {"contact.kt", false, p.kt, q.kt},
+              {"contact.restitution", false, p.restitution, q.restitution},
+              {"contact.mu", false, p.mu, q.mu},
+              {"contact.tangential_damping", false, p.tangential_damping, q.tangential_damping}};
+    }
+    case ContactModel::hertz_mindlin: {
+      const HertzMindlinParams &p = s.law.hertz_mindlin, &q = b.law.hertz_mindlin;
+      return {{"contact.youngs_modulus", false, p.youngs_modulus, q.youngs_modulus},
+              {"contact.poisson_ratio", false, p.poisson_ratio, q.poisson_ratio},
+              {"contact.restitution", false, p.restitution, q.restitution},
+              {"contact.mu", false, p.mu, q.mu}};
+    }
+    case ContactModel::walton_braun: {
+      const WaltonBraunParams &p = s.law.walton_braun, &q = b.law.walton_braun;
+      return {{"contact.k_load", false, p.k_load, q.k_load},
+              {"contact.k_unload", false, p.k_unload, q.k_unload},
+              {"contact.kt", false, p.kt, q.kt},
+              {"contact.mu", false, p.mu, q.mu}};
+    }
+    case ContactModel::paper: break;
+  }
+  return {{"contact.kn", false, s.contact.kn, b.contact.kn},
+          {"contact.ks", false, s.contact.ks, b.contact.ks},
+          {"contact.gamma_n", false, s.contact.gamma_n, b.contact.gamma_n},
+          {"contact.mu", false, s.contact.mu, b.contact.mu}};
+}
+
 std::vector<Compared> compared_keys(const Scene& s, const Scene& b, BedDt dt) {
   const BedSettings &g = *s.bed, &h = *b.bed;
   using L = long double;
@@ -47,14 +80,11 @@ std::vector<Compared> compared_keys(const Scene& s, const Scene& b, BedDt dt) {
       {"bed.sort_every", true, L(g.sort_every), L(h.sort_every)},
       {"growth.steps", true, L(s.growth.steps), L(b.growth.steps)},
       {"settle.steps", true, L(s.settle.steps), L(b.settle.steps)},
-      {"contact.kn", false, s.contact.kn, b.contact.kn},
-      {"contact.ks", false, s.contact.ks, b.contact.ks},
-      {"contact.gamma_n", false, s.contact.gamma_n, b.contact.gamma_n},
-      {"contact.mu", false, s.contact.mu, b.contact.mu},
-      {"gravity[0]", false, s.gravity.x(), b.gravity.x()},
-      {"gravity[1]", false, s.gravity.y(), b.gravity.y()},
-      {"gravity[2]", false, s.gravity.z(), b.gravity.z()},
   };
+  for (Compared& c : law_keys(s, b)) k.push_back(std::move(c));
+  k.push_back({"gravity[0]", false, s.gravity.x(), b.gravity.x()});
+  k.push_back({"gravity[1]", false, s.gravity.y(), b.gravity.y()});
+  k.push_back({"gravity[2]", false, s.gravity.z(), b.gravity.z()});
   if (dt == BedDt::compared) k.push_back({"integrator.dt", false, s.integrator.dt, b.integrator.dt});
   return k;
 }
@@ -74,6 +104,9 @@ std::string value_text(long double v, bool integer) {
 
 std::optional<std::string> bed_difference(const Scene& scene, const Scene& bed_scene, BedDt dt) {
   if (!scene.bed || !bed_scene.bed) return std::string("[bed]: one of the two scenes has no [bed]");
+  if (scene.law.model != bed_scene.law.model)
+    return std::string("contact.model = \"") + to_string(bed_scene.law.model) + "\", this scene has \"" +
+           to_string(scene.law.model) + "\"";
   for (const Compared& c : compared_keys(scene, bed_scene, dt))
     if (c.differs())
       return c.key + " = " + value_text(c.bed, c.integer) + ", this scene has " + value_text(c.scene, c.integer);

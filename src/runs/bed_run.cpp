@@ -263,7 +263,7 @@ int BedRun::stopped(std::int64_t step) const {
 int BedRun::run() {
   const StopSignals signals;  // SIGTERM, SIGINT: stop at a step boundary with a checkpoint
   const std::string note =
-      check_bed_time_step(bed_, scene_.contact, scene_.integrator.dt, scene_.integrator.allow_unstable_dt);
+      check_bed_time_step(bed_, scene_.contact, scene_.law, scene_.integrator.dt, scene_.integrator.allow_unstable_dt);
   // Everything that can refuse does so before the directory is touched.
   std::optional<Checkpoint> ck;
   if (opt_.resume) {

@@ -1,5 +1,7 @@
 #include "runs/impact_checkpoint.hpp"
 
+#include <algorithm>
+
 namespace impactdem {
 namespace {
 using bed::CheckpointError;
@@ -48,6 +50,21 @@ void visit_impact(Io& io, R& r) {
   io.optional(r.energy_scale, [](Io& io, auto& x) { io.field(x); });
 }
 
+// After the section, only where one is nonzero (a law that keeps ξ_m,
+// Walton–Braun): the projectile's ξ_m per candidate and on the floor.
+// Absent, they are zero; the other laws' sections have no such part.
+template <class Io, class R>
+void visit_projectile_plastic_state(Io& io, R& r) {
+  io.field(r.projectile.max_overlap);
+  io.field(r.projectile.floor_max_overlap);
+}
+
+bool has_projectile_plastic_state(const ImpactProgress& r) {
+  const bed::Projectile& p = r.projectile;
+  return p.floor_max_overlap != 0.0 ||
+         std::any_of(p.max_overlap.begin(), p.max_overlap.end(), [](double x) { return x != 0.0; });
+}
+
 }  // namespace
 
 std::string encode_impact_progress(const ImpactProgress& r) {
@@ -55,6 +72,7 @@ std::string encode_impact_progress(const ImpactProgress& r) {
   bed::StringSink sink{bytes};
   bed::Writer<bed::StringSink> w(sink);
   visit_impact(w, r);
+  if (has_projectile_plastic_state(r)) visit_projectile_plastic_state(w, r);
   return bytes;
 }
 
@@ -62,8 +80,12 @@ ImpactProgress decode_impact_progress(const std::string& bytes, const std::strin
   bed::Reader r(bytes, 0, where + " (impact section)");
   ImpactProgress rec;
   visit_impact(r, rec);
+  if (!r.at_end()) visit_projectile_plastic_state(r, rec);
   if (!r.at_end()) r.fail("trailing bytes");
-  const bed::Projectile& p = rec.projectile;
+  bed::Projectile& p = rec.projectile;
+  if (p.max_overlap.empty()) p.max_overlap.assign(p.candidate_id.size(), 0.0);
+  if (p.max_overlap.size() != p.candidate_id.size())
+    r.fail("the projectile's largest overlaps do not match its candidates");
   if (p.spring.size() != p.candidate_id.size() || p.touching.size() != p.candidate_id.size())
     r.fail("the projectile's candidate lists have different lengths");
   if (rec.impact_step < 0) r.fail("a negative impact step");

@@ -82,7 +82,7 @@ SettledBed open_settled_bed(const Scene& scene, const fs::path& bed_dir) {
   bed.summary = read_json_file(bed_dir / "summary.json");
   check_bed_matches(scene, bed_dir, BedDt::may_differ);  // Δt may differ: the Δt study
   bed.dt_note =
-      check_bed_time_step(*scene.bed, scene.contact, scene.integrator.dt, scene.integrator.allow_unstable_dt);
+      check_bed_time_step(*scene.bed, scene.contact, scene.law, scene.integrator.dt, scene.integrator.allow_unstable_dt);
   return bed;
 }
 

@@ -445,11 +445,6 @@ Scene build_scene(toml::table& root, const std::string& file, const std::vector<
       throw SceneError(file + ": the scene has neither [[particle]] entries nor a [bed]");
     if (!root.get("run") || !root["run"]["duration"])
       throw SceneError(file + ": [run] duration: required value is missing");
-  } else if (scene.law.model != ContactModel::paper) {
-    const auto line = root["contact"]["model"].node()->source().begin.line;
-    throw SceneError(file + ":" + std::to_string(line) + ": [contact] model: \"" + to_string(scene.law.model) +
-                     "\" in a bed scene: the bed engine runs model = \"paper\" only for now (the other laws run "
-                     "in explicit [[particle]] scenes; docs/scenes.md \"[contact]\")");
   } else if (!scene.particles.empty()) {
     throw SceneError(file + ": a scene has either [[particle]] entries or a [bed], not both");
   } else if (!scene.walls.empty()) {

@@ -252,7 +252,7 @@ void check_cases_load(const SweepSpec& spec) {
   for (const auto& c : spec.cases) {
     const Scene sc = load_scene(spec.scene.string(), c.overrides);
     try {
-      (void)bed::check_bed_time_step(*sc.bed, sc.contact, sc.integrator.dt, sc.integrator.allow_unstable_dt);
+      (void)bed::check_bed_time_step(*sc.bed, sc.contact, sc.law, sc.integrator.dt, sc.integrator.allow_unstable_dt);
     } catch (const std::exception& e) {
       throw SceneError(spec.file.string() + ": case " + c.id + ": " + e.what());
     }
