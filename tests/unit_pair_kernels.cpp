@@ -5,7 +5,10 @@
 // along the normal, pairs across the periodic boundary, padding self-pairs —
 // each kernel gives bitwise the forces, torques, springs and contact flags
 // of the scalar one, and those equal the Eigen (few-body) evaluator's on the
-// minimum-image separation.
+// minimum-image separation. The same for every other law of the family
+// (physics/contact_laws.hpp): each kernel's instantiation for the law equals
+// the law unit's evaluate<double> on the pair's m*, R* and history (and, for
+// Walton–Braun, its largest overlap ξ_m before and after).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -20,6 +23,7 @@
 #include "engine/pair_kernel.hpp"
 #include "engine/periodic_box.hpp"
 #include "physics/contact_force.hpp"
+#include "physics/contact_laws.hpp"
 
 using namespace impactdem;
 using namespace impactdem::bed;
@@ -40,13 +44,15 @@ struct Scene {
   PeriodicBox box;
   std::vector<std::int32_t> owner, partner;
   std::vector<Vec3> x, v, w;
-  std::vector<double> radius;
+  std::vector<double> radius, mass;
   std::array<std::vector<double>, 3> spring;
+  std::vector<double> max_overlap;  // ξ_m per slot (Walton–Braun's history)
 };
 
 // The kernel's outputs for one scene.
 struct Outputs {
   std::array<std::vector<double>, 3> spring, force, moment;
+  std::vector<double> max_overlap;
   std::vector<std::uint8_t> touching;
   double deepest = -1.0;  // the kernel's return: largest ξ_n of a touching slot
 };
@@ -63,6 +69,9 @@ Scene random_scene(std::mt19937_64& rng) {
   sc.x.assign(n, Vec3::Zero());
   sc.v = sc.w = sc.x;
   sc.radius.assign(n, 0.0);
+  sc.mass.assign(n, 0.0);
+  sc.max_overlap.assign(kSlots, 0.0);
+  std::uniform_real_distribution<double> m(0.5e-6, 2e-6), fraction(0.0, 3.0);
   for (auto& c : sc.spring) c.assign(kSlots, 0.0);
   for (int c = 0; c < kSlots; ++c) {
     const std::int32_t i = index[2 * c], j = index[2 * c + 1];
@@ -71,6 +80,8 @@ Scene random_scene(std::mt19937_64& rng) {
     sc.partner.push_back(padding ? i : j);
     sc.radius[i] = r(rng);
     sc.radius[j] = r(rng);
+    sc.mass[i] = m(rng);
+    sc.mass[j] = m(rng);
     Vec3 dir(u(rng), u(rng), u(rng));
     dir.normalize();
     // |x_ij| = (R_i + R_j)(1 + g): overlaps up to 3 %, some pairs just apart
@@ -92,13 +103,18 @@ Scene random_scene(std::mt19937_64& rng) {
     const double len = c % 5 == 0 ? 0.0 : 1e-6 * std::pow(10.0, 2.0 * u(rng));
     const Vec3 s = c % 13 == 1 ? Vec3(len * dir) : Vec3(len * Vec3(u(rng), u(rng), u(rng)).normalized());
     for (int d = 0; d < 3; ++d) sc.spring[d][c] = s[d];
+    // ξ_m: none yet (a new contact), or 0–3× the overlap (virgin loading,
+    // unloading, and past ξ₀ where Walton–Braun's force is 0)
+    sc.max_overlap[c] = c % 6 == 0 ? 0.0 : fraction(rng) * std::max(0.0, sc.radius[i] + sc.radius[j] - dist);
   }
   return sc;
 }
 
-Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactParams& p, double dt) {
+Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactParams& p, double dt,
+                   const LawSelection* law = nullptr) {
   Outputs o;
   o.spring = sc.spring;
+  o.max_overlap = sc.max_overlap;
   // every record must be written, padding included
   std::vector<SlotResult> records(kSlots, SlotResult{{-1.0, -1.0, -1.0, -1.0}, {-1.0, -1.0, -1.0, -1.0}});
   o.touching.assign(kSlots, 7);
@@ -116,7 +132,13 @@ Outputs run_kernel(const std::string& kernel, const Scene& sc, const ContactPara
     v.spring[d] = o.spring[d].data();
   }
   v.result = records.data();
-  o.deepest = evaluate_slots(kernel, v, 0, kSlots, p, dt);
+  if (law) {
+    v.mass = sc.mass.data();
+    v.max_overlap = o.max_overlap.data();
+    o.deepest = evaluate_slots(kernel, v, 0, kSlots, p, *law, dt);
+  } else {
+    o.deepest = evaluate_slots(kernel, v, 0, kSlots, p, dt);
+  }
   for (int d = 0; d < 3; ++d)
     for (int c = 0; c < kSlots; ++c) {
       o.force[d].push_back(records[c].force[d]);
@@ -171,6 +193,7 @@ void expect_same_outputs(const Outputs& a, const Outputs& b, const std::string& 
   }
   EXPECT_EQ(a.touching, b.touching) << what;
   EXPECT_EQ(a.deepest, b.deepest) << what;  // the per-step overlap guard's input
+  EXPECT_EQ(std::memcmp(a.max_overlap.data(), b.max_overlap.data(), sizeof(double) * kSlots), 0) << what;
 }
 
 void compare_kernels(const ContactParams& p, Coverage& cov) {
@@ -185,6 +208,69 @@ void compare_kernels(const ContactParams& p, Coverage& cov) {
     EXPECT_EQ(reference.deepest, deepest) << "the largest overlap of the touching slots";
     for (const PairKernelInfo& k : kernels) expect_same_outputs(reference, run_kernel(k.name, sc, p, dt), k.name);
   }
+}
+
+struct LawCoverage {
+  int contacts = 0, apart = 0, stick = 0, slip = 0, virgin = 0, unloading = 0, detached = 0;
+};
+
+// The law unit's scalar evaluator on slot c: m* and R* of the pair, the
+// slot's spring and ξ_m. Returns ξ_n if the slot touches, else 0.
+template <class Law>
+double check_law_slot(const Scene& sc, const Outputs& out, int c, const typename Law::Params& p, double dt,
+                      LawCoverage& cov) {
+  const std::int32_t i = sc.owner[c], j = sc.partner[c];
+  const Vec3 dx = sc.box.separation(sc.x[i], sc.x[j]);
+  const ContactKinematics k = sphere_sphere_kinematics(dx, sc.radius[i], sc.radius[j], sc.v[i], sc.v[j], sc.w[i], sc.w[j]);
+  if (i == j || k.overlap <= 0.0) {
+    ++cov.apart;
+    EXPECT_EQ(out.touching[c], 0) << c;
+    for (const auto* a : {&out.spring, &out.force, &out.moment}) EXPECT_EQ(at(*a, c), Vec3::Zero()) << c;
+    EXPECT_EQ(out.max_overlap[c], 0.0) << c;
+    return 0.0;
+  }
+  ++cov.contacts;
+  const double before = sc.max_overlap[c];
+  ContactHistoryT<double> h{to_v3(at(sc.spring, c)), Law::keeps_max_overlap ? before : 0.0};
+  const PairScale scale{sc.mass[i] * sc.mass[j] / (sc.mass[i] + sc.mass[j]),
+                        sc.radius[i] * sc.radius[j] / (sc.radius[i] + sc.radius[j])};
+  const ContactForceT<double> f = Law::evaluate(p, to_lanes(k), scale, h, dt);
+  (f.slipping ? cov.slip : cov.stick)++;
+  if (k.overlap >= before) ++cov.virgin;
+  else if (f.normal > 0.0) ++cov.unloading;
+  else ++cov.detached;
+  EXPECT_EQ(out.touching[c], 1) << c;
+  const Vec3 fi = to_vec3(f.force_i);
+  EXPECT_TRUE(same(at(out.force, c), i < j ? fi : Vec3(-fi))) << c;
+  EXPECT_TRUE(same(Vec3(-sc.radius[i] * at(out.moment, c)), to_vec3(f.torque_i))) << c;
+  EXPECT_TRUE(same(Vec3(-sc.radius[j] * at(out.moment, c)), to_vec3(f.torque_j))) << c;
+  EXPECT_TRUE(same(at(out.spring, c), to_vec3(h.spring))) << c;
+  // ξ_m: the law's update where it keeps it, else the slot's value untouched
+  const double want = Law::keeps_max_overlap ? h.max_overlap : before;
+  EXPECT_EQ(std::memcmp(&out.max_overlap[c], &want, sizeof want), 0) << c;
+  return k.overlap;
+}
+
+template <class Law>
+LawCoverage compare_law_kernels(const LawSelection& law) {
+  LawCoverage cov;
+  std::mt19937_64 rng(2025);
+  const double dt = 5e-6;
+  const ContactParams paper;
+  const typename Law::Params& p = law_params<Law>(paper, law);
+  const auto kernels = available_pair_kernels(law.model);
+  for (const PairKernelInfo& k : kernels) EXPECT_EQ(k.model, law.model) << k.name;
+  for (int round = 0; round < 200; ++round) {
+    Scene sc = random_scene(rng);
+    if (!Law::keeps_max_overlap) sc.max_overlap.assign(kSlots, 0.0);  // (the engine stores none for them)
+    const Outputs reference = run_kernel("scalar", sc, paper, dt, &law);
+    double deepest = 0.0;
+    for (int c = 0; c < kSlots; ++c) deepest = std::max(deepest, check_law_slot<Law>(sc, reference, c, p, dt, cov));
+    EXPECT_EQ(reference.deepest, deepest) << "the largest overlap of the touching slots";
+    for (const PairKernelInfo& k : kernels)
+      expect_same_outputs(reference, run_kernel(k.name, sc, paper, dt, &law), std::string(Law::name) + " " + k.name);
+  }
+  return cov;
 }
 
 }  // namespace
@@ -220,4 +306,28 @@ TEST(PairKernels, ThePairPassTakesTheWidest) {
   EXPECT_THROW(resolve_pair_kernel("avx1024"), std::runtime_error);
   if (std::getenv("IMPACTDEM_PAIR_KERNEL")) GTEST_SKIP() << "kernel set by IMPACTDEM_PAIR_KERNEL";
   EXPECT_EQ(resolve_pair_kernel("auto").name, kernels.back().name);
+}
+
+// Every law of the family on every kernel: bitwise the law unit's scalar
+// evaluator, with stick and slip (and Walton–Braun's virgin loading,
+// unloading and the detached stretch below ξ₀) all exercised.
+TEST(PairKernels, EveryLawSimdLanesEqualScalarBitwise) {
+  LawSelection law;
+  law.model = ContactModel::spring_dashpot;
+  law.spring_dashpot.tangential_damping = 0.5;  // η_t = x_γt c: the damped tangential force too
+  LawCoverage cov = compare_law_kernels<SpringDashpotLaw>(law);
+  EXPECT_GT(cov.stick, 100);
+  EXPECT_GT(cov.slip, 100);
+  EXPECT_GT(cov.apart, 100);
+  law.model = ContactModel::hertz_mindlin;
+  cov = compare_law_kernels<HertzMindlinLaw>(law);
+  EXPECT_GT(cov.stick, 100);
+  EXPECT_GT(cov.slip, 100);
+  law.model = ContactModel::walton_braun;
+  cov = compare_law_kernels<WaltonBraunLaw>(law);
+  EXPECT_GT(cov.stick, 100);
+  EXPECT_GT(cov.slip, 100);
+  EXPECT_GT(cov.virgin, 100);
+  EXPECT_GT(cov.unloading, 100);
+  EXPECT_GT(cov.detached, 100);
 }

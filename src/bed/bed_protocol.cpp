@@ -101,15 +101,28 @@ void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& be
   engine.set_growth(g);
 }
 
+// The stiffest contact a bed can form (physics/contact_laws.hpp): the
+// lightest m* (grain–grain, m/2), the largest R* (a grain on a wall, R)
+// and, for a law stiffening with overlap (Hertz), the deepest overlap the
+// per-step guard lets through, overlap_limit(R) (guards/overlap_guard.hpp).
+StiffestContact bed_stiffest_contact(const BedSettings& bed) {
+  const double m = sphere_mass(bed.radius, bed.density);
+  return {closed_form::effective_mass(m, m), bed.radius, overlap_limit(bed.radius)};
+}
+
+StabilityLimit bed_stability_limit(const BedSettings& bed, const ContactParams& contact, const LawSelection& law) {
+  if (law.model == ContactModel::paper) {
+    const double m = sphere_mass(bed.radius, bed.density);
+    return stability_limit(contact, closed_form::effective_mass(m, m));
+  }
+  return law_stability_limit(contact, law, bed_stiffest_contact(bed));
+}
+
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, const LawSelection& law,
                                 double dt, bool allow_unstable) {
   if (law.model == ContactModel::paper) return check_bed_time_step(bed, contact, dt, allow_unstable);
-  // The stiffest contact a bed can form (physics/contact_laws.hpp): the
-  // lightest m* (grain–grain, m/2), the largest R* (a grain on a wall, R)
-  // and, for a law stiffening with overlap (Hertz), the deepest overlap the
-  // per-step guard lets through, overlap_limit(R) (guards/overlap_guard.hpp).
   const double m = sphere_mass(bed.radius, bed.density);
-  const StiffestContact stiffest{closed_form::effective_mass(m, m), bed.radius, overlap_limit(bed.radius)};
+  const StiffestContact stiffest = bed_stiffest_contact(bed);
   const StabilityLimit lim = law_stability_limit(contact, law, stiffest);
   std::ostringstream s;
   if (dt > lim.dt_critical) {

@@ -44,6 +44,11 @@ void enter_phase(BedEngine& engine, const BedPhase& phase, const BedSettings& be
 // allowed; returns a note when Δt is stable but coarse (empty otherwise).
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, double dt,
                                 bool allow_unstable);
+// The stiffest contact of a bed for the Δt limit (lightest m*, largest R*,
+// the overlap guard's deepest ξ_n), and the law's limit there (the paper's:
+// its own, at m* = m/2).
+StiffestContact bed_stiffest_contact(const BedSettings& bed);
+StabilityLimit bed_stability_limit(const BedSettings& bed, const ContactParams& contact, const LawSelection& law);
 // The same for the law `law` (the paper's: the call above): Δt_crit of its
 // stiffest mode (the law's `stability`) at the stiffest contact of a bed.
 std::string check_bed_time_step(const BedSettings& bed, const ContactParams& contact, const LawSelection& law,

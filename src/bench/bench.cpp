@@ -283,6 +283,30 @@ BenchBed bench_bed(const BenchOptions& o, int threads) {
   return grown_bed(o, o.grains, threads);
 }
 
+// The contact law's keys as the scene gives them ([contact], SI).
+nlohmann::json contact_law_json(const Scene& scene) {
+  const LawSelection& law = scene.law;
+  switch (law.model) {
+    case ContactModel::spring_dashpot: {
+      const SpringDashpotParams& p = law.spring_dashpot;
+      return {{"kn", p.kn}, {"kt", p.kt}, {"restitution", p.restitution}, {"mu", p.mu},
+              {"tangential_damping", p.tangential_damping}};
+    }
+    case ContactModel::hertz_mindlin: {
+      const HertzMindlinParams& p = law.hertz_mindlin;
+      return {{"youngs_modulus", p.youngs_modulus}, {"poisson_ratio", p.poisson_ratio},
+              {"restitution", p.restitution}, {"mu", p.mu}};
+    }
+    case ContactModel::walton_braun: {
+      const WaltonBraunParams& p = law.walton_braun;
+      return {{"k_load", p.k_load}, {"k_unload", p.k_unload}, {"kt", p.kt}, {"mu", p.mu}};
+    }
+    case ContactModel::paper: break;
+  }
+  const ContactParams& p = scene.contact;
+  return {{"kn", p.kn}, {"ks", p.ks}, {"gamma_n", p.gamma_n}, {"mu", p.mu}};
+}
+
 // The timed run starts where LAMMPS starts: the bed's positions at rest,
 // no contact history, gravity and floor on.
 BedEngine engine_at_rest(BenchBed& b, const Scene& scene, const BenchOptions& o, int threads) {
@@ -291,6 +315,7 @@ BedEngine engine_at_rest(BenchBed& b, const Scene& scene, const BenchOptions& o,
   for (auto* a : {&s.v, &s.w, &s.f, &s.t, &s.floor_spring, &s.lid_spring}) std::fill(a->begin(), a->end(), Vec3::Zero());
   std::fill(s.floor_touch.begin(), s.floor_touch.end(), 0);
   std::fill(s.lid_touch.begin(), s.lid_touch.end(), 0);
+  for (auto* a : {&s.floor_max_overlap, &s.lid_max_overlap}) std::fill(a->begin(), a->end(), 0.0);
   s.x_ref = s.x;
   EngineConfig cfg = engine_config(*scene.bed, scene.contact, scene.gravity, scene.integrator.dt, threads, scene.law);
   cfg.field.box = b.bed.box;
@@ -356,6 +381,8 @@ int run_bench(const BenchOptions& o, const std::string& command_line) {
   j["host_cpu"] = host_cpu();
   j["git_commit"] = git_describe();
   j["scene"] = o.scene.string();
+  j["contact_model"] = to_string(scene.law.model);
+  j["contact"] = contact_law_json(scene);
   j["warmup_steps"] = o.warmup;
   j["time_step"] = e.config().dt;
   j["skin"] = e.config().skin;

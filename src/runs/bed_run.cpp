@@ -315,9 +315,11 @@ int BedRun::report(std::int64_t first_step, const std::optional<Checkpoint>& ck,
   facts.growth_steps = scene_.growth.steps;
   facts.settle_steps = scene_.settle.steps;
   facts.dt = dt_;
-  {
+  if (scene_.law.model == ContactModel::paper) {
     const double m = engine_->state().mass.empty() ? 1.0 : engine_->state().mass[0];
     facts.dt_critical = stability_limit(scene_.contact, closed_form::effective_mass(m, m)).dt_critical;
+  } else {
+    facts.dt_critical = bed_stability_limit(bed_, scene_.contact, scene_.law).dt_critical;
   }
   facts.builds = engine_->counters().builds;
   facts.sorts = engine_->counters().sorts;
