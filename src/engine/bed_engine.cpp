@@ -8,6 +8,7 @@
 #include "engine/fused_pass.hpp"
 #include "engine/verlet_step.hpp"
 #include "guards/overlap_guard.hpp"
+#include "physics/contact_laws.hpp"
 
 namespace impactdem::bed {
 

@@ -31,7 +31,7 @@
 #include "engine/pair_kernel.hpp"
 #include "engine/periodic_box.hpp"
 #include "engine/wall_forces.hpp"
-#include "physics/contact_laws.hpp"
+#include "physics/law_params.hpp"
 #include "physics/contact_params.hpp"
 
 namespace impactdem::bed {

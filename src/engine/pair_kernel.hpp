@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/contact_laws.hpp"
+#include "physics/law_params.hpp"
 #include "physics/contact_params.hpp"
 
 namespace impactdem::bed {

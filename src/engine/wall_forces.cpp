@@ -1,5 +1,7 @@
 #include "engine/wall_forces.hpp"
 
+#include "physics/contact_laws.hpp"
+
 namespace impactdem::bed {
 
 // As the paper's add_wall_contact: in contact iff ξ_n = R − (x − p)·n̂ > 0,

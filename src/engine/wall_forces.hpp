@@ -9,7 +9,7 @@
 
 #include "physics/contact_force.hpp"
 #include "physics/contact_kinematics.hpp"
-#include "physics/contact_laws.hpp"
+#include "physics/law_params.hpp"
 
 namespace impactdem::bed {
 

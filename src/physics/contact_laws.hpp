@@ -16,45 +16,16 @@
 // own headers (normal_law, tangential_law, contact_force, contact_energy,
 // stability, closed_forms) and is wrapped as PaperLaw, so its operations
 // are those of every caller before the family existed.
-#include <optional>
 #include <string>
-#include <string_view>
 #include <type_traits>
 
 #include "physics/contact_energy.hpp"
 #include "physics/law_hertz_mindlin.hpp"
 #include "physics/law_spring_dashpot.hpp"
+#include "physics/law_params.hpp"
 #include "physics/law_walton_braun.hpp"
 
 namespace impactdem {
-
-enum class ContactModel { paper, spring_dashpot, hertz_mindlin, walton_braun };
-
-inline constexpr ContactModel kContactModels[] = {ContactModel::paper, ContactModel::spring_dashpot,
-                                                  ContactModel::hertz_mindlin, ContactModel::walton_braun};
-
-inline const char* to_string(ContactModel m) {
-  switch (m) {
-    case ContactModel::paper: return "paper";
-    case ContactModel::spring_dashpot: return "spring_dashpot";
-    case ContactModel::hertz_mindlin: return "hertz_mindlin";
-    case ContactModel::walton_braun: return "walton_braun";
-  }
-  return "unknown";
-}
-
-inline std::optional<ContactModel> parse_contact_model(std::string_view name) {
-  for (ContactModel m : kContactModels)
-    if (name == to_string(m)) return m;
-  return std::nullopt;
-}
-
-// "\"paper\", \"spring_dashpot\", …" for messages.
-inline std::string contact_model_list() {
-  std::string s;
-  for (ContactModel m : kContactModels) s += (s.empty() ? "\"" : ", \"") + std::string(to_string(m)) + "\"";
-  return s;
-}
 
 // The paper's hysteretic law (physics/normal_law.hpp, tangential_law.hpp,
 // contact_force.hpp) on the family's interface; R* and m* unused.
@@ -77,15 +48,6 @@ struct PaperLaw {
   static bool dissipative(const Params& p) { return p.gamma_n > 0.0 || p.mu > 0.0; }
   static double friction(const Params& p) { return p.mu; }
   static StabilityLimit stability(const Params& p, const PairScale& s, double) { return stability_limit(p, s.m_eff); }
-};
-
-// Which law a scene uses, with the parameters of the three laws beside the
-// paper's (the paper's stay in ContactParams, where every path reads them).
-struct LawSelection {
-  ContactModel model = ContactModel::paper;
-  SpringDashpotParams spring_dashpot;
-  HertzMindlinParams hertz_mindlin;
-  WaltonBraunParams walton_braun;
 };
 
 // f(Law{}, params) for the selected law: the one switch on the model.

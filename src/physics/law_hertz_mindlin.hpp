@@ -15,15 +15,9 @@
 // without limit_damping; the contact ends at ξ_n = 0.
 #include "physics/history_tangential.hpp"
 #include "physics/law_common.hpp"
+#include "physics/law_params.hpp"
 
 namespace impactdem {
-
-struct HertzMindlinParams {
-  double youngs_modulus = 1e7;   // E [Pa]
-  double poisson_ratio = 0.3;    // ν, −1 < ν ≤ 1/2
-  double restitution = 0.5;      // e of Tsuji's damping, 0 < e ≤ 1
-  double mu = 0.1;               // μ ≥ 0
-};
 
 struct HertzMindlinLaw {
   using Params = HertzMindlinParams;

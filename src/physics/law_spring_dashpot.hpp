@@ -10,16 +10,9 @@
 // Tangential: physics/history_tangential.hpp with k_t and η_t = x_γt c.
 #include "physics/history_tangential.hpp"
 #include "physics/law_common.hpp"
+#include "physics/law_params.hpp"
 
 namespace impactdem {
-
-struct SpringDashpotParams {
-  double kn = 1000.0;              // k_n [N/m]
-  double kt = 1000.0;              // k_t [N/m]
-  double restitution = 0.5;        // binary normal e, 0 < e ≤ 1
-  double mu = 0.1;                 // μ ≥ 0
-  double tangential_damping = 0.0; // x_γt ≥ 0: η_t = x_γt c
-};
 
 struct SpringDashpotLaw {
   using Params = SpringDashpotParams;

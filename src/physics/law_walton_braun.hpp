@@ -11,15 +11,9 @@
 // Tangential: physics/history_tangential.hpp with k_t, no damping.
 #include "physics/history_tangential.hpp"
 #include "physics/law_common.hpp"
+#include "physics/law_params.hpp"
 
 namespace impactdem {
-
-struct WaltonBraunParams {
-  double k_load = 1000.0;    // k₁ [N/m]
-  double k_unload = 4000.0;  // k₂ ≥ k₁ [N/m] (e = √(k₁/k₂) = 0.5)
-  double kt = 1000.0;        // k_t [N/m]
-  double mu = 0.1;           // μ ≥ 0
-};
 
 struct WaltonBraunLaw {
   using Params = WaltonBraunParams;
