@@ -166,13 +166,20 @@ TEST(ContactLaws, SceneSelectsAModelAndRefusesForeignKeys) {
   EXPECT_NE(error_of("model = \"hertz_mindlin\"\npoisson_ratio = 0.6\n").find("poisson_ratio"), std::string::npos);
 }
 
-TEST(ContactLaws, BedSceneRefusesALawOtherThanPaper) {
-  try {
-    load_scene_from_string("[contact]\nmodel = \"spring_dashpot\"\n[bed]\ncount = 10\n", "bed.toml");
-    FAIL() << "a bed with spring_dashpot was accepted";
-  } catch (const SceneError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("bed.toml:2: [contact] model"), std::string::npos) << m;
-    EXPECT_NE(m.find("\"paper\" only"), std::string::npos) << m;
-  }
+TEST(ContactLaws, BedSceneTakesEveryLaw) {
+  // the bed engine runs every law (docs/bed.md "Contact laws in the bed"),
+  // with that law's keys
+  const Scene sd = load_scene_from_string("[contact]\nmodel = \"spring_dashpot\"\nkn = 2000.0\n[bed]\ncount = 10\n",
+                                          "bed.toml");
+  EXPECT_EQ(sd.law.model, ContactModel::spring_dashpot);
+  EXPECT_EQ(sd.law.spring_dashpot.kn, 2000.0);
+  EXPECT_TRUE(sd.bed.has_value());
+  for (const char* model : {"hertz_mindlin", "walton_braun"})
+    EXPECT_EQ(to_string(load_scene_from_string(std::string("[contact]\nmodel = \"") + model + "\"\n[bed]\ncount = 10\n",
+                                               "bed.toml")
+                            .law.model),
+              std::string(model));
+  // a key of another model is still refused in a bed scene
+  EXPECT_THROW(load_scene_from_string("[contact]\nmodel = \"walton_braun\"\nkn = 1.0\n[bed]\ncount = 10\n", "bed.toml"),
+               SceneError);
 }
