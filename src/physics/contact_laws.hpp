@@ -9,55 +9,30 @@
 //   normal_energy, tangential_energy       stored energy [J]
 //   stability(params, pair scale, ξ_b)     the stiffest mode, Δt_crit
 //   dissipative, friction
+//   keeps_max_overlap                      the history carries ξ_m (the bed
+//                                          stores it per slot only then)
 // plus the continuous-time forms its ARKODE switches need
 // (fewbody/arkode_model.cpp, arkode_events.cpp). The paper law keeps its
 // own headers (normal_law, tangential_law, contact_force, contact_energy,
 // stability, closed_forms) and is wrapped as PaperLaw, so its operations
 // are those of every caller before the family existed.
-#include <optional>
 #include <string>
-#include <string_view>
+#include <type_traits>
 
 #include "physics/contact_energy.hpp"
 #include "physics/law_hertz_mindlin.hpp"
 #include "physics/law_spring_dashpot.hpp"
+#include "physics/law_params.hpp"
 #include "physics/law_walton_braun.hpp"
 
 namespace impactdem {
-
-enum class ContactModel { paper, spring_dashpot, hertz_mindlin, walton_braun };
-
-inline constexpr ContactModel kContactModels[] = {ContactModel::paper, ContactModel::spring_dashpot,
-                                                  ContactModel::hertz_mindlin, ContactModel::walton_braun};
-
-inline const char* to_string(ContactModel m) {
-  switch (m) {
-    case ContactModel::paper: return "paper";
-    case ContactModel::spring_dashpot: return "spring_dashpot";
-    case ContactModel::hertz_mindlin: return "hertz_mindlin";
-    case ContactModel::walton_braun: return "walton_braun";
-  }
-  return "unknown";
-}
-
-inline std::optional<ContactModel> parse_contact_model(std::string_view name) {
-  for (ContactModel m : kContactModels)
-    if (name == to_string(m)) return m;
-  return std::nullopt;
-}
-
-// "\"paper\", \"spring_dashpot\", …" for messages.
-inline std::string contact_model_list() {
-  std::string s;
-  for (ContactModel m : kContactModels) s += (s.empty() ? "\"" : ", \"") + std::string(to_string(m)) + "\"";
-  return s;
-}
 
 // The paper's hysteretic law (physics/normal_law.hpp, tangential_law.hpp,
 // contact_force.hpp) on the family's interface; R* and m* unused.
 struct PaperLaw {
   using Params = ContactParams;
   static constexpr const char* name = "paper";
+  static constexpr bool keeps_max_overlap = false;
   template <class T>
   IMPACTDEM_LANES_INLINE static ContactForceT<T> evaluate(const Params& p, const Kinematics<T>& k,
                                                           const PairScaleT<T>&, ContactHistoryT<T>& h,
@@ -75,15 +50,6 @@ struct PaperLaw {
   static StabilityLimit stability(const Params& p, const PairScale& s, double) { return stability_limit(p, s.m_eff); }
 };
 
-// Which law a scene uses, with the parameters of the three laws beside the
-// paper's (the paper's stay in ContactParams, where every path reads them).
-struct LawSelection {
-  ContactModel model = ContactModel::paper;
-  SpringDashpotParams spring_dashpot;
-  HertzMindlinParams hertz_mindlin;
-  WaltonBraunParams walton_braun;
-};
-
 // f(Law{}, params) for the selected law: the one switch on the model.
 template <class F>
 decltype(auto) visit_law(const ContactParams& paper, const LawSelection& law, F&& f) {
@@ -94,6 +60,20 @@ decltype(auto) visit_law(const ContactParams& paper, const LawSelection& law, F&
     case ContactModel::paper: break;
   }
   return f(PaperLaw{}, paper);
+}
+
+// The parameters of `Law` in a selection (the paper's are ContactParams).
+template <class Law>
+const typename Law::Params& law_params(const ContactParams& paper, const LawSelection& law) {
+  if constexpr (std::is_same_v<Law, SpringDashpotLaw>) return law.spring_dashpot;
+  else if constexpr (std::is_same_v<Law, HertzMindlinLaw>) return law.hertz_mindlin;
+  else if constexpr (std::is_same_v<Law, WaltonBraunLaw>) return law.walton_braun;
+  else return paper;
+}
+
+// Whether the selected law's history carries ξ_m besides the spring.
+inline bool law_keeps_max_overlap(const LawSelection& law) {
+  return visit_law(ContactParams{}, law, [](auto l, const auto&) { return decltype(l)::keeps_max_overlap; });
 }
 
 // The contact of a scene that is stiffest for the stability limit: the
