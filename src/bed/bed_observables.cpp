@@ -136,4 +136,11 @@ std::uint64_t state_hash(const BedState& s, const NeighborList& list) {
   return h;
 }
 
+double contact_stored_energy(const ForceField& field, const PairScale& scale, double overlap, const Vec3& spring,
+                             double max_overlap) {
+  return visit_law(field.contact, field.law, [&](auto l, const auto& p) {
+    return contact_energy<decltype(l)>(p, scale, overlap, spring, max_overlap);
+  });
+}
+
 }  // namespace impactdem::bed

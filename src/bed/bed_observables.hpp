@@ -8,6 +8,7 @@
 #include "engine/bed_state.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/pair_forces.hpp"
+#include "physics/contact_history.hpp"
 
 namespace impactdem::bed {
 
@@ -25,6 +26,14 @@ struct BedObservables {
 
 BedObservables observe(const BedState& s, const NeighborList& list, const ForceField& field,
                        const Vec3& gravity, int threads);
+
+// The elastic energy of one contact of overlap ξ_n > 0 with the field's law
+// [J] (the law unit's normal and tangential stored energies; the paper's
+// ½(1−γ_n) k_n ξ_n² + ½ k_s |ξ_s|²): the pair's m* and R*, its spring ξ_s and
+// largest overlap ξ_m (0 where the law keeps none). For contacts outside the
+// grains' list: the projectile's (runs/impact_guards.cpp).
+double contact_stored_energy(const ForceField& field, const PairScale& scale, double overlap, const Vec3& spring,
+                             double max_overlap);
 
 // Contacts per particle (grain–grain and wall), by index.
 std::vector<std::int32_t> contact_counts(const BedState& s, const NeighborList& list);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "physics/contact_energy.hpp"
+#include "bed/bed_observables.hpp"
 
 namespace impactdem {
 
@@ -16,15 +16,19 @@ ImpactEnergy impact_energy(const bed::BedObservables& grains, const bed::Project
   e.potential = grains.potential - p.mass * gravity.dot(p.x);
   e.elastic = grains.elastic;
   // the projectile's contacts, as the engine last evaluated them (projectile.cpp)
+  // with the scene's law: m* = m_p m_j/(m_p + m_j), R* = R_p R_j/(R_p + R_j); the floor m* = m_p, R* = R_p
+  auto xi_m = [&](std::size_t c) { return p.max_overlap.empty() ? 0.0 : p.max_overlap[c]; };
   for (std::size_t c = 0; c < p.candidate_id.size(); ++c) {
     if (!p.touching[c]) continue;
     const bed::Index j = p.candidate_index[c];
     const double xi = p.radius + s.radius[j] - field.box.separation(p.x, s.x[j]).norm();
-    if (xi > 0.0) e.elastic += normal_elastic_energy(field.contact, xi) + tangential_elastic_energy(field.contact, p.spring[c]);
+    const PairScale scale{p.mass * s.mass[j] / (p.mass + s.mass[j]), p.radius * s.radius[j] / (p.radius + s.radius[j])};
+    if (xi > 0.0) e.elastic += bed::contact_stored_energy(field, scale, xi, p.spring[c], xi_m(c));
   }
   const double floor_xi = p.radius - p.x.z();  // floor at z = 0
   if (p.floor_touch && floor_xi > 0.0)
-    e.elastic += normal_elastic_energy(field.contact, floor_xi) + tangential_elastic_energy(field.contact, p.floor_spring);
+    e.elastic += bed::contact_stored_energy(field, PairScale{p.mass, p.radius}, floor_xi, p.floor_spring,
+                                            p.floor_max_overlap);
   return e;
 }
 
