@@ -36,7 +36,8 @@ std::string lammps_impact_deck(const Scene& scene, const LammpsDeckInputs& in) {
   std::string d;
   d += "# The LAMMPS twin of impactdem scene " + scene.path + " (written by impactdem export-lammps --deck;\n";
   d += "# docs/validation.md \"Same law, two engines\"). SI units; grains type 1, projectile type 2.\n";
-  d += "units           si\natom_style      sphere\natom_modify     map array\nboundary        p p f\n";
+  // z shrink-wrapped above the data file's box (m): a grain thrown above it is not lost
+  d += "units           si\natom_style      sphere\natom_modify     map array\nboundary        p p m\n";
   d += "newton          off\ncomm_modify     vel yes\n";
   d += "read_data       " + in.data_file + "\n";
   d += "group           grains type 1\ngroup           projectile type 2\n";
