@@ -113,16 +113,27 @@ class ParticleForceSum {
   // F_i and τ_i complete — what add(i) stores — without storing them (a
   // finish that drifts starts them over at once, engine/verlet_step.hpp).
   // Sums: how a record is added (RecordSums above; particle_finish.cpp has
-  // a 512-bit one: the same additions, so the same bits).
+  // a 512-bit one: the same additions, so the same bits). Paper: the law is
+  // the paper's (is_paper()), known where a loop over particles is
+  // compiled (particle_finish.cpp), so that loop carries no other law's code.
   template <class Sums = RecordSums>
   inline __attribute__((always_inline)) Totals total(Index i) const {
+    return paper_ ? total_for<Sums, true>(i) : total_for<Sums, false>(i);
+  }
+  template <class Sums, bool Paper>
+  inline __attribute__((always_inline)) Totals total_for(Index i) const {
     Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
     const Vec3& xi = x_[i];
     const double ri = radius_[i];
     // the floor only when near it or still touching (add_wall_contact's own test, inlined)
-    if (floor_on_ && (xi.z() < ri || floor_touch_[i]))
-      wall_contact(floor_, i, floor_spring_[i], floor_max_overlap_, floor_touch_[i], fw, tw);
-    if (lid_on_) wall_contact(lid_, i, lid_spring_[i], lid_max_overlap_, lid_touch_[i], fw, tw);
+    if (floor_on_ && (xi.z() < ri || floor_touch_[i])) {
+      if constexpr (Paper) add_wall_contact(*contact_, floor_, xi, ri, v_[i], w_[i], dt_, floor_spring_[i], floor_touch_[i], fw, tw);
+      else law_wall_contact(floor_, i, floor_spring_[i], floor_max_overlap_, floor_touch_[i], fw, tw);
+    }
+    if (lid_on_) {
+      if constexpr (Paper) add_wall_contact(*contact_, lid_, xi, ri, v_[i], w_[i], dt_, lid_spring_[i], lid_touch_[i], fw, tw);
+      else law_wall_contact(lid_, i, lid_spring_[i], lid_max_overlap_, lid_touch_[i], fw, tw);
+    }
     // whole records (the padding element is 0 and unused): vector adds
     Sums own, other;
     for (Index q = offset_[i]; q < offset_[i + 1]; ++q) own.add(slot_[q]);  // stored with i: F on i
@@ -135,26 +146,26 @@ class ParticleForceSum {
   }
   template <class Sums = RecordSums>
   inline __attribute__((always_inline)) void add(Index i) const {
-    const Totals s = total<Sums>(i);
+    paper_ ? add_for<Sums, true>(i) : add_for<Sums, false>(i);
+  }
+  template <class Sums, bool Paper>
+  inline __attribute__((always_inline)) void add_for(Index i) const {
+    const Totals s = total_for<Sums, Paper>(i);
     f_[i] = s.force;
     t_[i] = s.torque;
   }
+  bool is_paper() const { return paper_; }
 
  private:
   static double* optional_data(std::vector<double>& a) { return a.empty() ? nullptr : a.data(); }
-  // One wall contact of particle i with the scene's law: the paper's
-  // inline, another law's out of line (wall_forces.hpp); ξ_m only where the
-  // law keeps it (`max_overlap` non-null).
-  inline __attribute__((always_inline)) void wall_contact(const FlatWall& wall, Index i, Vec3& spring,
-                                                          double* max_overlap, std::uint8_t& touch, Vec3& f,
-                                                          Vec3& t) const {
-    if (paper_) {
-      add_wall_contact(*contact_, wall, x_[i], radius_[i], v_[i], w_[i], dt_, spring, touch, f, t);
-    } else {
-      const WallBody body{x_[i], radius_[i], mass_[i], v_[i], w_[i]};
-      add_wall_contact(*contact_, *law_, wall, body, dt_, spring, max_overlap ? &max_overlap[i] : nullptr, touch,
-                       f, t);
-    }
+  // One wall contact of particle i with a law other than the paper's (whose
+  // call stays inline in add above, the particle loop's code as small as it
+  // was), out of line (wall_forces.hpp); ξ_m only where the law keeps it
+  // (`max_overlap` non-null).
+  __attribute__((noinline)) void law_wall_contact(const FlatWall& wall, Index i, Vec3& spring, double* max_overlap,
+                                                  std::uint8_t& touch, Vec3& f, Vec3& t) const {
+    const WallBody body{x_[i], radius_[i], mass_[i], v_[i], w_[i]};
+    add_wall_contact(*contact_, *law_, wall, body, dt_, spring, max_overlap ? &max_overlap[i] : nullptr, touch, f, t);
   }
 
   const Vec3 *x_, *v_, *w_;

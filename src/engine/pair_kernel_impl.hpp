@@ -122,16 +122,18 @@ template <class V, class G> struct InterleavedPairGather {
 // operations as before the family existed); another law's evaluate<T> with
 // m* and R* of the pair (physics/contact_history.hpp) and the history
 // (spring, and ξ_m where the law keeps it: loaded from and stored to
-// s.max_overlap, 0 where not touching). `in`: the slot touches.
+// s.max_overlap, 0 where not touching: the slot touches when ξ_n > 0 and
+// |x_ij| > 0, as in evaluate_slot_range).
 template <class Law, class T, class G>
 IMPACTDEM_LANES_INLINE ContactForceT<T> evaluate_slot_law(const PairSlots& s, std::int64_t c, const std::int32_t* i,
                                                           const std::int32_t* j, const T& ri, const T& rj,
-                                                          const Kinematics<T>& k, const Mask<T>& in,
-                                                          const typename Law::Params& p, V3<T>& spring, const T& dt) {
+                                                          const Kinematics<T>& k, const typename Law::Params& p,
+                                                          V3<T>& spring, const T& dt) {
   if constexpr (std::is_same_v<Law, PaperLaw>) {
     return evaluate_contact(p, k, spring, dt);
   } else {
     using IO = LaneIO<T>;
+    const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
     const PairScaleT<T> scale = pair_scale(G::one(s.mass, i), G::one(s.mass, j), ri, rj);
     ContactHistoryT<T> h{spring, T(0.0)};
     if constexpr (Law::keeps_max_overlap) h.max_overlap = IO::load(s.max_overlap + c);
@@ -172,9 +174,9 @@ IMPACTDEM_LANES_INLINE double evaluate_slot_range(const PairSlots& s, std::int64
     const T ri = G::one(s.radius, i), rj = G::one(s.radius, j);
     const Kinematics<T> k =
         sphere_sphere_kinematics(dx, ri, rj, G::three(s.v, i), G::three(s.v, j), G::three(s.w, i), G::three(s.w, j));
-    const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
     V3<T> spring = load3(s.spring, c);
-    const ContactForceT<T> f = evaluate_slot_law<Law, T, G>(s, c, i, j, ri, rj, k, in, p, spring, T(dt));
+    const ContactForceT<T> f = evaluate_slot_law<Law, T, G>(s, c, i, j, ri, rj, k, p, spring, T(dt));
+    const Mask<T> in = (k.overlap > T(0.0)) && (k.distance > T(0.0));
     store3(select(in, spring, none), s.spring, c);
     G::store_results(select(in, G::row_sign(i, j) * f.force_i, none), select(in, f.n_cross_fs, none), s.result + c);
     G::store_flags(in, s.touching + c);

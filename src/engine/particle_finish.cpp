@@ -3,9 +3,10 @@
 namespace impactdem::bed {
 namespace {
 
-// The finishing loop on a record sum type (pair_forces.hpp's RecordSums or RecordSums8).
-template <class Sums>
-inline __attribute__((always_inline)) void finish_with(const ParticleForceSum& shared_sum, const KickDrift& shared_kd,
+// The finishing loop on a record sum type (pair_forces.hpp's RecordSums or
+// RecordSums8), compiled for the paper law or for the others (Paper).
+template <class Sums, bool Paper>
+inline __attribute__((always_inline)) void finish_loop(const ParticleForceSum& shared_sum, const KickDrift& shared_kd,
                                                        bool drift, const Index* which, Index from, Index to,
                                                        DriftExtremes& e_out) {
   // local copies: their pointers and the extremes stay in registers
@@ -15,14 +16,21 @@ inline __attribute__((always_inline)) void finish_with(const ParticleForceSum& s
   for (Index k = from; k < to; ++k) {
     const Index i = which ? which[k] : k;
     if (drift) {  // closing kick of this step, opening kick and drift of the next
-      const ParticleForceSum::Totals total = sum.total<Sums>(i);
+      const ParticleForceSum::Totals total = sum.total_for<Sums, Paper>(i);
       kd.kick_kick_drift(i, total.force, total.torque, e);
     } else {  // closing kick only: F and τ stay
-      sum.add<Sums>(i);
+      sum.add_for<Sums, Paper>(i);
       kd.kick(i);
     }
   }
   e_out = e;
+}
+
+template <class Sums>
+inline __attribute__((always_inline)) void finish_with(const ParticleForceSum& sum, const KickDrift& kd, bool drift,
+                                                       const Index* which, Index from, Index to, DriftExtremes& e) {
+  if (sum.is_paper()) finish_loop<Sums, true>(sum, kd, drift, which, from, to, e);
+  else finish_loop<Sums, false>(sum, kd, drift, which, from, to, e);
 }
 
 void finish_baseline(const ParticleForceSum& sum, const KickDrift& kd, bool drift, const Index* which, Index from,
