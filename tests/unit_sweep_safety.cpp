@@ -132,6 +132,26 @@ class SweepSafety : public ::testing::Test {
     }
     EXPECT_EQ(slurp(out / "beds" / "rho0200" / "checkpoint.bin"), slurp(ref / "beds" / "rho0200" / "checkpoint.bin"));
   }
+  // One case at 5 m/s (the projectile is in the grains well before step
+  // 1200) with an impact checkpoint every 333 steps; returns its id.
+  std::string write_fast_sweep() const {
+    std::ofstream(dir_ / "bed.toml") << kScene << "checkpoint_every = 333\n";
+    std::ofstream(dir_ / "fast.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [6394.0]\n"
+                                         "speed = [5.0]\ngrain_density = [200.0]\n";
+    return "rho0200-m0.42g-u5.00";
+  }
+  std::string fast_sweep(const fs::path& out, const std::string& extra) const {
+    return std::string(IMPACTDEM_EXE) + " sweep " + (dir_ / "fast.toml").string() + " -o " + out.string() +
+           " --threads 1" + extra;
+  }
+  // The impact step of a case's checkpoint (−1: none, or not readable yet).
+  static std::int64_t checkpoint_step(const fs::path& run) {
+    try {
+      return impactdem::read_impact_checkpoint(run / impactdem::kImpactCheckpointFile).impact.impact_step;
+    } catch (const impactdem::bed::CheckpointError&) {
+      return -1;
+    }
+  }
   fs::path dir_;
 };
 
@@ -256,24 +276,12 @@ TEST_F(SweepSafety, GnuParallelBesideJobs2RunsEveryCaseOnce) {
 // At 5 m/s the projectile is in the grains well before the kill point
 // (tests/unit_impact_resume.cpp).
 TEST_F(SweepSafety, ImpactKilledMidCaseResumesFromItsCheckpoint) {
-  std::ofstream(dir_ / "bed.toml") << kScene << "checkpoint_every = 333\n";
-  std::ofstream(dir_ / "fast.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [6394.0]\n"
-                                       "speed = [5.0]\ngrain_density = [200.0]\n";
-  const std::string id = "rho0200-m0.42g-u5.00";
-  auto sweep_of = [&](const fs::path& out) {
-    return std::string(IMPACTDEM_EXE) + " sweep " + (dir_ / "fast.toml").string() + " -o " + out.string() +
-           " --threads 1";
-  };
+  const std::string id = write_fast_sweep();
+  auto sweep_of = [&](const fs::path& out) { return fast_sweep(out, ""); };
   const fs::path ref = dir_ / "ref", out = dir_ / "s", run = out / "runs" / id;
   ASSERT_EQ(sh(sweep_of(ref) + " --quiet"), 0);
   ASSERT_EQ(sh(sweep_of(out) + " --quiet --bed rho0200"), 0);  // the bed first: the kill lands in the case
-  auto step = [&]() -> std::int64_t {
-    try {
-      return impactdem::read_impact_checkpoint(run / impactdem::kImpactCheckpointFile).impact.impact_step;
-    } catch (const impactdem::bed::CheckpointError&) {
-      return -1;
-    }
-  };
+  auto step = [&] { return checkpoint_step(run); };
   const pid_t pid = start(sweep_of(out) + " --quiet --case " + id + " >/dev/null 2>&1");
   int status = 0;
   pid_t ended = 0;
@@ -330,23 +338,11 @@ TEST_F(SweepSafety, ImpactKilledMidCaseResumesFromItsCheckpoint) {
 // signal, which would have killed the workers with it — and the same command
 // resumes the case to the results of an uninterrupted sweep.
 TEST_F(SweepSafety, Jobs2PassesSigtermToItsWorkersWhichStopWithACheckpoint) {
-  std::ofstream(dir_ / "bed.toml") << kScene << "checkpoint_every = 333\n";
-  std::ofstream(dir_ / "fast.toml") << "[sweep]\nscene = \"bed.toml\"\n[[grid]]\nprojectile_density = [6394.0]\n"
-                                       "speed = [5.0]\ngrain_density = [200.0]\n";
-  const std::string id = "rho0200-m0.42g-u5.00";
-  auto sweep_of = [&](const fs::path& out) {
-    return std::string(IMPACTDEM_EXE) + " sweep " + (dir_ / "fast.toml").string() + " -o " + out.string() +
-           " --threads 1 --jobs 2";
-  };
+  const std::string id = write_fast_sweep();
+  auto sweep_of = [&](const fs::path& out) { return fast_sweep(out, " --jobs 2"); };
   const fs::path ref = dir_ / "ref", out = dir_ / "s", run = out / "runs" / id;
   ASSERT_EQ(sh(sweep_of(ref) + " --quiet"), 0);
-  auto step = [&]() -> std::int64_t {
-    try {
-      return impactdem::read_impact_checkpoint(run / impactdem::kImpactCheckpointFile).impact.impact_step;
-    } catch (const impactdem::bed::CheckpointError&) {
-      return -1;
-    }
-  };
+  auto step = [&] { return checkpoint_step(run); };
   const pid_t pid = start(sweep_of(out) + " --quiet > " + (dir_ / "a.log").string() + " 2>&1");
   int status = 0;
   pid_t ended = 0;
