@@ -72,6 +72,10 @@ asan | asan-gcc)
     ImpactResume.CheckpointOfAnotherBuildResumesWithAWarningAndANote
     SweepSafety.BedKilledBeforeItsFirstCheckpointStartsAfresh
     Sweep.KilledSweepResumesAndKeepsFinishedRuns
+    # (kept: OutputRecord.AnotherRunsFiles…, …ReadersRefuse…, BedLaws.SameBits…: the same paths)
+    BedLaws.EachLawGrowsAndSettlesASmallBed
+    OutputRecord.ForceKeepsOnlyThisScenesFinishedBed
+    SweepSafety.Jobs2PassesSigtermToItsWorkersWhichStopWithACheckpoint
   )
   exclude=$(IFS='|'; echo "^readers_|${heavy[*]}")
   OMP_WAIT_POLICY=passive ctest --test-dir "$dir" --output-on-failure -j "$jobs" -L unit -E "$exclude"
