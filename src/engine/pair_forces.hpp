@@ -158,9 +158,10 @@ class ParticleForceSum {
 
  private:
   static double* optional_data(std::vector<double>& a) { return a.empty() ? nullptr : a.data(); }
-  // One wall contact of particle i with a law other than the paper's (whose
-  // call stays inline in add above, the particle loop's code as small as it
-  // was), out of line (wall_forces.hpp); ξ_m only where the law keeps it
+  // One wall contact of particle i with a law other than the paper's, out of
+  // line (wall_forces.hpp), so that the paper law's particle loop carries
+  // none of its code (a larger loop ran 2–3 % slower: docs/performance-log.md);
+  // ξ_m only where the law keeps it
   // (`max_overlap` non-null).
   __attribute__((noinline)) void law_wall_contact(const FlatWall& wall, Index i, Vec3& spring, double* max_overlap,
                                                   std::uint8_t& touch, Vec3& f, Vec3& t) const {

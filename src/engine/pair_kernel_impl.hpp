@@ -118,8 +118,8 @@ template <class V, class G> struct InterleavedPairGather {
   }
 };
 
-// One slot's law on lanes T: the paper's evaluator on the spring alone (its
-// operations as before the family existed); another law's evaluate<T> with
+// One slot's law on lanes T: the paper's evaluator on the spring alone (it reads
+// no mass and no ξ_m: evaluate_contact's operations, bit for bit); another law's evaluate<T> with
 // m* and R* of the pair (physics/contact_history.hpp) and the history
 // (spring, and ξ_m where the law keeps it: loaded from and stored to
 // s.max_overlap, 0 where not touching: the slot touches when ξ_n > 0 and

@@ -66,7 +66,8 @@ namespace {
 
 // One projectile–grain contact with the law `Law` (i = projectile, j = grain):
 // F_i, τ_i on the projectile, −F_i and τ_j on the grain. The paper law
-// through its own evaluator (its operations as before the family existed).
+// through its own evaluator, evaluate_contact (physics/contact_force.hpp): the
+// same operations in the same order as the grains' contacts, so the same bits.
 template <class Law>
 void add_grain_contact(const typename Law::Params& law, Projectile& p, std::size_t c, BedState& s, Index j,
                        const ContactKinematics& k, double dt) {

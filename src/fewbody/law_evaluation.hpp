@@ -2,7 +2,8 @@
 // The selected contact law on one few-body contact (physics/contact_laws.hpp):
 // the one call the fixed-step paths (Verlet, the schemes of src/schemes/)
 // make. The paper law goes straight to evaluate_contact (physics/contact_force.hpp),
-// so its operations are those of before the family existed.
+// so every fixed-step path evaluates it with the same operations, in the
+// same order, as the bed's kernels (bitwise the same forces).
 #include "fewbody/system.hpp"
 #include "physics/contact_force.hpp"
 #include "physics/contact_laws.hpp"

@@ -14,8 +14,8 @@
 // plus the continuous-time forms its ARKODE switches need
 // (fewbody/arkode_model.cpp, arkode_events.cpp). The paper law keeps its
 // own headers (normal_law, tangential_law, contact_force, contact_energy,
-// stability, closed_forms) and is wrapped as PaperLaw, so its operations
-// are those of every caller before the family existed.
+// stability, closed_forms) and is wrapped as PaperLaw, which calls them
+// unchanged: every path evaluates it with the same operations and bits.
 #include <string>
 #include <type_traits>
 

@@ -11,7 +11,7 @@ struct ContactSuiteOptions {
   std::filesystem::path out_dir = "contact-report";
   bool fast = false;  // 4 Δt and 4 tolerance points instead of 10 each
   // The laws whose cases run (all four by default): the paper law's report
-  // is DIR/ itself, as before the family; every other law's is DIR/<law>/.
+  // is DIR/ itself (its files keep their names); every other law's is DIR/<law>/.
   std::vector<ContactModel> laws{std::begin(kContactModels), std::end(kContactModels)};
 };
 
