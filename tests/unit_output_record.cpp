@@ -5,13 +5,14 @@
 // does not vouch for.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "provenance/fnv1a.hpp"
 #include "runs/impact_run.hpp"
 #include "runs/output_record.hpp"
 #include "test_support.hpp"
@@ -21,6 +22,17 @@ using impactdem::test::sh;
 using impactdem::test::slurp;
 
 namespace {
+
+// FNV-1a 64 written out here (h₀ = 0xcbf29ce484222325; per byte h = (h ⊕ b) ·
+// 0x100000001b3), as 16 hex digits: the record's hashes checked against the
+// published algorithm, not against the project's own function.
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char b : bytes) h = (h ^ b) * 0x100000001b3ULL;
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
 
 class OutputRecord : public ::testing::Test {
  protected:
@@ -56,9 +68,7 @@ TEST_F(OutputRecord, TheRecordAndTheSummaryNameTheRunAndItsFiles) {
   EXPECT_EQ(rec["kind"], "impact");
   EXPECT_EQ(bed_rec["kind"], "bed");
   const std::string resolved = rec["scene_resolved"];
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx",
-                static_cast<unsigned long long>(impactdem::fnv1a(resolved.data(), resolved.size())));
+  const std::string hash = fnv1a_hex(resolved);
   EXPECT_EQ(rec["scene_hash"], hash);
   EXPECT_EQ(json(out / "summary.json")["scene_hash"], hash);
   EXPECT_EQ(resolved, json(out / "provenance.json")["scene_resolved"]);
@@ -69,10 +79,8 @@ TEST_F(OutputRecord, TheRecordAndTheSummaryNameTheRunAndItsFiles) {
   EXPECT_FALSE(files.contains("bed/checkpoint.bin")) << "the bed is its own run";
   for (const auto& [name, f] : files.items()) {
     const std::string bytes = slurp(out / name);
-    char h[17];
-    std::snprintf(h, sizeof h, "%016llx", static_cast<unsigned long long>(impactdem::fnv1a(bytes.data(), bytes.size())));
     EXPECT_EQ(f["bytes"], bytes.size()) << name;
-    EXPECT_EQ(f["fnv1a"], h) << name;
+    EXPECT_EQ(f["fnv1a"], fnv1a_hex(bytes)) << name;
   }
   EXPECT_TRUE(json(out / "bed" / "summary.json")["files"].contains("checkpoint.bin"));
 }

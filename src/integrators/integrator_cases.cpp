@@ -19,15 +19,20 @@ const ContactEpisode* first_contact(const FewBodyResult& r) {
   return r.contacts.empty() ? nullptr : &r.contacts.front();
 }
 
+StudyCase setup_of(const ContactCase& v, const std::string& name) {
+  StudyCase s;
+  s.name = name;
+  s.title = v.title;
+  s.system = v.system;
+  s.initial = v.initial;
+  s.duration = v.duration;
+  return s;
+}
+
 StudyCase from_contact_case(const std::string& contact_name, const std::string& name) {
   for (ContactCase& c : contact_cases())
     if (c.name == contact_name) {
-      StudyCase s;
-      s.name = name;
-      s.title = c.title;
-      s.system = c.system;
-      s.initial = c.initial;
-      s.duration = c.duration;
+      StudyCase s = setup_of(c, name);
       s.contact_time = closed_form::contact_duration(c.system.contact, c.system.lightest_effective_mass());
       return s;
     }

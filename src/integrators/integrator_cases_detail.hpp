@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "integrators/integrator_cases.hpp"
+#include "validation/contact_cases.hpp"
 
 namespace impactdem::study_cases {
 
@@ -15,6 +16,9 @@ inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 using Values = std::vector<double>;
 
 const ContactEpisode* first_contact(const FewBodyResult& r);
+// The setup of validation case `v` (name, title, system, start, duration)
+// under the study's `name`, without observables or T.
+StudyCase setup_of(const ContactCase& v, const std::string& name);
 // The setup of contact_cases()' case `contact_name`, renamed, with T.
 StudyCase from_contact_case(const std::string& contact_name, const std::string& name);
 // "restitution", "duration", "max_overlap" of the first episode.

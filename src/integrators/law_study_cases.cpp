@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fewbody/integrate.hpp"
+#include "integrators/integrator_cases_detail.hpp"
 #include "physics/contact_laws.hpp"
 #include "schemes/scheme.hpp"
 #include "validation/contact_cases.hpp"
@@ -50,12 +51,7 @@ std::vector<StudyCase> law_study_cases(ContactModel model) {
   for (const ContactCase& v : law_contact_cases(model))
     for (const auto& [suffix, name] : kCaseNames)
       if (v.name == prefix + suffix) {
-        StudyCase c;
-        c.name = name;
-        c.title = v.title;
-        c.system = v.system;
-        c.initial = v.initial;
-        c.duration = v.duration;
+        StudyCase c = study_cases::setup_of(v, name);
         for (const Observable& o : v.observables) c.observables.push_back(study_observable(o));
         c.order_key = c.observables.front().key;
         c.contact_time = reference_duration(c);
