@@ -16,7 +16,13 @@ foreach(src IN LISTS UNIT_TESTS VALIDATION_TESTS)
     set(label validation)
     set(timeout 1500)
   endif()
+  # OMP_WAIT_POLICY=passive: a thread that waits at a barrier sleeps. With
+  # libgomp's default (spin ~300 000 turns first) two multi-threaded tests
+  # side by side under ctest -j on 2 cores spin away each other's time
+  # slices: a 5 s test took over 200 s beside two busy loops
+  # (docs/performance.md, "Threads on a shared machine").
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+    ENVIRONMENT OMP_WAIT_POLICY=passive
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
 
