@@ -195,6 +195,32 @@ TEST(Scene, SetOnAnUnknownSectionIsNamed) {
   EXPECT_NE(key.find("bad.toml (value from --set): [contact] kappa: unknown key"), std::string::npos) << key;
 }
 
+// `--set section={…}` replaces the whole section: the file's paper-law keys
+// (ks, gamma_n) go with it, so another law's keys are accepted; a value
+// that is not a table, an unknown section, an array of tables and a key the
+// new law does not have are refused.
+TEST(Scene, SetReplacesAWholeSectionWithAnInlineTable) {
+  const Scene s = load_scene_from_string(
+      kSpecExample, "spec.toml",
+      {"contact={model=\"hertz_mindlin\", youngs_modulus=8.8931e6, poisson_ratio=0.3, restitution=0.4, mu=0.2}"});
+  EXPECT_EQ(s.law.model, ContactModel::hertz_mindlin);
+  EXPECT_EQ(s.law.hertz_mindlin.youngs_modulus, 8.8931e6);
+  EXPECT_EQ(s.law.hertz_mindlin.poisson_ratio, 0.3);
+  EXPECT_EQ(s.law.hertz_mindlin.restitution, 0.4);
+  EXPECT_EQ(s.law.hertz_mindlin.mu, 0.2);
+  // without the replacement, the file's ks and gamma_n are another law's keys
+  EXPECT_NE(error_of(kSpecExample, {"contact.model=hertz_mindlin"}).find("gamma_n"), std::string::npos);
+  EXPECT_NE(error_of(kSpecExample, {"contact=5"}).find("to replace the whole section"), std::string::npos);
+  EXPECT_NE(error_of(kSpecExample, {"contcat={kn=5}"}).find("unknown section [contcat]"), std::string::npos);
+  EXPECT_NE(error_of(kSpecExample, {"wall={point=[0,0,0]}"}).find("list of tables"), std::string::npos);
+  EXPECT_NE(error_of(kSpecExample, {"contact={model=\"hertz_mindlin\", kn=5}"}).find("kn"), std::string::npos);
+  // a later key override applies inside the replaced section
+  const Scene t = load_scene_from_string(kSpecExample, "spec.toml",
+                                         {"contact={model=\"walton_braun\"}", "contact.k_unload=9000"});
+  EXPECT_EQ(t.law.model, ContactModel::walton_braun);
+  EXPECT_EQ(t.law.walton_braun.k_unload, 9000.0);
+}
+
 // A --set value that is not valid TOML is an error; only bare words
 // (method names) are taken as strings.
 TEST(Scene, SetValueThatIsNotTomlIsAnError) {

@@ -17,6 +17,7 @@
 #include "physics/sphere.hpp"
 #include "runs/impact_run.hpp"
 #include "scene/scene_error.hpp"
+#include "study/sweep_runner.hpp"
 #include "study/sweep_spec.hpp"
 
 #include "test_support.hpp"
@@ -106,6 +107,59 @@ TEST_F(Sweep, CaseIdsThatWouldCollideAreRefusedNamingBothCases) {
   const SweepSpec both = load("[[grid]]\nprojectile_density = [3000.0]\nspeed = [0.5, 1.0]\ngrain_density = [200.0]\n"
                               "[[grid]]\nprojectile_density = [3000.0, 6394.0]\nspeed = [0.5]\ngrain_density = [200.0]\n");
   EXPECT_EQ(both.cases.size(), 3u);  // (3000, 0.5) is in both grids: one case
+}
+
+// A grid of another scene (docs/impact.md, "Grids of other scenes"): its
+// label starts its bed and case ids, its set follows the sweep's in the
+// case's and the bed's overrides; a set without a label, a label that is not
+// an id, one label for two sets, and one id in two sweeps of one directory
+// with different scenes are refused.
+TEST_F(Sweep, AGridWithALabelAndASetHasBedsAndCasesOfItsOwn) {
+  const std::string law = "set = [\"contact={model=\\\"walton_braun\\\", k_unload=1600.0}\"]\n";
+  auto grid = [](const std::string& extra) {
+    return "[[grid]]\n" + extra + "projectile_density = [6394.0]\nspeed = [0.5]\ngrain_density = [200.0]\n";
+  };
+  auto write = [&](const std::string& name, const std::string& grids) {
+    std::ofstream(dir_ / name) << "[sweep]\nscene = \"bed.toml\"\nset = [\"impact.steps=2000\"]\n" + grids;
+    return dir_ / name;
+  };
+  const SweepSpec s = load_sweep(write("laws.toml", grid("") + grid("label = \"wb\"\n" + law)));
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(s.cases[0].id, "rho0200-m0.42g-u0.50");
+  EXPECT_EQ(s.cases[1].id, "wb-rho0200-m0.42g-u0.50");
+  EXPECT_EQ(s.bed_ids(), (std::vector<std::string>{"rho0200", "wb-rho0200"}));
+  const std::vector<std::string> bed = s.bed_overrides("wb-rho0200");
+  ASSERT_GE(bed.size(), 2u);
+  EXPECT_EQ(bed[0], "impact.steps=2000");  // the sweep's set, then the grid's
+  EXPECT_EQ(bed[1], "contact={model=\"walton_braun\", k_unload=1600.0}");
+  EXPECT_EQ(s.cases[1].overrides[1], bed[1]);
+  EXPECT_EQ(s.bed_overrides("rho0200").size(), 2u);  // the set and the density: no law
+  auto refused = [&](const std::string& grids) {
+    try {
+      load_sweep(write("bad.toml", grids));
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refused(grid(law)).find("needs a label"), std::string::npos);
+  EXPECT_NE(refused(grid("label = \"Wb-1\"\n" + law)).find("lower-case letters"), std::string::npos);
+  EXPECT_NE(refused(grid("label = \"wb\"\n" + law) + grid("label = \"wb\"\nset = [\"contact.mu=0.2\"]\n"))
+                .find("give each grid's set its own label"),
+            std::string::npos);
+  // two sweeps into one directory: the same id with another scene is refused
+  // before anything is created
+  write("other.toml", grid("label = \"wb\"\nset = [\"contact.mu=0.3\"]\n"));
+  const SweepSpec other = load_sweep(dir_ / "other.toml");
+  SweepOptions o;
+  o.out_dir = dir_ / "two";
+  try {
+    run_sweeps({&s, &other}, o);
+    ADD_FAILURE() << "case wb-rho0200-m0.42g-u0.50 of two scenes was not refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("wb-rho0200-m0.42g-u0.50 is in"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "two"));
 }
 
 // `--bed ID` takes only this sweep's bed ids: a typo or a path (which would
@@ -339,6 +393,51 @@ TEST_F(Sweep, ReproduceRunsThreeSweepsAsOnePoolAndReports) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
   ASSERT_EQ(sh(fit, &log), 0) << log;
   EXPECT_EQ(slurp(r / "report.md").rfind("# Impact study report", 0), 0u);  // written again, whole
+}
+
+// The study across laws (docs/validation.md, "The study across laws"): runs
+// of another law are read with their law (run.json's scene), kept out of the
+// paper law's fits and runs table, and reported per law against the paper's.
+TEST_F(Sweep, RunsOfAnotherLawAreReportedPerLawAndFitNothing) {
+  std::ofstream(dir_ / "laws.toml")
+      << "[sweep]\nscene = \"bed.toml\"\n"
+         "[[grid]]\nprojectile_density = [6394.0]\nspeed = [0.5]\ngrain_density = [200.0]\nseeds = 2\n"
+         "[[grid]]\nlabel = \"sd\"\nset = [\"contact={model=\\\"spring_dashpot\\\", kn=745.73, kt=1000.0}\"]\n"
+         "projectile_density = [6394.0]\nspeed = [0.5]\ngrain_density = [200.0]\nseeds = 2\n";
+  const fs::path out = dir_ / "out";
+  std::string log;
+  ASSERT_EQ(sh("OMP_WAIT_POLICY=passive " + exe() + " sweep " + (dir_ / "laws.toml").string() + " -o " + out.string() +
+                   " --jobs 2 --threads 1 --quiet",
+               &log),
+            0)
+      << log;
+  ASSERT_EQ(sh(exe() + " fit " + out.string() + " -o " + (dir_ / "fit").string(), &log), 0) << log;
+  const auto fits = nlohmann::json::parse(slurp(dir_ / "fit" / "fits.json"));
+  ASSERT_EQ(fits["law_study"].size(), 2u) << fits.dump(1);
+  EXPECT_EQ(fits["law_study"][0]["model"], "paper");
+  EXPECT_EQ(fits["law_study"][1]["model"], "spring_dashpot");
+  EXPECT_EQ(fits["law_study"][1]["contact"], "kn = 745.73, kt = 1000, model = spring_dashpot");
+  double d[2][2];
+  for (int law = 0; law < 2; ++law)
+    for (int k = 0; k < 2; ++k) {
+      const std::string id = std::string(law ? "sd-" : "") + "rho0200-s" + std::to_string(11 + k) + "-m0.42g-u0.50";
+      d[law][k] = nlohmann::json::parse(slurp(out / "runs" / id / "summary.json"))["final_depth"].get<double>();
+    }
+  // Δ = D̄_sd − D̄_paper, σ = √(se_sd² + se_paper²), se = |D₁ − D₂|/2 for N = 2
+  const double diff = (d[1][0] + d[1][1]) / 2 - (d[0][0] + d[0][1]) / 2;
+  const double se0 = std::abs(d[0][0] - d[0][1]) / 2, se1 = std::abs(d[1][0] - d[1][1]) / 2;
+  EXPECT_NEAR(fits["law_study"][1]["diff"].get<double>(), diff, 1e-15);
+  EXPECT_NEAR(fits["law_study"][1]["diff_se"].get<double>(), std::sqrt(se0 * se0 + se1 * se1), 1e-15);
+  EXPECT_EQ(fits["law_study"][1]["depth"]["n"], 2);
+  // the study's own ensemble is the paper law's two runs only
+  ASSERT_EQ(fits["ensembles"].size(), 1u) << fits.dump(1);
+  EXPECT_EQ(fits["ensembles"][0]["final_depth"]["n"], 2);
+  const std::string report = slurp(dir_ / "fit" / "report.md");
+  EXPECT_NE(report.find("## How much does D depend on the contact law?"), std::string::npos) << report;
+  EXPECT_NE(report.find("\n| spring_dashpot | 2 | "), std::string::npos) << report;
+  const std::string runs = report.substr(report.find("## Runs"));
+  EXPECT_EQ(runs.find("sd-rho0200"), std::string::npos) << runs;
+  EXPECT_NE(runs.find("| rho0200-s11-m0.42g-u0.50 |"), std::string::npos) << runs;
 }
 
 // The seed axis (docs/impact.md, "Ensembles"): derived seeds s + k or a

@@ -387,10 +387,30 @@ toml::table parse_override_value(const std::string& text, const std::string& val
   }
 }
 
+// "section={inline table}" → root[section] = that table: the whole section
+// replaced, so a scene's law can be swapped for another whose keys differ
+// (--set 'contact={model="hertz_mindlin", youngs_modulus=8.9e6}').
+void replace_section(toml::table& root, const std::string& text, const std::string& file) {
+  const auto eq = text.find('=');
+  const std::string section = text.substr(0, eq);
+  if (!known_sections().contains(section))
+    throw SceneError(file + ": --set " + text + ": unknown section [" + section + "]");
+  if (section == "wall" || section == "particle")
+    throw SceneError(file + ": --set " + text + ": [[" + section + "]] is a list of tables; set one key of it "
+                     "in the scene file instead");
+  toml::table parsed = parse_override_value(text, text.substr(eq + 1), file);
+  if (!parsed.get("v")->is_table())
+    throw SceneError(file + ": --set " + text + ": expected section.key=value, or section={key = value, …} "
+                     "to replace the whole section");
+  root.insert_or_assign(section, *parsed.get("v"));
+}
+
 // "section.key=value" (value in TOML syntax) → root[section][key] = value.
 void apply_override(toml::table& root, const std::string& text, const std::string& file) {
   const auto eq = text.find('=');
   const auto dot = text.find('.');
+  if (eq != std::string::npos && eq > 0 && (dot == std::string::npos || dot > eq))
+    return replace_section(root, text, file);
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
     throw SceneError(file + ": --set " + text + ": expected section.key=value");
   const std::string section = text.substr(0, dot);

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include <nlohmann/json.hpp>
+#include <toml++/toml.h>
 
 #include "io/json_file.hpp"
 #include "runs/output_record.hpp"
@@ -33,6 +34,30 @@ std::map<std::string, std::vector<double>> read_csv_columns(const std::filesyste
       cols[names[c]].push_back(std::strtod(cell.c_str(), nullptr));
   }
   return cols;
+}
+
+// The [contact] section of the run's resolved scene (run.json): its model
+// and its keys as "key = value, …" (toml++ keeps keys sorted).
+void read_contact_law(const std::filesystem::path& dir, ImpactRecord& r) {
+  const std::optional<nlohmann::json> run = try_read_json_file(dir / kRunRecordFile);
+  if (!run || !run->contains("scene_resolved") || !(*run)["scene_resolved"].is_string()) return;
+  toml::table scene;
+  try {
+    scene = toml::parse((*run)["scene_resolved"].get<std::string>());
+  } catch (const toml::parse_error&) {
+    throw std::runtime_error((dir / kRunRecordFile).string() + ": scene_resolved is not TOML");
+  }
+  const toml::table* contact = scene["contact"].as_table();
+  if (!contact) return;
+  if (const auto m = (*contact)["model"].value<std::string>()) r.contact_model = *m;
+  for (auto&& [key, node] : *contact) {
+    std::ostringstream v;
+    if (const auto d = node.value_exact<double>()) v << *d;
+    else if (const auto i = node.value_exact<std::int64_t>()) v << *i;
+    else if (const auto t = node.value_exact<std::string>()) v << *t;
+    else continue;
+    r.contact_keys += (r.contact_keys.empty() ? "" : ", ") + std::string(key.str()) + " = " + v.str();
+  }
 }
 
 }  // namespace
@@ -67,6 +92,7 @@ std::optional<ImpactRecord> read_impact_record(const std::filesystem::path& dir)
   r.wall_seconds = s.value("wall_seconds", 0.0);
   r.rest_rule = s["rest_rule"].is_string() ? s["rest_rule"].get<std::string>() : "";
   r.bed_seed = s["bed_seed"].is_number_integer() ? s["bed_seed"].get<long long>() : -1;
+  if (r.checked) read_contact_law(dir, r);
   auto cols = read_csv_columns(dir / "series.csv");
   r.t = cols["t"];
   r.depth = cols["depth"];

@@ -24,6 +24,11 @@ struct ImpactRecord {
   bool at_rest = false;
   std::string rest_rule;          // the rule that ended the run ("" if none)
   long long bed_seed = -1;        // the bed's seed (< 0: not recorded)
+  // The contact law of the run's scene ([contact] model of run.json's
+  // resolved scene; "paper" where the scene has none or the directory no
+  // run.json) and that section's keys, "kn = 745.73, model = …".
+  std::string contact_model = "paper";
+  std::string contact_keys;
   double wall_seconds = 0.0;
   // Whether DIR has a run record (run.json): then its summary and series
   // were checked to be one run's (runs/output_record.hpp); a directory of

@@ -7,6 +7,7 @@
 #include "io/gnuplot.hpp"
 #include "io/number_format.hpp"
 #include "study/dt_study.hpp"
+#include "study/law_study.hpp"
 
 namespace impactdem {
 
@@ -188,6 +189,46 @@ void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs) 
              "set logscale x\nset grid\nset xlabel 'wall time per run [s]'\nset ylabel '|D − D_{ref}| / D_{ref}'\n"
              "set key top right\nplot 'dt_study.dat' using 2:3:4 with yerrorbars pt 7 title 'final depth D (± 1σ)', "
              "'' using 2:3:(sprintf('%g µs',$1)) with labels offset 2,1 notitle");
+}
+
+void write_law_study(ReportPage& page, const std::vector<ImpactRecord>& law_runs) {
+  const std::vector<LawPoint> pts = law_study_points(law_runs);
+  if (pts.size() < 2) return;
+  const ImpactRecord& any = law_runs.front();
+  const LawPoint& ref = pts.front();
+  page.md << "## How much does D depend on the contact law?\n\n"
+          << "One case (" << report_mass(any.projectile_mass) << ", " << format_finite(any.speed, "%.2f")
+          << " m/s, ρ = " << format_finite(any.grain_density / 1000, "%.3g") << " g/cm³, Δt = "
+          << format_finite(any.dt * 1e6, "%.3g") << " µs) with each law, each law on beds it grew and settled "
+          << "itself from the same seeds. The laws are matched at the grain–grain restitution and binary "
+          << "contact time (docs/validation.md, \"Matched laws\"). Difference against the paper law: "
+          << "D̄ − D̄_paper ± √(se² + se_paper²) (unpaired: one seed gives each law another packing); "
+          << "distinguishable: |difference| > 2σ.\n\n"
+          << "| law | N | D [cm] mean ± se | sd [cm] | D − D_paper [cm] | distinguishable at 2σ | time to rest [s] | "
+             "wall time per run [s] |\n|---|---|---|---|---|---|---|---|\n";
+  std::string data = "# index law D[cm] se[cm]\n";
+  int k = 0;
+  for (const auto& p : pts) {
+    page.md << "| " << p.model << " | " << p.depth.n << " | " << plus_minus(p.depth.mean * 100, p.depth.se * 100)
+            << " | " << format_finite(p.depth.sd * 100, "%.3f") << " | "
+            << (p.is_reference ? "(reference)" : plus_minus(p.diff * 100, p.diff_se * 100)) << " | "
+            << (p.is_reference ? "—" : !std::isfinite(p.diff_se) ? "unknown (an N of 1)"
+                                   : p.distinguishable ? "**yes**" : "no")
+            << " | " << plus_minus(p.time_to_rest.mean, p.time_to_rest.se) << " | " << format_finite(p.wall_seconds, "%.1f")
+            << " |\n";
+    data += std::to_string(k++) + " " + p.model + " " + format_finite(p.depth.mean * 100, "%.5g") + " " +
+            format_finite(std::isfinite(p.depth.se) ? p.depth.se * 100 : 0.0, "%.4g") + "\n";
+  }
+  page.md << "\nThe laws' keys, as the runs recorded them:\n\n";
+  for (const auto& p : pts) page.md << "- " << p.model << ": " << p.contact_keys << "\n";
+  page.md << "\nBed-to-bed spread (sd) of the paper law: " << format_finite(ref.depth.sd * 100, "%.3f")
+          << " cm.\n\n";
+  page.dir.write("law_study.dat", data);
+  page.image("law_study", "D per contact law",
+             "set grid y\nset ylabel 'final depth D [cm]'\nset xrange [-0.5:" + std::to_string(k) + "-0.5]\n"
+             "set termoption noenhanced\nset xtics rotate by -20\nset key off\n"
+             "plot 'law_study.dat' using 1:3:4:xtic(2) with yerrorbars pt 7 ps 1.5 lw 2",
+             800, 480);
 }
 
 }  // namespace impactdem

@@ -35,5 +35,7 @@ void write_ensemble_table(ReportPage& page, const StudyFits& fits);
 void write_kd_ensemble(ReportPage& page, const StudyFits& fits);
 // The Δt study with uncertainties (src/study/dt_study.hpp).
 void write_dt_study(ReportPage& page, const std::vector<ImpactRecord>& dt_runs);
+// The study across laws (src/study/law_study.hpp): D per contact law.
+void write_law_study(ReportPage& page, const std::vector<ImpactRecord>& law_runs);
 
 }  // namespace impactdem

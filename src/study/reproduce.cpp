@@ -25,17 +25,23 @@ int reproduce(const ReproduceOptions& o) {
     if (!fs::exists(f)) throw std::runtime_error(f.string() + ": sweep file not found (set --inputs)");
     specs.push_back(load_sweep(f, o.seeds));
   }
+  // the study across laws, where the inputs have one for this scale
+  const fs::path laws = inputs / (o.scale + "-laws.toml");
+  if (fs::exists(laws)) specs.push_back(load_sweep(laws, o.seeds));
   SweepOptions so;
   so.out_dir = o.out_dir / "study";
   so.jobs = o.jobs > 0 ? o.jobs : std::max(1, omp_get_num_procs());
   so.threads = o.threads;
   so.progress = o.progress;
   so.command_line = o.command_line;
-  std::fprintf(stderr, "reproduce (%s): 1/2 runs — mass × speed %zu, grain density %zu, Δt study %zu impacts "
-               "(common cases once), %d at a time\n",
-               o.scale.c_str(), specs[0].cases.size(), specs[1].cases.size(), specs[2].cases.size(), so.jobs);
-  // One pool over the three sweeps: beds first, the longest runs next.
-  const int rc = run_sweeps({&specs[0], &specs[1], &specs[2]}, so);
+  std::fprintf(stderr, "reproduce (%s): 1/2 runs — mass × speed %zu, grain density %zu, Δt study %zu, laws %zu "
+               "impacts (common cases once), %d at a time\n",
+               o.scale.c_str(), specs[0].cases.size(), specs[1].cases.size(), specs[2].cases.size(),
+               specs.size() > 3 ? specs[3].cases.size() : 0, so.jobs);
+  // One pool over the sweeps: beds first, the longest runs next.
+  std::vector<const SweepSpec*> pool;
+  for (const SweepSpec& s : specs) pool.push_back(&s);
+  const int rc = run_sweeps(pool, so);
 
   std::fprintf(stderr, "reproduce (%s): 2/2 fits and report\n", o.scale.c_str());
   ReportInputs in = report_inputs(so.out_dir);

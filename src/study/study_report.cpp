@@ -15,6 +15,7 @@
 #include "io/gnuplot.hpp"
 #include "io/number_format.hpp"
 #include "io/output_dir.hpp"
+#include "study/law_study.hpp"
 #include "study/report_sections.hpp"
 
 namespace impactdem {
@@ -307,10 +308,48 @@ void write_runs_table(ReportWriter& out, const ReportInputs& in) {
 
 }  // namespace
 
+namespace {
+
+// The study's own law: the paper's where any run has it, else the one most
+// runs have. The fits, the Δt study and the runs table are of its runs only.
+std::string main_law(const std::vector<ImpactRecord>& records) {
+  std::map<std::string, int> n;
+  for (const auto& r : records) ++n[r.contact_model];
+  if (n.empty() || n.count("paper")) return "paper";
+  return std::max_element(n.begin(), n.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+}
+
+// The study across laws: the case (grain density, mass, speed, Δt) with the
+// most runs of other laws, and every run of it, of any law.
+std::vector<ImpactRecord> law_study_runs(const std::vector<ImpactRecord>& records, const std::string& law) {
+  using Key = std::tuple<double, double, double, double>;
+  auto key = [](const ImpactRecord& r) -> Key {
+    return {record_key(r.grain_density), record_key(r.projectile_mass), record_key(r.speed), record_key(r.dt * 1e6)};
+  };
+  std::map<Key, int> others;
+  for (const auto& r : records)
+    if (r.contact_model != law) ++others[key(r)];
+  if (others.empty()) return {};
+  const Key best =
+      std::max_element(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.second < b.second; })
+          ->first;
+  std::vector<ImpactRecord> out;
+  for (const auto& r : records)
+    if (key(r) == best) out.push_back(r);
+  return out;
+}
+
+}  // namespace
+
 ReportInputs report_inputs(const fs::path& dir) {
   ReportInputs in;
   in.out_dir = dir;
-  const std::vector<ImpactRecord> all = find_impact_records(dir);
+  const std::vector<ImpactRecord> records = find_impact_records(dir);
+  const std::string law = main_law(records);
+  in.law_study = law_study_runs(records, law);
+  std::vector<ImpactRecord> all;
+  for (const auto& r : records)
+    if (r.contact_model == law) all.push_back(r);
   std::map<double, int> by_dt;
   for (const auto& r : all) ++by_dt[record_key(r.dt * 1e6)];
   double main_dt = 0.0;
@@ -347,7 +386,15 @@ StudyFits write_study_report(const ReportInputs& in) {
   // report.md is written last, from these fits: an older report goes first
   // (durably), so no kill or full disk leaves a report beside other fits.
   remove_file_durably(dir.file("report.md"));
-  dir.write_json("fits.json", fits_to_json(fits));
+  nlohmann::json j = fits_to_json(fits);
+  for (const LawPoint& p : law_study_points(in.law_study))
+    j["law_study"].push_back({{"model", p.model},
+                              {"contact", p.contact_keys},
+                              {"depth", ensemble_to_json(p.depth)},
+                              {"diff", std::isfinite(p.diff) ? nlohmann::json(p.diff) : nlohmann::json(nullptr)},
+                              {"diff_se", std::isfinite(p.diff_se) ? nlohmann::json(p.diff_se) : nlohmann::json(nullptr)},
+                              {"distinguishable", p.distinguishable}});
+  dir.write_json("fits.json", j);
   ReportWriter out{dir, {}, gnuplot_available()};
   write_intro(out, in);
   const ImpactRecord* ref = reference_run(in.runs);
@@ -360,6 +407,10 @@ StudyFits write_study_report(const ReportInputs& in) {
   if (!in.splash_run.empty() && std::filesystem::exists(in.splash_run / "splash.csv")) write_splash_figure(out, in);
   if (!fits.katsuragi_durian.empty()) write_katsuragi_durian(out, fits);
   write_time_step_and_spread(out, in, fits);
+  if (!in.law_study.empty()) {
+    ReportPage page = out.page();
+    write_law_study(page, in.law_study);
+  }
   write_against_paper(out, in, fits, ref);
   write_runs_table(out, in);
   dir.write("report.md", out.md.str());

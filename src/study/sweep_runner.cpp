@@ -364,11 +364,31 @@ int report_outcome(const SweepOutcome& out) {
 
 }  // namespace
 
+namespace {
+
+// Two sweeps in one directory may share a case (reproduce's files do) only
+// if it is the same scene in both: the same base scene and overrides.
+void refuse_id_of_two_scenes(std::map<std::string, std::pair<const SweepSpec*, const SweepCase*>>& by_id,
+                             const SweepSpec& spec, const SweepCase& c) {
+  const auto [it, is_new] = by_id.try_emplace(c.id, &spec, &c);
+  if (is_new) return;
+  const auto& [other_spec, other] = it->second;
+  if (fs::weakly_canonical(other_spec->scene) == fs::weakly_canonical(spec.scene) && other->overrides == c.overrides)
+    return;
+  throw std::runtime_error("case " + c.id + " is in " + other_spec->file.string() + " and " + spec.file.string() +
+                           " with different scenes: one directory holds one scene per id (give one grid a label)");
+}
+
+}  // namespace
+
 int run_sweep(const SweepSpec& spec, const SweepOptions& o) { return run_sweeps({&spec}, o); }
 
 int run_sweeps(const std::vector<const SweepSpec*>& specs, const SweepOptions& o) {
   // every finished bed and case checked before anything is written or run
   std::set<std::string> finished;
+  std::map<std::string, std::pair<const SweepSpec*, const SweepCase*>> by_id;
+  for (const SweepSpec* spec : specs)
+    for (const auto& c : spec->cases) refuse_id_of_two_scenes(by_id, *spec, c);
   for (const SweepSpec* spec : specs) {
     for (const auto& b : spec->bed_ids()) reusable_bed(sweep_bed_scene(*spec, b), o.out_dir / "beds" / b);
     for (const auto& c : spec->cases)

@@ -35,6 +35,7 @@ std::vector<std::string> SweepSpec::bed_overrides(const std::string& bed_id) con
   for (const auto& c : cases)
     if (c.bed_id == bed_id) {
       std::vector<std::string> o = set;
+      o.insert(o.end(), c.grid_set.begin(), c.grid_set.end());
       o.push_back("bed.density=" + format_number(c.grain_density, "%.17g"));
       if (c.seed_axis) o.push_back("bed.seed=" + std::to_string(c.seed));
       return o;
@@ -138,12 +139,37 @@ void read_sweep_section(const toml::table& root, SweepSpec& spec) {
 }
 
 // One [[grid]]'s axes, checked: projectile density [kg/m³], speed [m/s],
-// grain density [kg/m³], Δt [s] (default: the scene's) and the bed seeds.
+// grain density [kg/m³], Δt [s] (default: the scene's) and the bed seeds;
+// and its own scene: a label and the overrides it names.
 struct GridAxes {
   std::vector<double> projectile_density, speed, grain_density, dt;
   std::vector<std::uint64_t> seeds;  // the scene's seed alone unless seed_axis
   bool seed_axis = false;
+  std::string label;                 // "" or [a-z0-9_]+, the first part of the grid's ids
+  std::vector<std::string> set;      // after the sweep's set (needs a label)
 };
+
+// A grid's `label` and `set` (docs/impact.md, "Grids of other scenes"): the
+// set changes the scene of the grid's beds and cases, so they need ids of
+// their own: a set without a label is refused.
+void read_grid_scene(const toml::table& t, TomlSection& gs, GridAxes& g) {
+  gs.read("label", g.label);
+  const bool label_ok = std::all_of(g.label.begin(), g.label.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+  if (t.get("label") && (g.label.empty() || !label_ok))
+    gs.fail("label", "expected lower-case letters, digits and '_' (it starts the grid's bed and case ids)");
+  if (const toml::node* n = t.get("set")) {
+    const toml::array* a = n->as_array();
+    if (!a) gs.fail("set", "expected an array of \"section.key=value\" strings");
+    for (const auto& e : *a) {
+      if (!e.is_string()) gs.fail("set", "expected an array of \"section.key=value\" strings");
+      g.set.push_back(*e.value<std::string>());
+    }
+    if (g.label.empty()) gs.fail("set", "a grid with its own set needs a label (its beds and cases are other scenes' "
+                                        "than the sweep's: the label keeps their ids apart)");
+  }
+}
 
 // A non-empty array of finite numbers (integers accepted).
 std::vector<double> grid_numbers(const toml::table& t, TomlSection& gs, const char* key) {
@@ -177,8 +203,11 @@ GridAxes read_grid_axes(const toml::table& t, TomlSection& gs, const Scene& base
     if (!(v > 0.0)) gs.fail("dt", "every value must be > 0 (seconds)");
   for (auto&& [key, node] : t)
     if (key.str() != "projectile_density" && key.str() != "speed" && key.str() != "grain_density" &&
-        key.str() != "dt" && key.str() != "seed" && key.str() != "seeds")
-      gs.fail(key.str(), "unknown key (expected projectile_density, speed, grain_density, dt, seed, seeds)");
+        key.str() != "dt" && key.str() != "seed" && key.str() != "seeds" && key.str() != "label" &&
+        key.str() != "set")
+      gs.fail(key.str(),
+              "unknown key (expected projectile_density, speed, grain_density, dt, seed, seeds, label, set)");
+  read_grid_scene(t, gs, g);
   g.seeds = grid_seeds(t, gs, base.bed->seed, seeds_override);
   g.seed_axis = !g.seeds.empty();
   if (!g.seed_axis) g.seeds = {base.bed->seed};
@@ -195,11 +224,13 @@ SweepCase make_case(const SweepSpec& spec, const GridAxes& g, double rho_g, std:
   c.speed = u;
   c.seed = seed;
   c.seed_axis = g.seed_axis;
-  c.bed_id = g.seed_axis ? bed_id_for(rho_g, seed) : bed_id_for(rho_g);
+  c.bed_id = (g.label.empty() ? "" : g.label + "-") + (g.seed_axis ? bed_id_for(rho_g, seed) : bed_id_for(rho_g));
+  c.grid_set = g.set;
   c.dt = dt;
   c.id = c.bed_id + "-m" + format_number(c.projectile_mass * 1e3, "%.2f") + "g-u" + format_number(u, "%.2f");
   if (dt != base_dt) c.id += "-dt" + format_number(dt * 1e6, "%g") + "us";
   c.overrides = spec.set;
+  c.overrides.insert(c.overrides.end(), g.set.begin(), g.set.end());
   c.overrides.push_back("bed.density=" + format_number(rho_g, "%.17g"));
   if (g.seed_axis) c.overrides.push_back("bed.seed=" + std::to_string(seed));
   c.overrides.push_back("projectile.density=" + format_number(rho_p, "%.17g"));
@@ -225,10 +256,13 @@ class CaseIds {
   explicit CaseIds(std::string file) : file_(std::move(file)) {}
   // Whether `c` is new; throws SceneError when its id or bed id is another case's.
   bool admit(const SweepCase& c) {
-    const auto [bed, bed_new] = beds_.try_emplace(c.bed_id, c.grain_density);
-    if (!bed_new && bed->second != c.grain_density)
-      refuse("bed id " + c.bed_id, "grain_density " + format_number(bed->second, "%.17g") + " kg/m³",
+    const auto [bed, bed_new] = beds_.try_emplace(c.bed_id, c);
+    if (!bed_new && bed->second.grain_density != c.grain_density)
+      refuse("bed id " + c.bed_id, "grain_density " + format_number(bed->second.grain_density, "%.17g") + " kg/m³",
              "grain_density " + format_number(c.grain_density, "%.17g") + " kg/m³");
+    if (!bed_new && bed->second.grid_set != c.grid_set)
+      throw SceneError(file_ + ": two grids with the label of bed " + c.bed_id + " set different keys; give each "
+                       "grid's set its own label");
     const auto [seen, is_new] = cases_.try_emplace(c.id, c);
     if (!is_new && seen->second.overrides != c.overrides) refuse("case id " + c.id, case_values(seen->second),
                                                                  case_values(c));
@@ -242,7 +276,7 @@ class CaseIds {
                      "differ by more, or list only one of them");
   }
   std::string file_;
-  std::map<std::string, double> beds_;
+  std::map<std::string, SweepCase> beds_;
   std::map<std::string, SweepCase> cases_;
 };
 
@@ -293,8 +327,8 @@ SweepSpec load_sweep(const std::filesystem::path& file, int seeds_override) {
             }
   }
   std::sort(spec.cases.begin(), spec.cases.end(), [](const SweepCase& a, const SweepCase& b) {
-    return std::tie(a.grain_density, a.seed, a.projectile_mass, a.speed, b.dt) <
-           std::tie(b.grain_density, b.seed, b.projectile_mass, b.speed, a.dt);  // Δt descending
+    return std::tie(a.grain_density, a.seed, a.projectile_mass, a.speed, b.dt, a.id) <
+           std::tie(b.grain_density, b.seed, b.projectile_mass, b.speed, a.dt, b.id);  // Δt descending
   });
   check_cases_load(spec);
   return spec;

@@ -13,6 +13,8 @@
 //   dt = [10e-6, 5e-6, 2.5e-6]              # optional: time steps [s] (the Δt study)
 //   seed = [2013, 2014]                     # optional: bed seeds (an ensemble), or
 //   seeds = 3                               # N derived seeds: s_k = s_scene + k, k = 0 … N−1
+//   label = "hertz"                         # optional: starts the grid's bed and case ids,
+//   set = ["contact={model=…}"]             #   and is required by the grid's own set
 //
 // One settled bed is prepared per (grain density, seed) and reused by every
 // impact on it (at the scene's own Δt). Case ids spell the physics:
@@ -44,6 +46,7 @@ struct SweepCase {
   std::uint64_t seed = 0;        // the bed's [bed] seed
   bool seed_axis = false;        // the grid lists seeds: the seed is in the ids
   std::vector<std::string> overrides;  // --set strings that make the case's scene
+  std::vector<std::string> grid_set;   // its grid's own set (part of overrides; the bed's too)
 };
 
 struct SweepSpec {
