@@ -32,8 +32,18 @@ def dump_positions(path, step):
     sys.exit(f"no step {step} in {path}")
 
 
-def main():
-    run, dump, step, lx, ly = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+def box_size(data):
+    """(Lx, Ly) of a LAMMPS data file's xlo xhi / ylo yhi lines."""
+    size = {}
+    for line in open(data):
+        w = line.split()
+        if len(w) == 4 and w[2:] in (["xlo", "xhi"], ["ylo", "yhi"]):
+            size[w[2]] = float(w[1]) - float(w[0])
+    return size["xlo"], size["ylo"]
+
+
+def distances(run, dump, step, lx, ly):
+    """Each grain's distance between the two engines at `step`, the minimum image taken in x and y."""
     a, b = vtp_positions(f"{run}/vtk/impact_{step:07d}.vtp"), dump_positions(dump, step)
 
     def dist(p, q):
@@ -42,7 +52,12 @@ def main():
         d[1] -= ly * round(d[1] / ly)
         return math.sqrt(sum(x * x for x in d))
 
-    ds = [dist(a[k], b[k]) for k in a]
+    return [dist(a[k], b[k]) for k in a]
+
+
+def main():
+    run, dump, step, lx, ly = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+    ds = distances(run, dump, step, lx, ly)
     print(f"step {step}: {len(ds)} grains, largest {max(ds):.3g} m, median {statistics.median(ds):.3g} m, "
           f"{sum(1 for x in ds if x > 1e-9)} above 1e-9 m")
 

@@ -65,3 +65,4 @@ endif()
 
 add_subdirectory(fuzz)
 add_subdirectory(readers)
+add_subdirectory(crossrun)

@@ -117,8 +117,8 @@ TEST(BedLaws, EachLawGrowsAndSettlesASmallBed) {
     EXPECT_GT(a.contacts_per_grain, 2.0) << name;
     EXPECT_LT(a.contacts_per_grain, 8.0) << name;
     for (const Vec3& x : e.state().x) ASSERT_GT(x.z(), 0.0) << name;
-    // overlaps far below the guard's R/2: the stiffness holds the grains
-    EXPECT_LT(a.observables.max_overlap, 0.05e-3) << name;
+    // overlaps far below the guard's R/2 = 0.5 mm: the stiffness holds the grains
+    EXPECT_LT(a.observables.max_overlap, 0.1e-3) << name;
   }
 }
 

@@ -114,7 +114,7 @@ TEST(LammpsBed, BadFilesAreRefusedNamingFileAndLine) {
 TEST(LammpsBed, TheFileDecidesCountRadiusDensityAndSize) {
   const fs::path d = work_dir("scene");
   std::ofstream(d / "b.data") << "t\n\n2 atoms\n1 atom types\n0 0.02 xlo xhi\n0 0.03 ylo yhi\n0 0.05 zlo zhi\n\n"
-                                 "Atoms # sphere\n\n1 1 0.002 250 0.005 0.005 0.001\n2 1 0.003 250 0.01 0.01 0.0015\n";
+                                 "Atoms # sphere\n\n1 1 0.003 250 0.005 0.005 0.0015\n2 1 0.003 250 0.01 0.01 0.0045\n";
   const Scene s = load_scene_from_string("[bed]\nfrom_lammps = \"b.data\"\n[growth]\nsteps = 0\n",
                                          (d / "bed.toml").string());
   ASSERT_TRUE(s.bed && s.bed->lammps);
@@ -130,6 +130,16 @@ TEST(LammpsBed, TheFileDecidesCountRadiusDensityAndSize) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("count: comes from the from_lammps file"), std::string::npos) << e.what();
+  }
+  // grains of two diameters: the bed's grains share one radius
+  std::ofstream(d / "two.data") << "t\n\n2 atoms\n1 atom types\n0 0.02 xlo xhi\n0 0.03 ylo yhi\n0 0.05 zlo zhi\n\n"
+                                   "Atoms # sphere\n\n1 1 0.002 250 0.005 0.005 0.001\n2 1 0.003 250 0.01 0.01 0.0015\n";
+  try {
+    load_scene_from_string("[bed]\nfrom_lammps = \"two.data\"\n", (d / "bed.toml").string());
+    FAIL() << "grains of two diameters were taken";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("must have one diameter (atom 2: 0.0030000000000000001 m"), std::string::npos)
+        << e.what();
   }
   fs::remove_all(d);
 }

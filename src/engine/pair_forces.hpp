@@ -12,8 +12,10 @@
 //        A = Σ_{slots stored with i} (F, u)      B = Σ_{slots of i stored with another} (F, u)
 //        F_i += walls (floor, then lid) + (A_F − B_F)
 //        τ_i += walls + (−R_i)(A_u + B_u)
-//      (τ_i = r_c,i × F_s = −R_i u on either side of a contact, the
-//      evaluator's own expression, physics/contact_force.hpp; the lever is
+//      (τ_i = −R_i u on either side of a contact, the evaluator's own
+//      expression: u = n̂ × F_s for the paper law, physics/contact_force.hpp,
+//      and (1 − ξ/(2R)) n̂ × F_s for the others, physics/law_common.hpp, the
+//      same for both sides as the bed's grains share one radius; R_i is
 //      applied once to the sum, not to every slot)
 //      A and B each in ascending slot order, whole records at a time, so F
 //      and τ are a pure function of the list and the state, whatever the

@@ -1,9 +1,16 @@
 #pragma once
 // What the contact laws other than the paper's share (docs/model.md "Contact
-// laws"): assembling the force and torques from F_n and F_s as
-// physics/contact_force.hpp does, the stability limit of a damped mode, and
-// the damping ratio of a restitution coefficient.
-//   F_i = F_n n̂ + F_s,  u = n̂ × F_s,  τ_i = −R_i u,  τ_j = −R_j u
+// laws"): assembling the force and torques from F_n and F_s, the stability
+// limit of a damped mode, and the damping ratio of a restitution coefficient.
+//   F_i = F_n n̂ + F_s,  u = n̂ × F_s
+//   pair:  τ_i = −(R_i − ξ/2) u,  τ_j = −(R_j − ξ/2) u   (lever to the middle of the overlap)
+//   wall:  τ_i = −R_i u
+// as LAMMPS pair granular and fix wall/gran (29 Sep 2021) have them; the slip
+// velocity's lever is R in both (physics/contact_kinematics.hpp). The paper
+// law's lever is R for both (physics/contact_force.hpp). The bed's kernels
+// store n_cross_fs = (1 − ξ/(2R_i)) u and multiply by −R_i per grain
+// (engine/pair_forces.hpp): the bed's grains share one radius, so one slot
+// serves both sides of a contact.
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -20,9 +27,16 @@ IMPACTDEM_LANES_INLINE ContactForceT<T> assemble_contact(const Kinematics<T>& k,
   ContactForceT<T> c;
   c.normal = normal;
   c.force_i = normal * k.normal + t.force;
-  c.n_cross_fs = cross(k.normal, t.force);
+  const V3<T> u = cross(k.normal, t.force);
+  // the lever's share 1 − ξ/(2R) of each side; a wall (R_j = 0) keeps R_i
+  // and has no torque of its own
+  const Mask<T> pair = k.radius_j > T(0.0);
+  const T half = T(0.5) * k.overlap;
+  const T share_i = select(pair, T(1.0) - half / k.radius_i, T(1.0));
+  const T share_j = select(pair, T(1.0) - half / select(pair, k.radius_j, T(1.0)), T(0.0));
+  c.n_cross_fs = share_i * u;
   c.torque_i = (-k.radius_i) * c.n_cross_fs;
-  c.torque_j = (-k.radius_j) * c.n_cross_fs;
+  c.torque_j = (-k.radius_j) * (share_j * u);
   c.slipping = t.slipping;
   return c;
 }

@@ -210,7 +210,16 @@ void read_lammps_bed(const toml::table& t, TomlSection& s, BedSettings& b) {
   for (const LammpsAtom& a : d->atoms) {
     if (a.type != 1) continue;
     ++count;
-    radius = std::max(radius, 0.5 * a.diameter);
+    // one radius: the bed's protocol, Δt check and torques assume it
+    // (physics/law_common.hpp)
+    if (radius > 0.0 && 0.5 * a.diameter != radius) {
+      std::ostringstream why;
+      why.precision(17);
+      why << "the grains (type 1) must have one diameter (atom " << a.id << ": " << a.diameter
+          << " m, the first grain's " << 2.0 * radius << " m)";
+      s.fail("from_lammps", why.str());
+    }
+    radius = 0.5 * a.diameter;
     if (density >= 0.0 && a.density != density) s.fail("from_lammps", "the grains (type 1) must have one density");
     density = a.density;
   }
