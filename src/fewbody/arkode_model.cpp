@@ -186,8 +186,11 @@ Model::Wrench Model::wrench(const Contact& c, const ContactEval& ce, double s) c
       w.fs = -(law_friction(p, sys_.law) * std::abs(w.fn)) * ce.slip_dir;
     else w.fs.setZero();
     w.f = w.fn * ce.kin.normal + w.fs;
-    w.ti = ce.kin.lever_i.cross(w.fs);
-    w.tj = ce.kin.lever_j.cross(-w.fs);
+    // τ = −(R − ξ/2) n̂ × F_s on either sphere of a pair, −R_i n̂ × F_s at a
+    // wall (physics/law_common.hpp)
+    const LeverShares<double> share = lever_shares(ce.kin.overlap, ce.kin.radius_i, ce.kin.radius_j);
+    w.ti = share.i * ce.kin.lever_i.cross(w.fs);
+    w.tj = share.j * ce.kin.lever_j.cross(-w.fs);
     return w;
   }
   // F_n = k_n ξ_n (1 + γ_n s)

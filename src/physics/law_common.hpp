@@ -21,6 +21,20 @@
 
 namespace impactdem {
 
+// The shares of R in the torque levers: 1 − ξ/(2R_i) and 1 − ξ/(2R_j) for a
+// pair, 1 and 0 at a wall (R_j = 0: no torque of its own).
+template <class T>
+struct LeverShares {
+  T i, j;
+};
+template <class T>
+IMPACTDEM_LANES_INLINE LeverShares<T> lever_shares(const T& overlap, const T& radius_i, const T& radius_j) {
+  const Mask<T> pair = radius_j > T(0.0);
+  const T half = T(0.5) * overlap;
+  return {select(pair, T(1.0) - half / radius_i, T(1.0)),
+          select(pair, T(1.0) - half / select(pair, radius_j, T(1.0)), T(0.0))};
+}
+
 template <class T>
 IMPACTDEM_LANES_INLINE ContactForceT<T> assemble_contact(const Kinematics<T>& k, const T& normal,
                                                          const TangentialStep<T>& t) {
@@ -28,15 +42,10 @@ IMPACTDEM_LANES_INLINE ContactForceT<T> assemble_contact(const Kinematics<T>& k,
   c.normal = normal;
   c.force_i = normal * k.normal + t.force;
   const V3<T> u = cross(k.normal, t.force);
-  // the lever's share 1 − ξ/(2R) of each side; a wall (R_j = 0) keeps R_i
-  // and has no torque of its own
-  const Mask<T> pair = k.radius_j > T(0.0);
-  const T half = T(0.5) * k.overlap;
-  const T share_i = select(pair, T(1.0) - half / k.radius_i, T(1.0));
-  const T share_j = select(pair, T(1.0) - half / select(pair, k.radius_j, T(1.0)), T(0.0));
-  c.n_cross_fs = share_i * u;
+  const LeverShares<T> share = lever_shares(k.overlap, k.radius_i, k.radius_j);
+  c.n_cross_fs = share.i * u;
   c.torque_i = (-k.radius_i) * c.n_cross_fs;
-  c.torque_j = (-k.radius_j) * (share_j * u);
+  c.torque_j = (-k.radius_j) * (share.j * u);
   c.slipping = t.slipping;
   return c;
 }
