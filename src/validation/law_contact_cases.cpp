@@ -203,6 +203,98 @@ ContactCase sliding_to_rolling(const LawSelection& law) {
   return c;
 }
 
+// The law with μ = mu (the oblique sticking case's μ = 10).
+LawSelection with_friction(LawSelection law, double mu) {
+  switch (law.model) {
+    case ContactModel::spring_dashpot: law.spring_dashpot.mu = mu; break;
+    case ContactModel::hertz_mindlin: law.hertz_mindlin.mu = mu; break;
+    case ContactModel::walton_braun: law.walton_braun.mu = mu; break;
+    case ContactModel::paper: break;
+  }
+  return law;
+}
+
+// v_n = 0.5, v_t = 0.1, μ = 10 on the wall: far below gross sliding. Exact
+// for any law: the normal restitution (a wall's normal does not turn) and
+// ω'R = (5/2)(v_t − v_t') (one force at the wall's lever R gives both
+// impulses); the tangential outcome, which the spring decides, against ARKODE.
+ContactCase oblique_sticking(const LawSelection& law) {
+  ContactCase c = base(with_friction(law, 10.0), "oblique_sticking", "Oblique wall impact, sticking (μ = 10)");
+  c.system.gravity = Vec3::Zero();
+  c.system.walls.push_back({Vec3::Zero(), Vec3::UnitZ()});
+  const double vn = 0.5, vt = 0.1;
+  add_grain(c, Vec3(0, 0, grain_radius + 1e-6), Vec3(vt, 0, -vn));
+  const double m = c.system.mass[0];
+  const LawForms f = law_forms(c.system.law, vn, m, grain_radius);
+  c.description = "A paper grain hits the floor at v_n = 0.5 m/s, v_t = 0.1 m/s with μ = 10, gravity off: the "
+                  "contact sticks. Exact for any law: the law's normal restitution and ω'R = (5/2)(v_t − v_t'); "
+                  "the tangential speed after against the tightest ARKODE run.";
+  c.duration = 1e-6 / vn + 2.0 * duration_bound(c.system.law, f, vn, m, grain_radius);
+  c.observables.push_back({"normal restitution", "", f.restitution,
+                           [vn](const FewBodyResult& r) { return r.final_state.v[0].z() / vn; }});
+  c.observables.push_back({"tangential speed after", "m/s", std::nullopt,
+                           [](const FewBodyResult& r) { return r.final_state.v[0].x(); }, vt});
+  c.observables.push_back({"ω'R − (5/2)(v_t − v_t')", "m/s", 0.0,
+                           [vt](const FewBodyResult& r) {
+                             return r.final_state.w[0].y() * grain_radius - 2.5 * (vt - r.final_state.v[0].x());
+                           },
+                           vt});
+  return c;
+}
+
+// L_z of two spheres about the origin: Σ m (x × v)_z + I ω_z [kg m²/s].
+double angular_momentum_z(const FewBodySystem& s, const FewBodyState& x) {
+  double l = 0.0;
+  for (std::size_t k = 0; k < x.x.size(); ++k) l += s.mass[k] * x.x[k].cross(x.v[k]).z() + s.inertia[k] * x.w[k].z();
+  return l;
+}
+
+// Two grains head-on along x at 0.5 m/s, spinning ±500 rad/s (opposite: no
+// slip at the contact, no tangential force, spins unchanged exactly) or both
+// +500 rad/s (same: gross sliding; the spins after against ARKODE, since
+// the lever R − ξ/2 varies through the contact). Exact in both: the law's
+// restitution, and L_z conserved, as the lever R − ξ/2 on both spheres
+// makes the spins' torques −(2R − ξ) n̂ × F_s = −d n̂ × F_s cancel the force
+// pair's moment (d = |x_i − x_j|; with the lever R they would not).
+ContactCase spinning_pair(const LawSelection& law, bool opposite) {
+  ContactCase c = base(law, opposite ? "opposite_spin" : "same_spin",
+                       opposite ? "Two spheres with equal and opposite spin" : "Two spheres with equal spin (gross sliding)");
+  c.system.gravity = Vec3::Zero();
+  const double v0 = 0.5, w0 = 500.0;
+  add_grain(c, Vec3(-1.0005e-3, 0, 0), Vec3(0.5 * v0, 0, 0), Vec3(0, 0, w0));
+  add_grain(c, Vec3(1.0005e-3, 0, 0), Vec3(-0.5 * v0, 0, 0), Vec3(0, 0, opposite ? -w0 : w0));
+  const double m_eff = 0.5 * c.system.mass[0], r_eff = 0.5 * grain_radius;
+  const LawForms f = law_forms(law, v0, m_eff, r_eff);
+  c.description = opposite ? "Two paper grains collide head-on along x at 0.5 m/s with spins ±500 rad/s about z: "
+                             "their surfaces move together at the contact, no tangential force acts, the spins "
+                             "stay 500 and −500 rad/s exactly; e is the law's closed form; L_z is conserved."
+                           : "As opposite_spin but both spin +500 rad/s: the surfaces slip at 2ωR = 1 m/s and "
+                             "friction stays at μ|F_n|. The spins after against the tightest ARKODE run (the "
+                             "torque's lever R − ξ/2 changes through the contact); e is the law's closed form; "
+                             "L_z is conserved exactly by the lever R − ξ/2 on both spheres.";
+  c.duration = 2e-6 / v0 + 2.0 * duration_bound(law, f, v0, m_eff, r_eff);
+  c.observables.push_back({"restitution", "", f.restitution, [](const FewBodyResult& r) {
+                             const auto* e = first_contact(r);
+                             return e && e->ended() ? e->restitution() : nan;
+                           }});
+  const std::optional<double> spin0 = opposite ? std::optional<double>(w0) : std::nullopt;
+  const std::optional<double> spin1 = opposite ? std::optional<double>(-w0) : std::nullopt;
+  c.observables.push_back({"spin of sphere 0 after", "1/s", spin0,
+                           [](const FewBodyResult& r) { return r.final_state.w[0].z(); }, w0});
+  c.observables.push_back({"spin of sphere 1 after", "1/s", spin1,
+                           [](const FewBodyResult& r) { return r.final_state.w[1].z(); }, w0});
+  // relative to the spins' own angular momentum 2 I ω₀
+  const FewBodySystem sys = c.system;
+  const FewBodyState start = c.initial;
+  const double l0 = angular_momentum_z(sys, start), scale = 2.0 * sys.inertia[0] * w0;
+  c.observables.push_back({"L_z change / (2 I ω₀)", "", 0.0,
+                           [sys, l0, scale](const FewBodyResult& r) {
+                             return (angular_momentum_z(sys, r.final_state) - l0) / scale;
+                           },
+                           1.0});
+  return c;
+}
+
 // binary_equal with the law made undamped and frictionless: e = 1, energy kept.
 ContactCase elastic(LawSelection law) {
   switch (law.model) {
@@ -231,7 +323,9 @@ std::vector<ContactCase> law_contact_cases(ContactModel model) {
   if (model == ContactModel::paper) return contact_cases();
   LawSelection law;
   law.model = model;
-  return {binary_equal(law), wall_impact(law), oblique_sliding(law), sliding_to_rolling(law), elastic(law)};
+  return {binary_equal(law),       wall_impact(law),          oblique_sliding(law),
+          oblique_sticking(law),   sliding_to_rolling(law),   spinning_pair(law, true),
+          spinning_pair(law, false), elastic(law)};
 }
 
 }  // namespace impactdem
