@@ -17,6 +17,7 @@ Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(law_friction(sys.c
   const int n = static_cast<int>(sys.size());
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
+      if (!sys.acts({i, j, -1})) continue;
       Contact c;
       c.id = ContactId{i, j, -1};
       c.guard_overlap = overlap_limit(std::min(sys.radius[i], sys.radius[j]));
@@ -25,6 +26,7 @@ Model::Model(const FewBodySystem& sys) : sys_(sys), friction_(law_friction(sys.c
     }
   for (int i = 0; i < n; ++i)
     for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) {
+      if (!sys.acts({i, -1, w})) continue;
       Contact c;
       c.id = ContactId{i, -1, w};
       c.guard_overlap = overlap_limit(sys.radius[i]);
@@ -224,7 +226,8 @@ void Model::add(const Contact& c, const Wrench& w, double scale, Evaluation& e) 
 }
 
 Vec3 Model::acceleration(const Evaluation& e, int p) const {
-  // a = F/m + g
+  // a = F/m + g; a fixed particle has none
+  if (sys_.is_fixed(p)) return Vec3::Zero();
   return e.force[p] / sys_.mass[p] + sys_.gravity;
 }
 
@@ -259,7 +262,7 @@ void Model::solve_stuck(Evaluation& e, const std::vector<int>& stuck) const {
       // Δa_p = ±dF/m_p on the two particles of contact k; column k of B is
       // −(Δa_i − Δa_j)·n̂_m for each stuck contact m (the ṅ term has no s).
       auto da = [&](int p) -> Vec3 {
-        if (p < 0) return Vec3::Zero();
+        if (p < 0 || sys_.is_fixed(p)) return Vec3::Zero();
         Vec3 f = Vec3::Zero();
         if (p == ck.id.i) f += dw[k].f;
         if (p == ck.id.j) f -= dw[k].f;
@@ -352,7 +355,7 @@ bool Model::rhs(const double* y, double* ydot) const {
     double* q = ydot + 9 * p;
     // dx/dt = v,  dv/dt = F/m + g,  dω/dt = τ/I
     const Vec3 a = acceleration(e, static_cast<int>(p));
-    const Vec3 alpha = e.torque[p] / sys_.inertia[p];
+    const Vec3 alpha = sys_.is_fixed(static_cast<int>(p)) ? Vec3::Zero() : Vec3(e.torque[p] / sys_.inertia[p]);
     for (int d = 0; d < 3; ++d) {
       q[d] = e.v[p][d];
       q[3 + d] = a[d];

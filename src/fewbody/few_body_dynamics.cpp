@@ -24,9 +24,11 @@ FewBodyDynamics::FewBodyDynamics(const FewBodySystem& sys)
       plastic_(sys.law.model == ContactModel::walton_braun), stride_((springs_ ? 3 : 0) + (plastic_ ? 1 : 0)) {
   const int n = static_cast<int>(sys.size());
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) ids_.push_back({i, j, -1});
+    for (int j = i + 1; j < n; ++j)
+      if (sys.acts({i, j, -1})) ids_.push_back({i, j, -1});
   for (int i = 0; i < n; ++i)
-    for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) ids_.push_back({i, -1, w});
+    for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w)
+      if (sys.acts({i, -1, w})) ids_.push_back({i, -1, w});
 }
 
 // Layout: particle p has x at 6p, θ at 6p+3 (in q) and v at 6p, ω at 6p+3 (in u).
@@ -85,6 +87,10 @@ void FewBodyDynamics::evaluate(const schemes::Vector& q, const schemes::Vector& 
   }
   for (std::size_t p = 0; p < n; ++p)
     for (int d = 0; d < 3; ++d) {
+      if (sys_.is_fixed(static_cast<int>(p))) {  // infinite mass: v' = ω' = 0
+        a[6 * p + d] = a[6 * p + 3 + d] = 0.0;
+        continue;
+      }
       a[6 * p + d] /= sys_.mass[p];         // v' = F/m
       a[6 * p + 3 + d] /= sys_.inertia[p];  // ω' = τ/I
     }

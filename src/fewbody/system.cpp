@@ -24,6 +24,7 @@ FewBodySystem make_system(const Scene& scene) {
     sys.radius.push_back(p.radius);
     sys.mass.push_back(m);
     sys.inertia.push_back(sphere_inertia(m, p.radius));
+    sys.fixed.push_back(p.fixed ? 1 : 0);
   }
   return sys;
 }
@@ -40,10 +41,10 @@ FewBodyState make_initial_state(const Scene& scene) {
 
 double FewBodySystem::lightest_effective_mass() const {
   double m_eff = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!walls.empty()) m_eff = std::min(m_eff, mass[i]);
-    for (std::size_t j = i + 1; j < size(); ++j)
-      m_eff = std::min(m_eff, closed_form::effective_mass(mass[i], mass[j]));
+  for (int i = 0; i < static_cast<int>(size()); ++i) {
+    if (!walls.empty() && !is_fixed(i)) m_eff = std::min(m_eff, mass[i]);
+    for (int j = i + 1; j < static_cast<int>(size()); ++j)
+      if (acts({i, j, -1})) m_eff = std::min(m_eff, pair_scale({i, j, -1}).m_eff);
   }
   if (!std::isfinite(m_eff)) m_eff = *std::min_element(mass.begin(), mass.end());  // lone particle
   return m_eff;
@@ -73,8 +74,11 @@ StiffestContact FewBodySystem::stiffest_contact() const {
 
 PairScale FewBodySystem::pair_scale(const ContactId& id) const {
   if (id.j < 0) return {mass[id.i], radius[id.i]};  // wall: m* = m_i, R* = R_i
-  return {closed_form::effective_mass(mass[id.i], mass[id.j]),
-          radius[id.i] * radius[id.j] / (radius[id.i] + radius[id.j])};
+  const double r_eff = radius[id.i] * radius[id.j] / (radius[id.i] + radius[id.j]);
+  // a fixed particle's mass is infinite: m* = m_i m_j/(m_i + m_j) → the other's
+  if (is_fixed(id.i)) return {mass[id.j], r_eff};
+  if (is_fixed(id.j)) return {mass[id.i], r_eff};
+  return {closed_form::effective_mass(mass[id.i], mass[id.j]), r_eff};
 }
 
 namespace {

@@ -29,8 +29,17 @@ struct FewBodySystem {
   Vec3 gravity = Vec3(0.0, 0.0, -9.8);
   std::vector<WallSpec> walls;
   std::vector<double> radius, mass, inertia;  // I = (2/5) m R²
+  // Fixed particles (docs/scenes.md "[[particle]]"): infinite mass and
+  // inertia; they never move (zero velocity, spin and acceleration), and a
+  // contact with one has m* = the other's mass. Particles past its end (a
+  // system built without it) are free.
+  std::vector<char> fixed;
 
   std::size_t size() const { return radius.size(); }
+  bool is_fixed(int p) const { return static_cast<std::size_t>(p) < fixed.size() && fixed[static_cast<std::size_t>(p)]; }
+  // Whether the contact can act on anything: not between two fixed
+  // particles, nor between a fixed particle and a wall.
+  bool acts(const ContactId& id) const { return !is_fixed(id.i) || (id.j >= 0 && !is_fixed(id.j)); }
   // Lightest effective mass of any contact the scene can form (for Δt_crit).
   double lightest_effective_mass() const;
   // Largest effective radius R* of any contact (a wall: R_i).

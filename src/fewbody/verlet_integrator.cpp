@@ -44,9 +44,11 @@ std::vector<Candidate> enumerate_candidates(const FewBodySystem& sys) {
   std::vector<Candidate> c;
   const int n = static_cast<int>(sys.size());
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) c.push_back({{i, j, -1}, {}});
+    for (int j = i + 1; j < n; ++j)
+      if (sys.acts({i, j, -1})) c.push_back({{i, j, -1}, {}});
   for (int i = 0; i < n; ++i)
-    for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w) c.push_back({{i, -1, w}, {}});
+    for (int w = 0; w < static_cast<int>(sys.walls.size()); ++w)
+      if (sys.acts({i, -1, w})) c.push_back({{i, -1, w}, {}});
   return c;
 }
 
@@ -107,6 +109,7 @@ bool finite_state(const FewBodyState& s) {
 void verlet_step(const FewBodySystem& sys, FewBodyState& s, std::vector<Candidate>& cand, Forces& F, double dt) {
   const std::size_t n = sys.size();
   for (std::size_t i = 0; i < n; ++i) {
+    if (sys.is_fixed(static_cast<int>(i))) continue;  // infinite mass: never moves
     // v(t+Δt/2) = v(t) + Δt/2 F/m;  ω(t+Δt/2) = ω(t) + Δt/2 τ/I;  x += Δt v(t+Δt/2)
     s.v[i] += (0.5 * dt / sys.mass[i]) * F.f[i];
     s.w[i] += (0.5 * dt / sys.inertia[i]) * F.t[i];
@@ -114,6 +117,7 @@ void verlet_step(const FewBodySystem& sys, FewBodyState& s, std::vector<Candidat
   }
   compute_forces(sys, s, cand, dt, F);
   for (std::size_t i = 0; i < n; ++i) {
+    if (sys.is_fixed(static_cast<int>(i))) continue;
     s.v[i] += (0.5 * dt / sys.mass[i]) * F.f[i];
     s.w[i] += (0.5 * dt / sys.inertia[i]) * F.t[i];
   }

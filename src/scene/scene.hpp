@@ -48,6 +48,9 @@ struct ParticleSpec {
   Vec3 angular_velocity = Vec3::Zero();
   double radius = 0.0;               // [m]
   double density = 0.0;              // [kg/m³]
+  // Infinite mass and inertia: never moves, contacts act on the others as
+  // usual (docs/scenes.md "[[particle]]"); velocity and spin must be zero.
+  bool fixed = false;
 };
 
 // Bed scenes (docs/bed.md "Protocol"): a periodic box filled by growth then settling.

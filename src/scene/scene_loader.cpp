@@ -157,6 +157,11 @@ void read_particle(const toml::table& t, const std::string& name, const std::str
   s.check_positive("radius", p.radius);
   s.require("density", p.density);
   s.check_positive("density", p.density);
+  if (s.read("fixed", p.fixed) && p.fixed) {
+    if (p.velocity != Vec3::Zero()) s.fail("velocity", "a fixed particle does not move: remove it or set it to zero");
+    if (p.angular_velocity != Vec3::Zero())
+      s.fail("angular_velocity", "a fixed particle does not turn: remove it or set it to zero");
+  }
   s.finish();
 }
 
