@@ -93,6 +93,7 @@ TEST(ValidationScenes, EachSceneDescribesItsCase) {
       expect_close(sys.radius[i], c.system.radius[i], p + "radius");
       expect_close(sys.mass[i], c.system.mass[i], p + "mass");
       expect_close(sys.inertia[i], c.system.inertia[i], p + "inertia");
+      EXPECT_EQ(sys.is_fixed(static_cast<int>(i)), c.system.is_fixed(static_cast<int>(i))) << p << "fixed";
       expect_close(initial.x[i], c.initial.x[i], p + "position");
       expect_close(initial.v[i], c.initial.v[i], p + "velocity");
       expect_close(initial.w[i], c.initial.w[i], p + "angular velocity");

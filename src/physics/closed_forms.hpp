@@ -66,6 +66,12 @@ inline double restitution_under_load(const ContactParams& p, double m_eff, doubl
 inline double rolling_onset_time(double v0, double mu, double g) { return 2.0 * v0 / (7.0 * mu * g); }
 inline double rolling_speed(double v0) { return 5.0 * v0 / 7.0; }
 
+// Roll-off: a sphere (K = I/(m r²) = 2/5) released from rest at θ₀ from the
+// top of a fixed sphere rolls without slipping until the normal force
+// vanishes. Energy, m g (R + r)(cos θ₀ − cos θ) = ½ m v²(1 + K), and N = 0,
+// m g cos θ = m v²/(R + r), give cos θ_s = 2 cos θ₀/(3 + K), for any R/r.
+inline double roll_off_separation_angle(double theta0) { return std::acos(2.0 * std::cos(theta0) / 3.4); }
+
 // Oblique impact of a solid sphere (no initial spin) on a wall in gross
 // sliding (rigid-body Coulomb): tangential impulse J_t = μ(1+e) m v_n, so
 //   v_t' = v_t − μ(1+e) v_n,   ω' R = (5/2) μ (1+e) v_n.

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "physics/closed_forms.hpp"
+#include "io/number_format.hpp"
 #include "physics/sphere.hpp"
 
 namespace impactdem {
@@ -274,10 +275,56 @@ ContactCase elastic() {
 
 }  // namespace
 
+// The roll-off test of Vyas et al. (Comput. Phys. Commun. 310, 109524, 2025)
+// for static friction at a size ratio: a grain released from rest at
+// θ₀ = 0.3 rad from the top of a fixed sphere of R = ratio × r, μ = 10,
+// gravity on, starting at the static overlap m g cos θ₀/k_n. Rolling
+// without slip gives cos θ_s = 2 cos θ₀/(3 + K) at any ratio
+// (physics/closed_forms.hpp). Just before N → 0 the needed friction
+// K sin θ/((3 + K) cos θ − 2 cos θ₀) · N exceeds μN and the grain slips
+// (from θ ≈ 0.962 rad at μ = 10, against θ_s = 0.974): the closed form
+// leaves that out, so it is judged at the 1 % of such forms; the tightest
+// ARKODE run is there for the integrators. θ is measured at the end of the
+// last contact episode, from the grain's state after it (free flight, back
+// to t_end exactly).
+ContactCase roll_off(double ratio, const std::string& name) {
+  ContactCase c;
+  c.name = name;
+  c.title = "Roll-off from a fixed sphere, size ratio " + format_number(ratio, "%g");
+  c.system.contact.mu = 10.0;
+  const double r = grain_radius, big = ratio * grain_radius, theta0 = 0.3, g = c.system.gravity.norm();
+  const double m = sphere_mass(r, grain_density);
+  c.description = "A paper grain (r = 1 mm) released from rest at θ₀ = 0.3 rad from the top of a fixed sphere of "
+                  "R = " + format_number(ratio, "%g") + " r, μ = 10, gravity on: it rolls, then leaves the sphere "
+                  "at θ_s, cos θ_s = 2 cos θ₀/(3 + 2/5) for rolling without slip at any R/r (it slips just before "
+                  "N → 0, which the closed form leaves out). The roll-off test of static friction at a size "
+                  "ratio (Vyas et al. 2025).";
+  const double d = big + r - m * g * std::cos(theta0) / c.system.contact.kn;
+  add_particle(c, r, grain_density, Vec3(d * std::sin(theta0), 0, d * std::cos(theta0)), Vec3::Zero());
+  add_particle(c, big, grain_density, Vec3::Zero(), Vec3::Zero());
+  c.system.fixed = {0, 1};
+  c.duration = 3.0 * std::sqrt((big + r) / g);  // separation by ≈ 2.3 √((R + r)/g)
+  const Vec3 gravity = c.system.gravity;
+  c.observables.push_back({"separation angle", "rad", closed_form::roll_off_separation_angle(theta0),
+                           [gravity](const FewBodyResult& res) {
+                             const ContactEpisode* last = nullptr;
+                             for (const auto& e : res.contacts)
+                               if (e.id.i == 0 && e.id.j == 1) last = &e;
+                             if (!last || !last->ended()) return nan;
+                             // x(t_end) = x_f − v_f Δ + ½ g Δ², Δ = t_f − t_end (free flight since)
+                             const double dt = res.final_time - last->t_end;
+                             const Vec3 x = res.final_state.x[0] - dt * res.final_state.v[0] + 0.5 * dt * dt * gravity;
+                             return std::atan2(x.x(), x.z());
+                           }});
+  return c;
+}
+
 std::vector<ContactCase> contact_cases() {
   return {binary_equal(),       binary_unequal(),     wall_impact(),        bounce_to_rest(),
           oblique(true),        oblique(false),       sliding_to_rolling(), spinning_pair(true),
-          spinning_pair(false), elastic()};
+          spinning_pair(false), elastic(),
+          roll_off(1.0, "roll_off_ratio1"), roll_off(3.0, "roll_off_ratio3"), roll_off(7.5, "roll_off_ratio7p5"),
+          roll_off(20.0, "roll_off_ratio20"), roll_off(100.0, "roll_off_ratio100")};
 }
 
 }  // namespace impactdem
