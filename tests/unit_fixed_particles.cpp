@@ -1,4 +1,4 @@
-// Fixed particles (docs/scenes.md "[[particle]]"): infinite mass and
+// Fixed particles (docs/scenes.md "Explicit scenes"): infinite mass and
 // inertia. A grain that strikes a fixed grain head-on meets it as it would a
 // wall of the same curvature: m* = m, so the paper law's e = 0.5 and its
 // contact time T = (π/2)(1/ω₊ + 1/ω₋) with ω± = √((1 ± γ_n) k_n/m) — on

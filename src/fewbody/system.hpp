@@ -29,7 +29,7 @@ struct FewBodySystem {
   Vec3 gravity = Vec3(0.0, 0.0, -9.8);
   std::vector<WallSpec> walls;
   std::vector<double> radius, mass, inertia;  // I = (2/5) m R²
-  // Fixed particles (docs/scenes.md "[[particle]]"): infinite mass and
+  // Fixed particles (docs/scenes.md "Explicit scenes"): infinite mass and
   // inertia; they never move (zero velocity, spin and acceleration), and a
   // contact with one has m* = the other's mass. Particles past its end (a
   // system built without it) are free.

@@ -49,7 +49,7 @@ struct ParticleSpec {
   double radius = 0.0;               // [m]
   double density = 0.0;              // [kg/m³]
   // Infinite mass and inertia: never moves, contacts act on the others as
-  // usual (docs/scenes.md "[[particle]]"); velocity and spin must be zero.
+  // usual (docs/scenes.md "Explicit scenes"); velocity and spin must be zero.
   bool fixed = false;
 };
 
