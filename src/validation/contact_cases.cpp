@@ -169,13 +169,8 @@ ContactCase oblique(bool sliding) {
     c.observables.push_back({"spin × radius after", "m/s", closed_form::sliding_impact_spin_times_radius(p, vn),
                              [](const FewBodyResult& r) { return r.final_state.w[0].y() * grain_radius; }});
   } else {
-    c.observables.push_back({"tangential speed after", "m/s", std::nullopt,
-                             [](const FewBodyResult& r) { return r.final_state.v[0].x(); }, vt});
-    c.observables.push_back({"ω'R − (5/2)(v_t − v_t')", "m/s", 0.0,
-                             [vt](const FewBodyResult& r) {
-                               return r.final_state.w[0].y() * grain_radius - 2.5 * (vt - r.final_state.v[0].x());
-                             },
-                             vt});
+    const std::vector<Observable> sticking = oblique_sticking_observables(0.0, vn, vt);
+    c.observables.insert(c.observables.end(), sticking.begin() + 1, sticking.end());
   }
   return c;
 }
@@ -317,6 +312,17 @@ ContactCase roll_off(double ratio, const std::string& name) {
                              return std::atan2(x.x(), x.z());
                            }});
   return c;
+}
+
+std::vector<Observable> oblique_sticking_observables(double e, double vn, double vt) {
+  return {{"normal restitution", "", e, [vn](const FewBodyResult& r) { return r.final_state.v[0].z() / vn; }},
+          {"tangential speed after", "m/s", std::nullopt,
+           [](const FewBodyResult& r) { return r.final_state.v[0].x(); }, vt},
+          {"ω'R − (5/2)(v_t − v_t')", "m/s", 0.0,
+           [vt](const FewBodyResult& r) {
+             return r.final_state.w[0].y() * grain_radius - 2.5 * (vt - r.final_state.v[0].x());
+           },
+           vt}};
 }
 
 std::vector<ContactCase> contact_cases() {

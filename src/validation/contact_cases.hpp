@@ -52,4 +52,11 @@ inline constexpr double grain_density = 200.0;
 inline constexpr double projectile_radius = 7.5e-3;
 inline constexpr double projectile_density = 6394.0;
 
+// The observables of a grain's oblique wall impact in the sticking regime
+// (v_n toward the floor z = 0, v_t along x), whatever the law: the normal
+// restitution (closed form e), the tangential speed after (the tightest
+// ARKODE run) and ω'R − (5/2)(v_t − v_t') = 0 (one force at the wall's
+// lever R gives the linear and the angular impulse).
+std::vector<Observable> oblique_sticking_observables(double e, double vn, double vt);
+
 }  // namespace impactdem

@@ -230,15 +230,7 @@ ContactCase oblique_sticking(const LawSelection& law) {
                   "contact sticks. Exact for any law: the law's normal restitution and ω'R = (5/2)(v_t − v_t'); "
                   "the tangential speed after against the tightest ARKODE run.";
   c.duration = 1e-6 / vn + 2.0 * duration_bound(c.system.law, f, vn, m, grain_radius);
-  c.observables.push_back({"normal restitution", "", f.restitution,
-                           [vn](const FewBodyResult& r) { return r.final_state.v[0].z() / vn; }});
-  c.observables.push_back({"tangential speed after", "m/s", std::nullopt,
-                           [](const FewBodyResult& r) { return r.final_state.v[0].x(); }, vt});
-  c.observables.push_back({"ω'R − (5/2)(v_t − v_t')", "m/s", 0.0,
-                           [vt](const FewBodyResult& r) {
-                             return r.final_state.w[0].y() * grain_radius - 2.5 * (vt - r.final_state.v[0].x());
-                           },
-                           vt});
+  c.observables = oblique_sticking_observables(f.restitution, vn, vt);
   return c;
 }
 
