@@ -183,3 +183,30 @@ TEST(ContactLaws, BedSceneTakesEveryLaw) {
   EXPECT_THROW(load_scene_from_string("[contact]\nmodel = \"walton_braun\"\nkn = 1.0\n[bed]\ncount = 10\n", "bed.toml"),
                SceneError);
 }
+
+// The torque levers of the laws but the paper's (docs/model.md "Contact
+// laws"): F_s at R − ξ/2 on either sphere of a pair, at R on a wall. Two
+// spheres R_i = 1 mm, R_j = 2 mm along x at ξ = 10 µm, sticking friction
+// from a spring ξ_s = 0.5 µm ŷ: F_s = −k_t ξ_s = −5e-4 N ŷ (v_s = 0, Δt = 0;
+// below the cap μ k_n ξ = 1e-3 N), u = n̂ × F_s = −5e-4 N ẑ, so
+//   τ_i = −(R_i − ξ/2) u = +(0.995e-3)(5e-4) ẑ,  τ_j = +(1.995e-3)(5e-4) ẑ.
+TEST(ContactLaws, TorqueLeversReachTheMiddleOfThePairsOverlapAndTheWallsSurface) {
+  SpringDashpotParams p;  // k_t = 1000 N/m, μ = 0.1
+  const Vec3 zero = Vec3::Zero();
+  const Kinematics<double> k = sphere_sphere_kinematics(to_v3(Vec3(2.99e-3, 0, 0)), 1e-3, 2e-3, to_v3(zero),
+                                                        to_v3(zero), to_v3(zero), to_v3(zero));
+  ContactHistoryT<double> h{to_v3(Vec3(0, 0.5e-6, 0)), 0.0};
+  const PairScaleT<double> s{1e-6, 2e-3 / 3.0};
+  const ContactForceT<double> f = SpringDashpotLaw::evaluate(p, k, s, h, 0.0);
+  EXPECT_FALSE(f.slipping);
+  EXPECT_NEAR(to_vec3(f.torque_i).z(), 0.995e-3 * 5e-4, 1e-18);
+  EXPECT_NEAR(to_vec3(f.torque_j).z(), 1.995e-3 * 5e-4, 1e-18);
+  EXPECT_NEAR(to_vec3(f.torque_i).x(), 0.0, 1e-20);
+  // the wall: the sphere's lever R, whatever the overlap
+  Kinematics<double> w = wall_contact();
+  ContactHistoryT<double> hw{to_v3(Vec3(1e-6, 0, 0)), 0.0};
+  const ContactForceT<double> fw = SpringDashpotLaw::evaluate(p, w, PairScaleT<double>{1e-6, 1e-3}, hw, 0.0);
+  const Vec3 u = to_vec3(fw.n_cross_fs);
+  EXPECT_EQ(to_vec3(fw.torque_i), Vec3(-w.radius_i * u));
+  EXPECT_EQ(to_vec3(fw.torque_j), Vec3::Zero());
+}
