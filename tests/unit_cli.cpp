@@ -172,3 +172,23 @@ TEST_F(Cli, UnstableStepIsRefusedWithTheLimitAndASafeValue) {
   EXPECT_NE(r.output.find("use dt ≤"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
+
+// `--version` names the build and the libraries compiled in; a usage error
+// (an unknown subcommand or option, a missing argument) exits 2 with CLI11's
+// message, --help 0 (docs/scenes.md "Exit codes").
+TEST_F(Cli, VersionNamesTheBuildAndTheLibrariesAndUsageErrorsExitTwo) {
+  const Result v = sh(std::string(IMPACTDEM_EXE) + " --version");
+  EXPECT_EQ(v.code, 0) << v.output;
+  EXPECT_EQ(v.output.rfind("impactdem 0.", 0), 0u) << v.output;
+  for (const char* lib : {"SUNDIALS ", "GSL ", "Eigen ", "toml++ ", "CLI11 ", "nlohmann-json ", "pair kernels: scalar"})
+    EXPECT_NE(v.output.find(lib), std::string::npos) << lib << "\n" << v.output;
+  for (const char* args : {" bogus", " run --bogus", " run", " sweep", " contact --laws"}) {
+    const Result r = sh(std::string(IMPACTDEM_EXE) + args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("--help"), std::string::npos) << args << "\n" << r.output;
+  }
+  EXPECT_EQ(sh(std::string(IMPACTDEM_EXE) + " run --help").code, 0);
+  // an argument naming no file is a usage error too; a scene the loader refuses stays 1
+  EXPECT_EQ(run(dir_ / "missing.toml", dir_ / "out").code, 2);
+  EXPECT_EQ(run(write_scene("[contact]\nkappa = 1.0\n"), dir_ / "out").code, 1);
+}

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/version.hpp"
 #include "io/exit_codes.hpp"
 
 namespace impactdem::cli {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"impactdem — DEM of a sphere striking a granular bed (He, Zhang & Zhou 2013)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] { return cli::version_text(); });
   cli::add_run_command(app, line);
   cli::add_contact_command(app);
   cli::add_integrators_command(app);
@@ -30,7 +32,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);  // CLI::RuntimeError(code) from a command: its exit code, no message
+    // --help and --version: 0; a command's CLI::RuntimeError(code): its
+    // code, no message; a usage error (an unknown option, a missing
+    // argument): CLI11's message and kExitUsage
+    const int rc = app.exit(e);
+    if (rc == 0 || dynamic_cast<const CLI::RuntimeError*>(&e)) return rc;
+    return impactdem::kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "impactdem: error: " << e.what() << "\n";
     return impactdem::kExitError;

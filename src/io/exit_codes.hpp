@@ -6,6 +6,7 @@ namespace impactdem {
 
 inline constexpr int kExitOk = 0;           // the command did what it was asked
 inline constexpr int kExitError = 1;        // bad input or a refusal (said on stderr), failed checks or runs
+inline constexpr int kExitUsage = 2;        // the command line itself: an unknown option, a missing argument
 inline constexpr int kExitRunStopped = 3;   // a run guard stopped a run: its outputs end at the last good state
 inline constexpr int kExitKilled = 137;     // the test hook of bed runs: as if killed (128 + SIGKILL)
 
