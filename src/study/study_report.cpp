@@ -306,10 +306,6 @@ void write_runs_table(ReportWriter& out, const ReportInputs& in) {
        << (r.rest_rule.empty() ? "—" : r.rest_rule) << " |\n";
 }
 
-}  // namespace
-
-namespace {
-
 // The study's own law: the paper's where any run has it, else the one most
 // runs have. The fits, the Δt study and the runs table are of its runs only.
 std::string main_law(const std::vector<ImpactRecord>& records) {
