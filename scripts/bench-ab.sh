@@ -17,14 +17,16 @@ for bin in "$a" "$b"; do [ -x "$bin" ] || { echo "$0: $bin is not an executable"
 dir=${BENCH_DIR:-/tmp/perfbench}/ab-$grains
 mkdir -p "$dir"
 load() { cut -d' ' -f1 /proc/loadavg; }
-speed() {  # binary → particle-steps/s of one timed run (bench.json)
+speed() {  # binary → particle-steps/s of one timed run (bench.json); a failed bench stops the rounds
+  rm -f "$dir/bench.json"
   "$1" bench --grains "$grains" --steps "$steps" --warmup 200 --repeats 1 --threads "$threads" \
-    ${BENCH_ARGS:-} -q -o "$dir" >/dev/null
+    ${BENCH_ARGS:-} -q -o "$dir" >/dev/null || { echo "$0: $1 bench failed" >&2; return 1; }
   python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$dir/bench.json"
 }
 sa=() sb=() ratios=()
 for r in $(seq "$rounds"); do
-  if [ $((r % 2)) -eq 1 ]; then x=$(speed "$a"); y=$(speed "$b"); else y=$(speed "$b"); x=$(speed "$a"); fi
+  if [ $((r % 2)) -eq 1 ]; then x=$(speed "$a") && y=$(speed "$b") || exit 1
+  else y=$(speed "$b") && x=$(speed "$a") || exit 1; fi
   echo "round $r A $x $(load)"
   echo "round $r B $y $(load)"
   sa+=("$x") sb+=("$y") ratios+=("$(python3 -c "print($y / $x)")")
