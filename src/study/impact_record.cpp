@@ -39,11 +39,11 @@ std::map<std::string, std::vector<double>> read_csv_columns(const std::filesyste
 // The [contact] section of the run's resolved scene (run.json): its model
 // and its keys as "key = value, …" (toml++ keeps keys sorted).
 void read_contact_law(const std::filesystem::path& dir, ImpactRecord& r) {
-  const std::optional<nlohmann::json> run = try_read_json_file(dir / kRunRecordFile);
-  if (!run || !run->contains("scene_resolved") || !(*run)["scene_resolved"].is_string()) return;
+  const std::optional<OutputRecord> run = read_output_record(dir);
+  if (!run) return;
   toml::table scene;
   try {
-    scene = toml::parse((*run)["scene_resolved"].get<std::string>());
+    scene = toml::parse(run->scene_resolved);
   } catch (const toml::parse_error&) {
     throw std::runtime_error((dir / kRunRecordFile).string() + ": scene_resolved is not TOML");
   }

@@ -116,6 +116,20 @@ toml::table parse_sweep_file(const std::filesystem::path& file) {
   return root;
 }
 
+// A `set` array of "section.key=value" strings (--set syntax) into `out`;
+// false where the table has none.
+bool read_set_array(const toml::table& t, TomlSection& s, std::vector<std::string>& out) {
+  const toml::node* n = t.get("set");
+  if (!n) return false;
+  const toml::array* a = n->as_array();
+  if (!a) s.fail("set", "expected an array of \"section.key=value\" strings");
+  for (const auto& e : *a) {
+    if (!e.is_string()) s.fail("set", "expected an array of \"section.key=value\" strings");
+    out.push_back(*e.value<std::string>());
+  }
+  return true;
+}
+
 // [sweep]: the base scene (relative to the sweep file) and its --set overrides.
 void read_sweep_section(const toml::table& root, SweepSpec& spec) {
   const std::string name = spec.file.string();
@@ -126,14 +140,7 @@ void read_sweep_section(const toml::table& root, SweepSpec& spec) {
   s.require("scene", scene);
   spec.scene = std::filesystem::path(scene).is_absolute() ? std::filesystem::path(scene)
                                                            : spec.file.parent_path() / scene;
-  if (const toml::node* n = sweep->get("set")) {
-    const toml::array* a = n->as_array();
-    if (!a) s.fail("set", "expected an array of \"section.key=value\" strings");
-    for (const auto& e : *a) {
-      if (!e.is_string()) s.fail("set", "expected an array of \"section.key=value\" strings");
-      spec.set.push_back(*e.value<std::string>());
-    }
-  }
+  read_set_array(*sweep, s, spec.set);
   for (auto&& [key, node] : *sweep)
     if (key.str() != "scene" && key.str() != "set") s.fail(key.str(), "unknown key");
 }
@@ -159,16 +166,9 @@ void read_grid_scene(const toml::table& t, TomlSection& gs, GridAxes& g) {
   });
   if (t.get("label") && (g.label.empty() || !label_ok))
     gs.fail("label", "expected lower-case letters, digits and '_' (it starts the grid's bed and case ids)");
-  if (const toml::node* n = t.get("set")) {
-    const toml::array* a = n->as_array();
-    if (!a) gs.fail("set", "expected an array of \"section.key=value\" strings");
-    for (const auto& e : *a) {
-      if (!e.is_string()) gs.fail("set", "expected an array of \"section.key=value\" strings");
-      g.set.push_back(*e.value<std::string>());
-    }
-    if (g.label.empty()) gs.fail("set", "a grid with its own set needs a label (its beds and cases are other scenes' "
-                                        "than the sweep's: the label keeps their ids apart)");
-  }
+  if (read_set_array(t, gs, g.set) && g.label.empty())
+    gs.fail("set", "a grid with its own set needs a label (its beds and cases are other scenes' "
+                   "than the sweep's: the label keeps their ids apart)");
 }
 
 // A non-empty array of finite numbers (integers accepted).
