@@ -116,6 +116,41 @@ TEST(TangentialUpdate, RollOffNearTheStabilityLimitIsRightOnlyWhenSynchronized) 
   EXPECT_NEAR(angle(TangentialUpdate::half_step), theta_s, 5e-3);
 }
 
+// The groove of two fixed spheres at R/r = 3 (`impactdem contact`'s
+// groove_ratio3) at the paper's 5 µs. The reference is ARKODE (rtol 1e-11;
+// at some tolerances it releases the wedge early, leaving at 1.39 instead
+// of 1.60 rad — docs/integrators.md, "The groove" — so the bounds below hold
+// for either): the grain leaves the groove before 70 % of the run. The
+// half-step update holds it to the end and gains energy; the synchronized
+// one lets it go within 3 % of ARKODE's time and loses none.
+TEST(TangentialUpdate, GrooveHeldAndFedEnergyOnlyByTheHalfStepUpdate) {
+  ContactCase groove;
+  for (const ContactCase& c : contact_cases())
+    if (c.name == "groove_ratio3") groove = c;
+  ASSERT_FALSE(groove.name.empty());
+  IntegrateOptions o;
+  o.duration = groove.duration;
+  auto run = [&](IntegratorSettings s) { return integrate(groove.system, groove.initial, s, o); };
+  IntegratorSettings ark;
+  ark.method = IntegratorMethod::arkode;
+  ark.rtol = ark.atol = 1e-11;
+  const FewBodyResult ref = run(ark);
+  const double t_ref = groove.observables[0].measure(ref), theta_ref = groove.observables[1].measure(ref);
+  EXPECT_LT(t_ref, 0.7 * groove.duration);
+
+  IntegratorSettings verlet;
+  verlet.dt = 5e-6;
+  const FewBodyResult half = run(verlet);
+  EXPECT_EQ(groove.observables[0].measure(half), half.final_time) << "the half-step update let the grain go";
+  EXPECT_GT(half.energy_final, 1.01 * half.energy_initial);
+
+  verlet.tangential_update = TangentialUpdate::synchronized;
+  const FewBodyResult sync = run(verlet);
+  EXPECT_NEAR(groove.observables[0].measure(sync), t_ref, 0.03 * t_ref);
+  EXPECT_NEAR(groove.observables[1].measure(sync), theta_ref, 0.15);
+  EXPECT_LE(sync.energy_final, sync.energy_initial);
+}
+
 TEST(TangentialUpdate, SceneKeyIsReadAndRefusedOutsideVerlet) {
   const std::string base = "[integrator]\n";
   const std::string rest =

@@ -33,7 +33,7 @@ StudyCase from_contact_case(const std::string& contact_name, const std::string& 
   for (ContactCase& c : contact_cases())
     if (c.name == contact_name) {
       StudyCase s = setup_of(c, name);
-      s.contact_time = closed_form::contact_duration(c.system.contact, c.system.lightest_effective_mass());
+      s.contact_time = closed_form::contact_duration(c.system.contact, c.ladder_mass());
       return s;
     }
   throw std::logic_error("integrator_cases: no contact case " + contact_name);
@@ -130,6 +130,7 @@ std::vector<StudyCase> integrator_cases() {
   out.push_back(newton_cradle());
   out.push_back(column());
   for (const char* ratio : {"1", "3", "7p5", "20", "100"}) out.push_back(roll_off(ratio));
+  for (const char* ratio : {"1", "3", "7p5", "20", "100"}) out.push_back(groove(ratio));
   return out;
 }
 

@@ -37,7 +37,8 @@ struct StudyCase {
 
 // binary, wall, projectile_grain, oblique_sliding, oblique_sticking,
 // bounce_to_rest, elastic, newton_cradle, column, and the roll-off test at
-// the size ratios 1, 3, 7.5, 20, 100 (roll_off_ratio1 … roll_off_ratio100).
+// the size ratios 1, 3, 7.5, 20, 100 (roll_off_ratio1 … roll_off_ratio100)
+// and from the groove of two fixed spheres (groove_ratio1 … groove_ratio100).
 std::vector<StudyCase> integrator_cases();
 
 }  // namespace impactdem

@@ -33,5 +33,6 @@ StudyCase bounce_to_rest();
 StudyCase newton_cradle();
 StudyCase column();
 StudyCase roll_off(const std::string& ratio);  // "1", "3", "7p5", "20", "100"
+StudyCase groove(const std::string& ratio);    // the same ratios
 
 }  // namespace impactdem::study_cases

@@ -80,6 +80,22 @@ StudyCase roll_off(const std::string& ratio) {
   return c;
 }
 
+// The groove roll-off (validation/contact_cases.cpp groove_ratio*): when
+// the grain leaves and its angle then, against the tight ARKODE run (no
+// rigid answer: the two frictions can wedge the grain).
+StudyCase groove(const std::string& ratio) {
+  StudyCase c = from_contact_case("groove_ratio" + ratio, "groove_ratio" + ratio);
+  for (const ContactCase& v : contact_cases())
+    if (v.name == c.name) {
+      const auto time = v.observables[0].measure, angle = v.observables[1].measure;
+      c.observables.push_back({"leaving_time", std::nullopt, [time](const FewBodyResult& r) { return Values{time(r)}; }});
+      c.observables.push_back(
+          {"leaving_angle", std::nullopt, [angle](const FewBodyResult& r) { return Values{angle(r)}; }});
+    }
+  c.order_key = "leaving_angle";
+  return c;
+}
+
 StudyCase bounce_to_rest() {
   StudyCase c = from_contact_case("bounce_to_rest", "bounce_to_rest");
   const ContactParams& p = c.system.contact;

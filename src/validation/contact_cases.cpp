@@ -2,6 +2,7 @@
 // physics/: n̂ from j to i, SI units, Table 1 contact parameters unless said.
 #include "validation/contact_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -315,6 +316,86 @@ ContactCase roll_off(double ratio, const std::string& name) {
   return c;
 }
 
+// Where the grain (particle 0) leaves the groove: the end of its last
+// contact episode and its position then (free flight since, traced back to
+// t_end exactly), or the run's end and the final position if a contact is
+// still open (the grain wedged).
+namespace {
+struct GrooveExit {
+  double t;
+  Vec3 x;
+};
+GrooveExit groove_exit(const FewBodyResult& res, const Vec3& gravity) {
+  double t_end = 0.0;
+  for (const auto& e : res.contacts) {
+    if (e.id.i != 0) continue;
+    if (!e.ended()) return {res.final_time, res.final_state.x[0]};
+    t_end = std::max(t_end, e.t_end);
+  }
+  const double dt = res.final_time - t_end;
+  return {t_end, res.final_state.x[0] - dt * res.final_state.v[0] + 0.5 * dt * dt * gravity};
+}
+}  // namespace
+
+// The groove roll-off of Vyas et al. (2025): the grain released from rest at
+// θ₀ = 0.3 rad from the top of the groove of two fixed touching spheres of
+// R = ratio × r (centres at y = ±R, the groove's axis along y), μ = 10,
+// gravity on, at the static overlap of each contact. θ is the angle about
+// the axis from the vertical, θ = atan2(x, z) in [−π/2, 3π/2). Rigid
+// mechanics has no answer here: the two frictions can pull the grain into
+// the groove with cancelling torques (a wedge), and the springs decide the
+// split of the load between normal and friction forces
+// (docs/integrators.md, "The groove"). Judged against the tightest ARKODE
+// run of the same compliant contacts: the time the grain leaves and its
+// angle then (at the run's end, 5 √(ρ_c/g), if it never leaves).
+ContactCase groove(double ratio, const std::string& name) {
+  ContactCase c;
+  c.name = name;
+  c.title = "Roll-off from a groove of two fixed spheres, size ratio " + format_number(ratio, "%g");
+  c.system.contact.mu = 10.0;
+  const double r = grain_radius, big = ratio * grain_radius, theta0 = 0.3, g = c.system.gravity.norm();
+  const double m = sphere_mass(r, grain_density);
+  // ρ_c: the grain centre's distance from the axis when it touches both
+  // spheres; each contact carries N = m g cos θ₀ (R + r)/(2 ρ_c) at rest
+  const double rho_c = std::sqrt((big + r) * (big + r) - big * big);
+  const double overlap = m * g * std::cos(theta0) * (big + r) / (2.0 * rho_c * c.system.contact.kn);
+  const double d = std::sqrt((big + r - overlap) * (big + r - overlap) - big * big);
+  const double k_eff = 0.4 * (big + r) * (big + r) / (rho_c * rho_c);
+  c.description = "A paper grain (r = 1 mm) released from rest at θ₀ = 0.3 rad in the groove of two fixed touching "
+                  "spheres of R = " + format_number(ratio, "%g") + " r, μ = 10, gravity on. If the contacts pushed "
+                  "only along their normals, rolling without slip on both would give cos θ_s = 2 cos θ₀/(3 + K), "
+                  "K = (2/5)(R + r)²/ρ_c² (θ_s = " +
+                  format_number(std::acos(2.0 * std::cos(theta0) / (3.0 + k_eff)), "%.4f") +
+                  " rad), but the two frictions can wedge the grain in the groove: no rigid answer, judged against "
+                  "the tightest ARKODE run (Vyas et al. 2025's second geometry).";
+  add_particle(c, r, grain_density, Vec3(d * std::sin(theta0), 0, d * std::cos(theta0)), Vec3::Zero());
+  add_particle(c, big, grain_density, Vec3(0, big, 0), Vec3::Zero());
+  add_particle(c, big, grain_density, Vec3(0, -big, 0), Vec3::Zero());
+  c.system.fixed = {0, 1, 1};
+  c.both_tangential_updates = true;
+  c.contacts_at_once = 2;
+  // docs/integrators.md, "The groove": measured at 5 µs, +3.4 %, +1.9 %,
+  // +0.22 % and +2.5·10⁻⁵ of E at R/r = 1, 3, 7.5, 20; −3.6·10⁻⁷ at 100
+  if (ratio < 50.0)
+    c.known_failures.push_back({"Verlet 5 µs: energy does not increase",
+                                "the half-step update feeds energy into the grain wedged in the groove; the "
+                                "synchronized update does not"});
+  // the tight ARKODE runs release the wedge early at some tolerances (docs/integrators.md)
+  c.known_failures.push_back({"ARKODE rtol 1e-10", "the event-located stick/slip of ARKODE releases the wedged "
+                              "grain early at some tolerances", false});
+  c.duration = 5.0 * std::sqrt(rho_c / g);
+  const Vec3 gravity = c.system.gravity;
+  c.observables.push_back({"time in the groove", "s", std::nullopt, [gravity](const FewBodyResult& res) {
+                             return groove_exit(res, gravity).t;
+                           }});
+  c.observables.push_back({"angle on leaving", "rad", std::nullopt, [gravity](const FewBodyResult& res) {
+                             const Vec3 x = groove_exit(res, gravity).x;
+                             const double theta = std::atan2(x.x(), x.z());
+                             return theta < -0.5 * std::numbers::pi ? theta + 2.0 * std::numbers::pi : theta;
+                           }});
+  return c;
+}
+
 std::vector<Observable> oblique_sticking_observables(double e, double vn, double vt) {
   return {{"normal restitution", "", e, [vn](const FewBodyResult& r) { return r.final_state.v[0].z() / vn; }},
           {"tangential speed after", "m/s", std::nullopt,
@@ -331,7 +412,9 @@ std::vector<ContactCase> contact_cases() {
           oblique(true),        oblique(false),       sliding_to_rolling(), spinning_pair(true),
           spinning_pair(false), elastic(),
           roll_off(1.0, "roll_off_ratio1"), roll_off(3.0, "roll_off_ratio3"), roll_off(7.5, "roll_off_ratio7p5"),
-          roll_off(20.0, "roll_off_ratio20"), roll_off(100.0, "roll_off_ratio100")};
+          roll_off(20.0, "roll_off_ratio20"), roll_off(100.0, "roll_off_ratio100"),
+          groove(1.0, "groove_ratio1"), groove(3.0, "groove_ratio3"), groove(7.5, "groove_ratio7p5"),
+          groove(20.0, "groove_ratio20"), groove(100.0, "groove_ratio100")};
 }
 
 }  // namespace impactdem

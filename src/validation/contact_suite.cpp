@@ -129,7 +129,7 @@ struct SuitePlan {
 
 // One case run through both sweeps, judged against its references.
 struct CaseRuns {
-  double m_eff = 0.0;                 // lightest effective mass [kg]
+  double m_eff = 0.0;                 // lightest effective mass over the contacts at once [kg]
   StabilityLimit lim;
   std::vector<RunPoint> ark, ver;     // ARKODE over rtol, Verlet over Δt
   std::vector<RunPoint> sync;         // Verlet with the synchronized update (both_tangential_updates)
@@ -142,7 +142,7 @@ struct CaseRuns {
 
 CaseRuns run_case(const ContactCase& c, const SuitePlan& plan) {
   CaseRuns r;
-  r.m_eff = c.system.lightest_effective_mass();
+  r.m_eff = c.ladder_mass();
   r.lim = c.system.law.model == ContactModel::paper
               ? stability_limit(c.system.contact, r.m_eff)
               : law_stability_limit(c.system.contact, c.system.law, c.system.stiffest_contact());
@@ -185,8 +185,15 @@ CaseRuns run_case(const ContactCase& c, const SuitePlan& plan) {
 nlohmann::json case_checks(const ContactCase& c, const CaseRuns& r, const SuitePlan& plan, bool& all_ok) {
   nlohmann::json checks = nlohmann::json::array();
   auto check = [&](const std::string& what, bool ok, const std::string& detail) {
-    checks.push_back({{"check", what}, {"ok", ok}, {"detail", detail}});
-    all_ok = all_ok && ok;
+    nlohmann::json entry = {{"check", what}, {"ok", ok}, {"detail", detail}};
+    bool counts = ok;
+    for (const KnownFailure& k : c.known_failures)
+      if (what.rfind(k.check, 0) == 0) {
+        entry["known_failure"] = k.reason;
+        counts = ok ? !k.strict : true;  // a strict known failure that passes has changed
+      }
+    checks.push_back(entry);
+    all_ok = all_ok && counts;
   };
   const RunPoint* ark10 = nullptr;
   for (const auto& p : r.ark)
@@ -257,9 +264,12 @@ void write_case_section(std::ostringstream& md, const ContactCase& c, const Case
     md << "| Verlet, synchronized | Δt " << format_number(p.parameter, "%.3g") << " s | " << p.steps << " | "
        << format_number(p.wall_seconds, "%.3g") << " | " << error_cell(p) << " |\n";
   md << "\n";
-  for (const auto& ch : checks)
+  for (const auto& ch : checks) {
     md << "- " << (ch["ok"].get<bool>() ? "✅" : "❌") << " " << ch["check"].get<std::string>() << " — "
-       << ch["detail"].get<std::string>() << "\n";
+       << ch["detail"].get<std::string>();
+    if (ch.contains("known_failure")) md << " (known to fail: " << ch["known_failure"].get<std::string>() << ")";
+    md << "\n";
+  }
 }
 
 // The case's error-against-wall-time plot (its .dat files are written anyway).
