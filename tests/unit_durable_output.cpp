@@ -87,16 +87,17 @@ TEST_F(Durable, UnwritableDirectoryNamesThePathAndKeepsNothingHalfWritten) {
   EXPECT_EQ(slurp(dir_ / "not-a-dir"), "x");
 }
 
-// The test seam IMPACTDEM_FAIL_WRITE_AFTER=2: the run's first two file
-// writes (run.json, trajectory.csv) succeed, the third (provenance.json,
-// before the summary) fails half-way with ENOSPC, as on a full disk.
+// The test seam IMPACTDEM_FAIL_WRITE_AFTER=3: the run's first three file
+// writes (run.json, trajectory.csv and its metadata) succeed, the fourth
+// (provenance.json, before the summary) fails half-way with ENOSPC, as on a
+// full disk.
 TEST_F(Durable, InjectedFullDiskFailsTheRunAndLeavesNoHalfFile) {
   const fs::path out = dir_ / "out";
   ASSERT_EQ(run(out).code, 0);
   const std::string trajectory = slurp(out / "trajectory.csv");
   // A longer scene into the same directory (--force: the earlier run's
   // files go first), its provenance failing.
-  const Result r = run(out, "IMPACTDEM_FAIL_WRITE_AFTER=2", "--force --set run.duration=0.003");
+  const Result r = run(out, "IMPACTDEM_FAIL_WRITE_AFTER=3", "--force --set run.duration=0.003");
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("cannot write " + (out / "provenance.json").string()), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;

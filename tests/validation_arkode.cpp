@@ -19,6 +19,7 @@
 #include "physics/closed_forms.hpp"
 #include "physics/sphere.hpp"
 #include "scene/scene.hpp"
+#include "validation/contact_cases.hpp"
 
 namespace impactdem {
 namespace {
@@ -610,6 +611,29 @@ TEST(arkodeHertzMindlin, GrossSlidingTakesMuTimesTheImpulseOfAbsFnAtEveryToleran
     EXPECT_LT(std::abs(vt_after - (vt - dvt)) / dvt, 2e-3) << vt_after << " against " << vt - dvt;
     EXPECT_LT(std::abs(spin_r - 2.5 * dvt) / dvt, 5e-3) << spin_r << " against " << 2.5 * dvt;
   }
+}
+
+// A Zeno chatter: the groove roll-off at R/r = 1 (validation/groove_ratio1)
+// at rtol 1e-3 without the energy guard reaches a contact that opens and
+// closes again every 3.4e-16 s at t ≈ 0.0305 s. The run must stop there
+// with the event-loop message (docs/arkode.md), not spin for ever.
+TEST(arkodeEvents, ChatteringContactStopsTheRun) {
+  ContactCase groove;
+  for (const ContactCase& c : contact_cases())
+    if (c.name == "groove_ratio1") groove = c;
+  ASSERT_FALSE(groove.name.empty());
+  IntegrateOptions o;
+  o.duration = groove.duration;
+  o.output_interval = 0.0;
+  o.record_samples = false;
+  o.energy_guard = false;
+  IntegratorSettings s;
+  s.method = IntegratorMethod::arkode;
+  s.rtol = s.atol = 1e-3;
+  const FewBodyResult r = integrate(groove.system, groove.initial, s, o);
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_NE(r.failure->message.find("event loop"), std::string::npos) << r.failure->message;
+  EXPECT_LT(r.final_time, 0.5 * groove.duration);
 }
 
 }  // namespace

@@ -26,9 +26,14 @@ class Run:
     files: list = field(default_factory=list)  # every file of the directory
 
 
-def _series(path, table):
+def _series(path):
+    """The CSV file at `path` with its columns' units from its CSVW metadata,
+    PATH-metadata.json (docs/outputs.md, "CSV files"); a file written before
+    impactdem wrote that metadata has no units ({})."""
     df = pd.read_csv(path)
-    df.attrs["units"] = {c: table.get(c, "") for c in df.columns}
+    meta_path = path + "-metadata.json"
+    columns = _json(meta_path)["tableSchema"]["columns"] if os.path.exists(meta_path) else []
+    df.attrs["units"] = {c["name"]: c["schema:unitText"] for c in columns}
     return df
 
 
@@ -46,10 +51,9 @@ def read_run(directory):
     record_path = os.path.join(directory, "run.json")
     scene = tomllib.loads(_json(record_path)["scene_resolved"]) if os.path.exists(record_path) else {}
     if kind == "explicit":
-        series = _series(os.path.join(directory, "trajectory.csv"), units.TRAJECTORY)
+        series = _series(os.path.join(directory, "trajectory.csv"))
     else:
-        series = _series(os.path.join(directory, "series.csv"),
-                         units.IMPACT_SERIES if kind == "impact" else units.BED_SERIES)
+        series = _series(os.path.join(directory, "series.csv"))
     return Run(directory, kind, summary, provenance, scene, series, sorted(os.listdir(directory)))
 
 

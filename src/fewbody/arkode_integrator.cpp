@@ -29,6 +29,12 @@ namespace {
 using arkode::Evaluation;
 using arkode::Model;
 
+// The Zeno guard (ArkodeDriver::on_roots): more than 100 events within
+// 10⁻⁹ of the run's duration of each other. Real events of a contact are
+// its duration (≥ 10⁻⁵ of a run here) apart; a chattering one is ulps apart.
+constexpr int kMaxEventsInBurst = 100;
+constexpr double kEventBurstWindow = 1e-9;
+
 // Bound on the step so that no contact can start and end unseen inside one
 // step: roots are only detected through a sign change between step ends,
 // and a free pair could pass through each other inside a long step (free
@@ -135,8 +141,11 @@ class ArkodeDriver {
   std::int64_t k_out_ = 1;
   double t_good_ = 0.0;  // last good state: (t_good, y_good) in the current layout
   std::vector<double> y_good_;
-  double t_last_event_ = -1.0;
-  int events_at_same_time_ = 0;
+  // A burst of events: those within kEventBurstWindow × t_end of its first.
+  // More than kMaxEventsInBurst there is a Zeno chatter (a contact opening
+  // and closing again and again a few ulps of time apart), not progress.
+  double t_burst_ = -1.0;
+  int events_in_burst_ = 0;
   // E_ref = E₀; S = max(|E₀|, the largest kinetic energy seen) (guards/energy_guard.hpp)
   EnergyGuard energy_guard_{0.0, 0.0};
 };
@@ -226,8 +235,12 @@ bool ArkodeDriver::step() {
 }
 
 bool ArkodeDriver::on_roots() {
-  events_at_same_time_ = t_ == t_last_event_ ? events_at_same_time_ + 1 : 0;
-  t_last_event_ = t_;
+  if (t_burst_ >= 0.0 && t_ - t_burst_ <= kEventBurstWindow * t_end_) {
+    ++events_in_burst_;
+  } else {
+    t_burst_ = t_;
+    events_in_burst_ = 0;
+  }
   const auto failure = arkode::handle_events(model_, roots_, stepper_->roots_found(), t_, e_, sink_);
   model_.encode(e_, y_);
   t_good_ = t_;
@@ -237,9 +250,10 @@ bool ArkodeDriver::on_roots() {
     res_.failure = *failure;
     return false;
   }
-  if (events_at_same_time_ > 100) {
+  if (events_in_burst_ > kMaxEventsInBurst) {
     std::ostringstream msg;
-    msg << "event loop: more than 100 events at t = " << t_ << " s without progress";
+    msg << "event loop: more than " << kMaxEventsInBurst << " events within " << kEventBurstWindow * t_end_
+        << " s of t = " << t_burst_ << " s without progress (a contact chattering open and closed)";
     res_.failure = RunFailure{msg.str(), t_};
     record();
     return false;

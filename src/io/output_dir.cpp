@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/csv_schema.hpp"
+
 #include "provenance/build_identity.hpp"
 #include "io/schema.hpp"
 #include "provenance/installation.hpp"
@@ -232,6 +234,8 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 
 void OutputDir::write(const std::string& name, const std::string& content) const {
   write_file_atomic(file(name), content);
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0)
+    write_json(csv_metadata_name(name), csv_metadata(name, content));  // its columns' units (io/csv_schema.hpp)
 }
 
 void OutputDir::write_json(const std::string& name, const nlohmann::json& j) const {

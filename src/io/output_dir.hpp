@@ -19,7 +19,8 @@ class OutputDir {
   explicit OutputDir(std::filesystem::path dir);  // creates it (and parents: create_directories_durably)
   const std::filesystem::path& path() const { return dir_; }
   std::filesystem::path file(const std::string& name) const { return dir_ / name; }
-  // Atomic replace of DIR/name with `content`.
+  // Atomic replace of DIR/name with `content`; a NAME.csv also gets its
+  // NAME.csv-metadata.json (io/csv_schema.hpp).
   void write(const std::string& name, const std::string& content) const;
   void write_json(const std::string& name, const nlohmann::json& j) const;
 

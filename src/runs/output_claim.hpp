@@ -32,7 +32,8 @@ namespace impactdem {
 inline constexpr const char* kRunFileNames[] = {
     "run.json",   "summary.json",  "provenance.json", "series.csv",     "splash.csv",     "profile.csv",
     "bed_report.md", "trajectory.csv", "checkpoint.bin", "bed.pvd",     "impact.pvd",     "projectile.pvd",
-    "vtk",        "bed"};
+    "vtk",        "bed",          "series.csv-metadata.json", "splash.csv-metadata.json",
+    "profile.csv-metadata.json",  "trajectory.csv-metadata.json"};
 
 // The run kind (runs/output_record.hpp) `impactdem run` makes of `scene`.
 const char* run_kind(const Scene& scene);

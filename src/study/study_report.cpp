@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "io/csv_schema.hpp"
 #include "io/gnuplot.hpp"
 #include "io/number_format.hpp"
 #include "io/output_dir.hpp"
@@ -216,6 +217,10 @@ void write_splash_figure(ReportWriter& out, const ReportInputs& in) {
     if (!from) throw std::runtime_error("cannot read " + splash.string());
     o << from.rdbuf();
   });
+  std::ifstream header_of(splash);
+  std::string header;
+  std::getline(header_of, header);
+  dir.write_json(csv_metadata_name("splash.csv"), csv_metadata("splash.csv", header));
   md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
      << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
   out.image("fig2_splash", "splash",

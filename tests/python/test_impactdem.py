@@ -145,6 +145,34 @@ class Package(unittest.TestCase):
         self.assertIn("dt", bed)          # one name per quantity: the bed's Δt is "dt" as the impact's
         self.assertIsNone(bed["error"])   # and its failure "error"
 
+    def test_every_csv_output_names_the_unit_of_every_column_in_its_csvw_metadata(self):
+        sh(EXE, "run", os.path.join(SRC, "validation", "wall_impact", "scene.toml"), "-o", os.path.join(WORK, "w3"))
+        seen = {}
+        for root, _, names in os.walk(WORK):
+            for n in names:
+                if not n.endswith(".csv") or "cluster" in root:
+                    continue
+                path = os.path.join(root, n)
+                with open(path) as fh:
+                    header = fh.readline().rstrip("\n").split(",")
+                with open(path + "-metadata.json") as fh:
+                    meta = json.load(fh)
+                self.assertEqual(meta["@context"], "http://www.w3.org/ns/csvw", path)
+                self.assertEqual(meta["url"], n, path)
+                columns = meta["tableSchema"]["columns"]
+                self.assertEqual([c["name"] for c in columns], header, path)
+                for c in columns:
+                    self.assertIn(c["datatype"], ("double", "integer", "string"), path)
+                    seen[(n, c["name"])] = c["schema:unitText"]
+        expected = {("trajectory.csv", "t"): "s", ("trajectory.csv", "wz"): "1/s", ("trajectory.csv", "id"): "",
+                    ("series.csv", "depth"): "m", ("series.csv", "projectile_ke"): "J",
+                    ("series.csv", "time"): "s", ("series.csv", "max_speed"): "m/s",
+                    ("splash.csv", "speed"): "m/s", ("splash.csv", "kind"): "",
+                    ("profile.csv", "z"): "m", ("profile.csv", "packing_fraction"): ""}
+        for key, unit in expected.items():
+            self.assertEqual(seen.get(key), unit, key)
+        self.assertEqual(impactdem.read_run(os.path.join(WORK, "w3")).series.attrs["units"]["vz"], "m/s")
+
     def test_a_directory_without_a_run_is_refused(self):
         with self.assertRaises(FileNotFoundError):
             impactdem.read_run(WORK)
