@@ -5,6 +5,7 @@
 // have no "?" by tests/python/test_impactdem.py.)
 #include <gtest/gtest.h>
 
+#include "io/csv_schema.hpp"
 #include "io/schema.hpp"
 
 using namespace impactdem;
@@ -47,4 +48,21 @@ TEST(Schema, WithSchemaStampsEveryNumberAndLeavesTheRest) {
   EXPECT_EQ(with_schema(nlohmann::json::array({1, 2})), nlohmann::json::array({1, 2}));
   // stamping again gives the same: its own fields are not counted
   EXPECT_EQ(with_schema(j), j);
+}
+
+// A CSV file's CSVW metadata (docs/outputs.md, "CSV files"): the header's
+// columns in order, with unit and datatype; a column without a unit is an
+// error, not a file without one.
+TEST(Schema, CsvMetadataListsTheHeadersColumnsAndRefusesAnUnknownOne) {
+  const nlohmann::json m = impactdem::csv_metadata("profile.csv", "z,packing_fraction\n0.1,0.6\n");
+  EXPECT_EQ(m["@context"], "http://www.w3.org/ns/csvw");
+  EXPECT_EQ(m["url"], "profile.csv");
+  const auto& cols = m["tableSchema"]["columns"];
+  ASSERT_EQ(cols.size(), 2u);
+  EXPECT_EQ(cols[0]["name"], "z");
+  EXPECT_EQ(cols[0]["schema:unitText"], "m");
+  EXPECT_EQ(cols[1]["schema:unitText"], "");
+  EXPECT_EQ(cols[1]["datatype"], "double");
+  EXPECT_EQ(impactdem::csv_metadata_name("series.csv"), "series.csv-metadata.json");
+  EXPECT_THROW(impactdem::csv_metadata("x.csv", "t,furlongs\n"), std::logic_error);
 }
