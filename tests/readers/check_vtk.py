@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Open every .vtp and .pvd of an impactdem run with VTK's own XML readers
 (Debian python3-vtk9) and check what a ParaView user would see: the point
-count, the point arrays and their components, the TIME field, the .pvd's
+count, the point arrays and their components — exactly those of the table in
+docs/visualisation.md, "Point arrays" — the TIME field, the .pvd's
 time values against the files' own TIME and against step x dt. (.pvd is
 ParaView's collection format, which VTK 9.1 has no reader class for: it is
 read with VTK's own XML parser, vtkXMLDataParser, as ParaView's reader does.)
@@ -22,8 +23,22 @@ except ImportError as e:  # the CTest test is marked skipped (SKIP_RETURN_CODE 7
     sys.exit(77)
 
 run_dir, grains, dt = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
-ARRAYS = {"id": 1, "radius": 1, "velocity": 3, "angular_velocity": 3, "contact_count": 1}
 failures = []
+
+
+def documented_arrays():
+    """The table of docs/visualisation.md, "Point arrays": {name: components}."""
+    doc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "visualisation.md")
+    with open(doc) as f:
+        text = f.read()
+    section = text.split("## Point arrays", 1)[1].split("\n## ", 1)[0]
+    rows = re.findall(r"^\| `(\w+)` \| (\d+) \|", section, flags=re.M)
+    if not rows:
+        sys.exit(f"{doc}: no table of point arrays")
+    return {name: int(comps) for name, comps in rows}
+
+
+ARRAYS = documented_arrays()
 
 
 def check(ok, what):
@@ -43,6 +58,8 @@ def check_vtp(path, points):
     pd = read_vtp(path)
     check(pd.GetNumberOfPoints() == points, f"{path}: {pd.GetNumberOfPoints()} points, expected {points}")
     check(pd.GetNumberOfVerts() == points, f"{path}: {pd.GetNumberOfVerts()} vertices, expected {points}")
+    names = {pd.GetPointData().GetArrayName(k) for k in range(pd.GetPointData().GetNumberOfArrays())}
+    check(names == set(ARRAYS), f"{path}: point arrays {sorted(names)}, docs/visualisation.md lists {sorted(ARRAYS)}")
     for name, comps in ARRAYS.items():
         a = pd.GetPointData().GetArray(name)
         check(a is not None, f"{path}: no point array '{name}'")
