@@ -3,12 +3,12 @@ grains of DIR/impact.pvd at the snapshot nearest TIME as Point Gaussian
 spheres of their radius, the y < y_projectile half clipped away, coloured by
 speed, with the projectile, seen from −y; written to OUT.png.
 
-usage: xvfb-run -a pvpython scripts/paraview-splash.py DIR OUT.png [TIME]"""
+usage: xvfb-run -a pvbatch scripts/paraview-splash.py DIR OUT.png [TIME]"""
 import os
 import sys
 
-from paraview.simple import (Clip, ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, OpenDataFile, Render,
-                             SaveScreenshot, Show)
+from paraview.simple import (Clip, ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, GetScalarBar,
+                             OpenDataFile, Render, ResetCamera, SaveScreenshot, Show)
 
 
 def show_spheres(source, view):
@@ -17,7 +17,8 @@ def show_spheres(source, view):
     d.ShaderPreset = "Sphere"
     d.ScaleByArray = 1
     d.SetScaleArray = ["POINTS", "radius"]
-    d.UseScaleFunction = 0  # the radius in metres, as it is
+    d.UseScaleFunction = 0  # the array as it is, times the Gaussian radius:
+    d.GaussianRadius = 1.0  # each sphere its radius in metres
     return d
 
 
@@ -29,13 +30,14 @@ def main():
     times = list(grains.TimestepValues)
     t = min(times, key=lambda x: abs(x - t_want))
     projectile.UpdatePipeline(t)
-    p = projectile.GetPointDataInformation().DataInformation.GetBounds()
+    p = projectile.GetDataInformation().GetBounds()
     y_p = 0.5 * (p[2] + p[3])
 
     view = GetActiveViewOrCreate("RenderView")
     view.ViewTime = t
-    view.ViewSize = [1200, 900]
+    view.ViewSize = [1000, 1000]
     view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
     view.Background = [1.0, 1.0, 1.0]
     cut = Clip(Input=grains)
     cut.ClipType = "Plane"
@@ -49,23 +51,26 @@ def main():
     lut.ApplyPreset("Viridis (matplotlib)", True)
     lut.RescaleTransferFunction(0.0, 0.5)
     g.SetScalarBarVisibility(view, True)
-    bar = lut.GetScalarBar(view) if hasattr(lut, "GetScalarBar") else None
-    if bar is not None:
-        bar.Title = "speed [m/s]"
-        bar.ComponentTitle = ""
-        bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+    bar = GetScalarBar(lut, view)
+    bar.Title = "speed [m/s]"
+    bar.ComponentTitle = ""
+    bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
     pr = show_spheres(projectile, view)
-    pr.AmbientColor = pr.DiffuseColor = [0.8, 0.1, 0.1]
     ColorBy(pr, None)
-    view.ResetCamera()
-    cam = view.GetActiveCamera()
-    cam.SetFocalPoint(*view.CameraFocalPoint)
-    view.CameraPosition = [view.CameraFocalPoint[0], view.CameraFocalPoint[1] - 0.25, view.CameraFocalPoint[2]]
+    pr.AmbientColor = pr.DiffuseColor = [0.8, 0.1, 0.1]
+    # side view from −y, parallel projection, centred on the projectile: the
+    # crater and the splash above it, 7 cm high
+    z_p = 0.5 * (p[4] + p[5])
+    ResetCamera(view)
+    focal = [view.CameraFocalPoint[0], y_p, z_p + 0.012]
+    view.CameraFocalPoint = focal
+    view.CameraPosition = [focal[0], focal[1] - 0.5, focal[2]]
     view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.ResetCamera()
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = 0.035
     Render(view)
-    SaveScreenshot(out, view, ImageResolution=[1200, 900])
-    print(f"{out}: t = {t:.4f} s, y_p = {y_p:.4f} m")
+    SaveScreenshot(out, view, ImageResolution=[1000, 1000])
+    print(f"{out}: t = {t:.4f} s, y_p = {y_p:.4f} m, {cut.GetDataInformation().GetNumberOfPoints()} grains shown")
 
 
 if __name__ == "__main__":
