@@ -117,12 +117,12 @@ TEST(TangentialUpdate, RollOffNearTheStabilityLimitIsRightOnlyWhenSynchronized) 
 }
 
 // The groove of two fixed spheres at R/r = 3 (`impactdem contact`'s
-// groove_ratio3) at the paper's 5 µs. The reference is ARKODE (rtol 1e-11;
-// at some tolerances it releases the wedge early, leaving at 1.39 instead
-// of 1.60 rad — docs/integrators.md, "The groove" — so the bounds below hold
-// for either): the grain leaves the groove before 70 % of the run. The
-// half-step update holds it to the end and gains energy; the synchronized
-// one lets it go within 3 % of ARKODE's time and loses none.
+// groove_ratio3: μ = 10, elastic normal contacts) at the paper's 5 µs,
+// against ARKODE (rtol 1e-11: within 1e-4 rad of rtol 1e-6 … 1e-10). ARKODE
+// lets the grain leave the groove before 70 % of the run. The half-step
+// update holds it to the end and gains energy (a scene whose only loss is
+// friction); the synchronized one lets it go within 0.1 % of ARKODE's time
+// and 0.01 rad of its angle, and gains none.
 TEST(TangentialUpdate, GrooveHeldAndFedEnergyOnlyByTheHalfStepUpdate) {
   ContactCase groove;
   for (const ContactCase& c : contact_cases())
@@ -146,8 +146,8 @@ TEST(TangentialUpdate, GrooveHeldAndFedEnergyOnlyByTheHalfStepUpdate) {
 
   verlet.tangential_update = TangentialUpdate::synchronized;
   const FewBodyResult sync = run(verlet);
-  EXPECT_NEAR(groove.observables[0].measure(sync), t_ref, 0.03 * t_ref);
-  EXPECT_NEAR(groove.observables[1].measure(sync), theta_ref, 0.15);
+  EXPECT_NEAR(groove.observables[0].measure(sync), t_ref, 1e-3 * t_ref);
+  EXPECT_NEAR(groove.observables[1].measure(sync), theta_ref, 0.01);
   EXPECT_LE(sync.energy_final, sync.energy_initial);
 }
 

@@ -185,6 +185,22 @@ std::vector<SchemeSummary> scheme_summaries(const std::vector<StudyScheme>& meth
   return summaries;
 }
 
+// The case's reference: ARKODE at reference_rtol, or, where that run stops
+// (ARKODE's step limit near a contact's vanishing force), the first of 10×
+// and 100× looser that finishes, said on stderr.
+Measured reference_run(const StudyCase& c) {
+  IntegratorSettings s;
+  s.method = IntegratorMethod::arkode;
+  for (double rtol = reference_rtol; rtol <= 100.0 * reference_rtol * (1.0 + 1e-9); rtol *= 10.0) {
+    s.rtol = s.atol = rtol;
+    Measured m = run_once(c, {"arkode", IntegratorMethod::arkode}, s, true);
+    if (!m.result.failure) return m;
+    std::cerr << "integrators: " << c.name << ": the ARKODE reference at rtol " << rtol
+              << " stopped (" << m.result.failure->message << "); trying " << 10.0 * rtol << "\n";
+  }
+  throw std::runtime_error("integrators: " + c.name + ": no ARKODE reference run finished");
+}
+
 // One loop over cases × schemes, then the summaries; kept together so the
 // order of the runs (and of integrators.json) is visible in one place.
 void run_cases(const IntegratorStudyOptions& options, const std::vector<StudyScheme>& methods,
@@ -192,10 +208,7 @@ void run_cases(const IntegratorStudyOptions& options, const std::vector<StudySch
   std::vector<StudyRun> runs;
   for (const StudyCase& c : cases) {
     std::cerr << "integrators: " << c.name << "\n";
-    IntegratorSettings ref_settings;
-    ref_settings.method = IntegratorMethod::arkode;
-    ref_settings.rtol = ref_settings.atol = reference_rtol;
-    const Measured reference = run_once(c, {"arkode", IntegratorMethod::arkode}, ref_settings, true);
+    const Measured reference = reference_run(c);
     const auto ref_values = measure_all(c, reference.result);
     std::vector<std::vector<double>> ref;
     for (std::size_t k = 0; k < c.observables.size(); ++k)

@@ -340,7 +340,7 @@ GrooveExit groove_exit(const FewBodyResult& res, const Vec3& gravity) {
 // The groove roll-off of Vyas et al. (2025): the grain released from rest at
 // θ₀ = 0.3 rad from the top of the groove of two fixed touching spheres of
 // R = ratio × r (centres at y = ±R, the groove's axis along y), μ = 10,
-// gravity on, at the static overlap of each contact. θ is the angle about
+// γ_n = 0, gravity on, at the static overlap of each contact. θ is the angle about
 // the axis from the vertical, θ = atan2(x, z) in [−π/2, 3π/2). Rigid
 // mechanics has no answer here: the two frictions can pull the grain into
 // the groove with cancelling torques (a wedge), and the springs decide the
@@ -353,6 +353,13 @@ ContactCase groove(double ratio, const std::string& name) {
   c.name = name;
   c.title = "Roll-off from a groove of two fixed spheres, size ratio " + format_number(ratio, "%g");
   c.system.contact.mu = 10.0;
+  // Elastic normal contacts: rolling in the groove holds the overlap nearly
+  // constant, ξ̇_n ≈ 0, where the hysteretic law's sgn ξ̇_n makes the normal
+  // force set-valued (anywhere in (1 ± γ_n) k_n ξ_n, a Filippov sliding
+  // mode) and the outcome ill-posed: with γ_n = 0.6 ARKODE lets the grain go
+  // at 1.07, 1.13, 1.39 or 1.60 rad as its tolerance changes by ulps
+  // (docs/integrators.md, "The groove").
+  c.system.contact.gamma_n = 0.0;
   const double r = grain_radius, big = ratio * grain_radius, theta0 = 0.3, g = c.system.gravity.norm();
   const double m = sphere_mass(r, grain_density);
   // ρ_c: the grain centre's distance from the axis when it touches both
@@ -362,7 +369,8 @@ ContactCase groove(double ratio, const std::string& name) {
   const double d = std::sqrt((big + r - overlap) * (big + r - overlap) - big * big);
   const double k_eff = 0.4 * (big + r) * (big + r) / (rho_c * rho_c);
   c.description = "A paper grain (r = 1 mm) released from rest at θ₀ = 0.3 rad in the groove of two fixed touching "
-                  "spheres of R = " + format_number(ratio, "%g") + " r, μ = 10, gravity on. If the contacts pushed "
+                  "spheres of R = " + format_number(ratio, "%g") + " r, μ = 10, γ_n = 0, gravity on. If the contacts "
+                  "pushed "
                   "only along their normals, rolling without slip on both would give cos θ_s = 2 cos θ₀/(3 + K), "
                   "K = (2/5)(R + r)²/ρ_c² (θ_s = " +
                   format_number(std::acos(2.0 * std::cos(theta0) / (3.0 + k_eff)), "%.4f") +
@@ -374,15 +382,6 @@ ContactCase groove(double ratio, const std::string& name) {
   c.system.fixed = {0, 1, 1};
   c.both_tangential_updates = true;
   c.contacts_at_once = 2;
-  // docs/integrators.md, "The groove": measured at 5 µs, +3.4 %, +1.9 %,
-  // +0.22 % and +2.5·10⁻⁵ of E at R/r = 1, 3, 7.5, 20; −3.6·10⁻⁷ at 100
-  if (ratio < 50.0)
-    c.known_failures.push_back({"Verlet 5 µs: energy does not increase",
-                                "the half-step update feeds energy into the grain wedged in the groove; the "
-                                "synchronized update does not"});
-  // the tight ARKODE runs release the wedge early at some tolerances (docs/integrators.md)
-  c.known_failures.push_back({"ARKODE rtol 1e-10", "the event-located stick/slip of ARKODE releases the wedged "
-                              "grain early at some tolerances", false});
   c.duration = 5.0 * std::sqrt(rho_c / g);
   const Vec3 gravity = c.system.gravity;
   c.observables.push_back({"time in the groove", "s", std::nullopt, [gravity](const FewBodyResult& res) {

@@ -23,15 +23,6 @@ struct Observable {
   double scale = 0.0;
 };
 
-// A check of the suite (validation/README.md) that a case is known to fail,
-// and why: reported with its reason and left out of the suite's verdict.
-// Strict: a pass is then a failure (the finding it records has changed).
-struct KnownFailure {
-  std::string check;  // the check's name, from its start
-  std::string reason;
-  bool strict = true;
-};
-
 struct ContactCase {
   std::string name;         // file-name safe
   std::string title;
@@ -54,7 +45,6 @@ struct ContactCase {
   // stiffnesses add, so the stability limit and the contact time of the
   // Δt ladders are those of m*/n.
   int contacts_at_once = 1;
-  std::vector<KnownFailure> known_failures;
   double ladder_mass() const { return system.lightest_effective_mass() / contacts_at_once; }
 };
 

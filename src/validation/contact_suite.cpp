@@ -165,8 +165,15 @@ CaseRuns run_case(const ContactCase& c, const SuitePlan& plan) {
     s.tangential_update = TangentialUpdate::synchronized;
     r.sync.push_back(run_point(c, s, dt));
   }
+  // the tightest ARKODE run that finished (one that stopped is no reference)
+  const RunPoint* tightest = &r.ark.back();
+  for (auto it = r.ark.rbegin(); it != r.ark.rend(); ++it)
+    if (!it->failure) {
+      tightest = &*it;
+      break;
+    }
   for (std::size_t k = 0; k < c.observables.size(); ++k)
-    r.ref.push_back(c.observables[k].closed_form ? *c.observables[k].closed_form : r.ark.back().values[k]);
+    r.ref.push_back(c.observables[k].closed_form ? *c.observables[k].closed_form : tightest->values[k]);
   for (auto& p : r.ark) p.error = point_error(c, p, r.ref);
   for (auto& p : r.ver) p.error = point_error(c, p, r.ref);
   for (auto& p : r.sync) p.error = point_error(c, p, r.ref);
@@ -185,15 +192,8 @@ CaseRuns run_case(const ContactCase& c, const SuitePlan& plan) {
 nlohmann::json case_checks(const ContactCase& c, const CaseRuns& r, const SuitePlan& plan, bool& all_ok) {
   nlohmann::json checks = nlohmann::json::array();
   auto check = [&](const std::string& what, bool ok, const std::string& detail) {
-    nlohmann::json entry = {{"check", what}, {"ok", ok}, {"detail", detail}};
-    bool counts = ok;
-    for (const KnownFailure& k : c.known_failures)
-      if (what.rfind(k.check, 0) == 0) {
-        entry["known_failure"] = k.reason;
-        counts = ok ? !k.strict : true;  // a strict known failure that passes has changed
-      }
-    checks.push_back(entry);
-    all_ok = all_ok && counts;
+    checks.push_back({{"check", what}, {"ok", ok}, {"detail", detail}});
+    all_ok = all_ok && ok;
   };
   const RunPoint* ark10 = nullptr;
   for (const auto& p : r.ark)
@@ -266,9 +266,7 @@ void write_case_section(std::ostringstream& md, const ContactCase& c, const Case
   md << "\n";
   for (const auto& ch : checks) {
     md << "- " << (ch["ok"].get<bool>() ? "✅" : "❌") << " " << ch["check"].get<std::string>() << " — "
-       << ch["detail"].get<std::string>();
-    if (ch.contains("known_failure")) md << " (known to fail: " << ch["known_failure"].get<std::string>() << ")";
-    md << "\n";
+       << ch["detail"].get<std::string>() << "\n";
   }
 }
 
