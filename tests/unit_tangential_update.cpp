@@ -93,10 +93,7 @@ TEST(TangentialUpdate, AtAPhasesFirstEvaluationBothUpdatesGiveTheSameBits) {
 // 0.9 Δt_crit: the closed form θ_s = arccos(2 cos θ₀/3.4) (the grain slips
 // just before N → 0, which puts ARKODE 1.6e-3 rad below it).
 TEST(TangentialUpdate, RollOffNearTheStabilityLimitIsRightOnlyWhenSynchronized) {
-  ContactCase roll;
-  for (const ContactCase& c : contact_cases())
-    if (c.name == "roll_off_ratio7p5") roll = c;
-  ASSERT_FALSE(roll.name.empty());
+  ContactCase roll = contact_case("roll_off_ratio7p5");
   const double dt_crit = stability_limit(roll.system.contact, roll.system.lightest_effective_mass()).dt_critical;
   const double theta_s = closed_form::roll_off_separation_angle(0.3);
   IntegrateOptions o;
@@ -124,10 +121,7 @@ TEST(TangentialUpdate, RollOffNearTheStabilityLimitIsRightOnlyWhenSynchronized) 
 // friction); the synchronized one lets it go within 0.1 % of ARKODE's time
 // and 0.01 rad of its angle, and gains none.
 TEST(TangentialUpdate, GrooveHeldAndFedEnergyOnlyByTheHalfStepUpdate) {
-  ContactCase groove;
-  for (const ContactCase& c : contact_cases())
-    if (c.name == "groove_ratio3") groove = c;
-  ASSERT_FALSE(groove.name.empty());
+  const ContactCase groove = contact_case("groove_ratio3");
   IntegrateOptions o;
   o.duration = groove.duration;
   auto run = [&](IntegratorSettings s) { return integrate(groove.system, groove.initial, s, o); };

@@ -614,14 +614,13 @@ TEST(arkodeHertzMindlin, GrossSlidingTakesMuTimesTheImpulseOfAbsFnAtEveryToleran
 }
 
 // A Zeno chatter: the groove roll-off at R/r = 1 (validation/groove_ratio1)
-// at rtol 1e-3 without the energy guard reaches a contact that opens and
-// closes again every 3.4e-16 s at t ≈ 0.0305 s. The run must stop there
-// with the event-loop message (docs/arkode.md), not spin for ever.
+// with the paper's hysteretic law (γ_n = 0.6) at rtol 1e-3, without the
+// energy guard, reaches a contact that opens and closes again every
+// 3.4e-16 s at t ≈ 0.03 s. The run must stop there with the event-loop
+// message (docs/arkode.md), not spin for ever.
 TEST(arkodeEvents, ChatteringContactStopsTheRun) {
-  ContactCase groove;
-  for (const ContactCase& c : contact_cases())
-    if (c.name == "groove_ratio1") groove = c;
-  ASSERT_FALSE(groove.name.empty());
+  ContactCase groove = contact_case("groove_ratio1");
+  groove.system.contact.gamma_n = 0.6;
   IntegrateOptions o;
   o.duration = groove.duration;
   o.output_interval = 0.0;

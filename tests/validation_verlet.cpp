@@ -16,11 +16,6 @@ using namespace impactdem;
 
 namespace {
 
-ContactCase find_case(const std::string& name) {
-  for (auto& c : contact_cases())
-    if (c.name == name) return c;
-  throw std::runtime_error("no case " + name);
-}
 
 FewBodyResult run_verlet(const ContactCase& c, double dt, const FewBodyState* init = nullptr) {
   IntegratorSettings s;
@@ -46,7 +41,7 @@ double observable(const ContactCase& c, const FewBodyResult& r, const std::strin
 class VerletBandTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(VerletBandTest, RestitutionInBandAndEnergyNeverIncreases) {
-  const ContactCase c = find_case(GetParam());
+  const ContactCase c = contact_case(GetParam());
   const double dt = 5e-6;
   const VerletBand band = verlet_restitution_band(c.system.contact, c.system.lightest_effective_mass(), dt);
   const std::size_t mover = c.initial.v[0].squaredNorm() > 0.0 ? 0 : 1;
@@ -70,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(Verlet, VerletBandTest,
 TEST(Verlet, GrainGrainBandIsTheIssuesBand) {
   // The issue quotes "about 0.49–0.56" for grain–grain at 5 µs; the derived
   // band must contain that and stay within ±0.03 of it.
-  const ContactCase c = find_case("binary_equal");
+  const ContactCase c = contact_case("binary_equal");
   const VerletBand band = verlet_restitution_band(c.system.contact, c.system.lightest_effective_mass(), 5e-6);
   EXPECT_LT(band.lo, 0.495);
   EXPECT_GT(band.lo, 0.46);
@@ -84,7 +79,7 @@ TEST(Verlet, GrainGrainBandIsTheIssuesBand) {
 // contact start and end fall at arbitrary phases within a step, which
 // scatters single points by a factor ~2).
 TEST(Verlet, SecondOrderOnTheElasticContact) {
-  const ContactCase c = find_case("elastic");
+  const ContactCase c = contact_case("elastic");
   std::vector<double> ldt, lerr;
   for (double dt : {2e-6, 1e-6, 5e-7, 2.5e-7, 1.25e-7}) {
     const FewBodyResult r = run_verlet(c, dt);
@@ -102,7 +97,7 @@ TEST(Verlet, SecondOrderOnTheElasticContact) {
 // delay δ ∈ (0, Δt] enters the energy as δ², docs/verlet.md): the error at
 // Δt = 0.1 µs is below (ω+Δt)² — the band's own width at that step.
 TEST(Verlet, DissipativeRestitutionErrorIsSecondOrder) {
-  const ContactCase c = find_case("binary_equal");
+  const ContactCase c = contact_case("binary_equal");
   const double e0 = closed_form::restitution(c.system.contact);
   for (double dt : {4e-7, 1e-7}) {
     const FewBodyResult r = run_verlet(c, dt);
@@ -115,7 +110,7 @@ TEST(Verlet, DissipativeRestitutionErrorIsSecondOrder) {
 // residual is the tangential spring's small oscillation about rolling and the
 // normal chatter within the rest band, both O(μ g/ω_t) ≈ 1e-5 m/s).
 TEST(Verlet, SlidingToRollingAtPaperStep) {
-  const ContactCase c = find_case("sliding_to_rolling");
+  const ContactCase c = contact_case("sliding_to_rolling");
   const FewBodyResult r = run_verlet(c, 5e-6);
   ASSERT_FALSE(r.failure);
   for (const auto& o : c.observables) EXPECT_NEAR(o.measure(r), *o.closed_form, 1e-3 * *o.closed_form) << o.name;
@@ -125,7 +120,7 @@ TEST(Verlet, SlidingToRollingAtPaperStep) {
 // rigid-body Coulomb result (the normal impulse carries the restitution's
 // discretisation error of up to ~6%, scaled by (1+e)/... ≈ 2% on ω'R).
 TEST(Verlet, ObliqueSlidingAtPaperStep) {
-  const ContactCase c = find_case("oblique_sliding");
+  const ContactCase c = contact_case("oblique_sliding");
   const FewBodyResult r = run_verlet(c, 5e-6);
   ASSERT_FALSE(r.failure);
   EXPECT_NEAR(observable(c, r, "tangential speed after"), *c.observables[1].closed_form,
@@ -137,7 +132,7 @@ TEST(Verlet, ObliqueSlidingAtPaperStep) {
 // Bounce to rest: the final overlap is inside the Filippov band and the
 // sphere is at rest to within the chatter Verlet leaves (|v| ≤ g Δt).
 TEST(Verlet, BounceComesToRestInsideTheBand) {
-  const ContactCase c = find_case("bounce_to_rest");
+  const ContactCase c = contact_case("bounce_to_rest");
   for (double dt : {5e-6, 1e-6}) {
     const FewBodyResult r = run_verlet(c, dt);
     ASSERT_FALSE(r.failure);
@@ -150,7 +145,7 @@ TEST(Verlet, BounceComesToRestInsideTheBand) {
 }
 
 TEST(Verlet, OppositeSpinsAreUntouched) {
-  const ContactCase c = find_case("opposite_spin");
+  const ContactCase c = contact_case("opposite_spin");
   const FewBodyResult r = run_verlet(c, 5e-6);
   // v_c = 0 at the contact in exact arithmetic; rounding leaves ~1e-13 relative.
   EXPECT_NEAR(r.final_state.w[0].z(), 500.0, 1e-9);
@@ -158,7 +153,7 @@ TEST(Verlet, OppositeSpinsAreUntouched) {
 }
 
 TEST(Verlet, RefusesAnUnstableStepUnlessOverridden) {
-  const ContactCase c = find_case("binary_equal");
+  const ContactCase c = contact_case("binary_equal");
   IntegratorSettings s;
   s.dt = 1e-4;  // Δt_crit ≈ 2.2e-5 s for grain–grain
   try {

@@ -30,13 +30,10 @@ StudyCase setup_of(const ContactCase& v, const std::string& name) {
 }
 
 StudyCase from_contact_case(const std::string& contact_name, const std::string& name) {
-  for (ContactCase& c : contact_cases())
-    if (c.name == contact_name) {
-      StudyCase s = setup_of(c, name);
-      s.contact_time = closed_form::contact_duration(c.system.contact, c.ladder_mass());
-      return s;
-    }
-  throw std::logic_error("integrator_cases: no contact case " + contact_name);
+  const ContactCase c = contact_case(contact_name);
+  StudyCase s = setup_of(c, name);
+  s.contact_time = closed_form::contact_duration(c.system.contact, c.ladder_mass());
+  return s;
 }
 
 // Restitution, duration and maximum overlap of the first episode.

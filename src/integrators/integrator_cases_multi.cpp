@@ -70,12 +70,9 @@ StudyCase oblique_sticking() {
 // of the grain against the fixed sphere, m* = m.
 StudyCase roll_off(const std::string& ratio) {
   StudyCase c = from_contact_case("roll_off_ratio" + ratio, "roll_off_ratio" + ratio);
-  for (const ContactCase& v : contact_cases())
-    if (v.name == c.name) {
-      const auto angle = v.observables.front().measure;
-      c.observables.push_back({"separation_angle", std::nullopt,
-                               [angle](const FewBodyResult& r) { return Values{angle(r)}; }});
-    }
+  const auto angle = contact_case(c.name).observables.front().measure;
+  c.observables.push_back(
+      {"separation_angle", std::nullopt, [angle](const FewBodyResult& r) { return Values{angle(r)}; }});
   c.order_key = "separation_angle";
   return c;
 }
@@ -85,13 +82,10 @@ StudyCase roll_off(const std::string& ratio) {
 // rigid answer: the two frictions can wedge the grain).
 StudyCase groove(const std::string& ratio) {
   StudyCase c = from_contact_case("groove_ratio" + ratio, "groove_ratio" + ratio);
-  for (const ContactCase& v : contact_cases())
-    if (v.name == c.name) {
-      const auto time = v.observables[0].measure, angle = v.observables[1].measure;
-      c.observables.push_back({"leaving_time", std::nullopt, [time](const FewBodyResult& r) { return Values{time(r)}; }});
-      c.observables.push_back(
-          {"leaving_angle", std::nullopt, [angle](const FewBodyResult& r) { return Values{angle(r)}; }});
-    }
+  const ContactCase v = contact_case(c.name);
+  const auto time = v.observables[0].measure, angle = v.observables[1].measure;
+  c.observables.push_back({"leaving_time", std::nullopt, [time](const FewBodyResult& r) { return Values{time(r)}; }});
+  c.observables.push_back({"leaving_angle", std::nullopt, [angle](const FewBodyResult& r) { return Values{angle(r)}; }});
   c.order_key = "leaving_angle";
   return c;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "physics/closed_forms.hpp"
 #include "io/number_format.hpp"
@@ -404,6 +405,12 @@ std::vector<Observable> oblique_sticking_observables(double e, double vn, double
              return r.final_state.w[0].y() * grain_radius - 2.5 * (vt - r.final_state.v[0].x());
            },
            vt}};
+}
+
+ContactCase contact_case(const std::string& name) {
+  for (ContactCase& c : contact_cases())
+    if (c.name == name) return c;
+  throw std::out_of_range("no contact case named " + name);
 }
 
 std::vector<ContactCase> contact_cases() {

@@ -50,6 +50,8 @@ struct ContactCase {
 
 // The paper law's cases (validation/<case>/).
 std::vector<ContactCase> contact_cases();
+// The one of them named `name`; throws std::out_of_range for another name.
+ContactCase contact_case(const std::string& name);
 // The cases of one law, named "<law>-<case>" (validation/<law>-<case>/,
 // validation/law_contact_cases.cpp); for the paper law, contact_cases().
 std::vector<ContactCase> law_contact_cases(ContactModel model);
