@@ -168,8 +168,27 @@ TEST(LammpsBed, TheDeckDampsEachPairWithTheLawsDashpot) {
   EXPECT_NE(deck.find("timestep        1.9999999999999999e-06"), std::string::npos) << deck;
   EXPECT_NE(deck.find("variable        zp equal z[1101]"), std::string::npos) << deck;
   EXPECT_NE(deck.find("run             4000"), std::string::npos) << deck;
-  const Scene paper = load_scene_from_string("[run]\nduration = 1e-3\n[[particle]]\nposition = [0.0, 0.0, 0.0]\nradius = 1e-3\ndensity = 200.0\n", "p.toml");
-  EXPECT_THROW(lammps_impact_deck(paper, in), std::invalid_argument);
+  const std::string particle = "[run]\nduration = 1e-3\n[[particle]]\nposition = [0.0, 0.0, 0.0]\nradius = 1e-3\ndensity = 200.0\n";
+  const Scene hertz = load_scene_from_string("[contact]\nmodel = \"hertz_mindlin\"\n" + particle, "h.toml");
+  EXPECT_THROW(lammps_impact_deck(hertz, in), std::invalid_argument);
+}
+
+// The paper law's deck: the project's styles (lammps/src) with the scene's
+// k_n, k_s, γ_n, μ, one law for every pair and the floor.
+TEST(LammpsBed, ThePaperLawsDeckUsesTheProjectsStyles) {
+  const Scene s = load_scene_from_string(
+      "[contact]\nkn = 1000.0\nks = 800.0\ngamma_n = 0.6\nmu = 0.1\n[run]\nduration = 1e-3\n"
+      "[[particle]]\nposition = [0.0, 0.0, 0.0]\nradius = 1e-3\ndensity = 200.0\n", "p.toml");
+  LammpsDeckInputs in;
+  in.data_file = "start.data";
+  in.projectile_id = 7;
+  in.steps = 10;
+  const std::string deck = lammps_impact_deck(s, in);
+  EXPECT_NE(deck.find("pair_style      impactdem/paper 1000 800 0.59999999999999998 0.10000000000000001\n"
+                      "pair_coeff      * *\n"), std::string::npos) << deck;
+  EXPECT_NE(deck.find("fix             floor all wall/impactdem/paper 1000 800 0.59999999999999998 "
+                      "0.10000000000000001 zplane 0.0 NULL\n"), std::string::npos) << deck;
+  EXPECT_EQ(deck.find("granular"), std::string::npos) << deck;
 }
 
 // export-lammps --scene writes the start of the scene's impact on a settled

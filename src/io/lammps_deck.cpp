@@ -23,15 +23,38 @@ std::string hooke_model(const SpringDashpotParams& p, double m_eff) {
          g17(p.kt) + " " + g17(p.tangential_damping) + " " + g17(p.mu);
 }
 
-}  // namespace
-
-std::string lammps_impact_deck(const Scene& scene, const LammpsDeckInputs& in) {
+// The law's lines: pair style and coefficients, and the floor z = 0.
+std::string law_lines(const Scene& scene, const LammpsDeckInputs& in) {
+  std::string d;
+  if (scene.law.model == ContactModel::paper) {
+    // the project's own styles (lammps/src, docs/lammps.md): one law for every pair and the floor
+    const ContactParams& c = scene.contact;
+    const std::string args = g17(c.kn) + " " + g17(c.ks) + " " + g17(c.gamma_n) + " " + g17(c.mu);
+    d += "pair_style      impactdem/paper " + args + "\npair_coeff      * *\n";
+    d += "fix             floor all wall/impactdem/paper " + args + " zplane 0.0 NULL\n";
+    return d;
+  }
   if (scene.law.model != ContactModel::spring_dashpot)
     throw std::invalid_argument(scene.path + ": [contact] model = \"" + std::string(to_string(scene.law.model)) +
                                 "\" has no LAMMPS twin here; the deck is written for model = \"spring_dashpot\" "
-                                "(LAMMPS pair granular hooke … damping mass_velocity tangential linear_history)");
+                                "(LAMMPS pair granular hooke … damping mass_velocity tangential linear_history) "
+                                "and the paper law (the styles of lammps/src)");
   const SpringDashpotParams& p = scene.law.spring_dashpot;
   const double mg = in.grain_mass, mp = in.projectile_mass;
+  d += "pair_style      granular\n";
+  d += "pair_coeff      1 1 " + hooke_model(p, 0.5 * mg) + "\n";          // m* = m/2
+  d += "pair_coeff      1 2 " + hooke_model(p, mg * mp / (mg + mp)) + "\n";  // m* = m m_p/(m + m_p)
+  d += "pair_coeff      2 2 " + hooke_model(p, 0.5 * mp) + "\n";
+  // the floor z = 0: a wall is infinitely heavy, m* = m of the body
+  d += "fix             floor grains wall/gran granular " + hooke_model(p, mg) + " zplane 0.0 NULL\n";
+  d += "fix             floor_p projectile wall/gran granular " + hooke_model(p, mp) + " zplane 0.0 NULL\n";
+  return d;
+}
+
+}  // namespace
+
+std::string lammps_impact_deck(const Scene& scene, const LammpsDeckInputs& in) {
+  const std::string law = law_lines(scene, in);  // refuses a law without a twin before anything is written
   const double g = scene.gravity.norm();
   std::string d;
   d += "# The LAMMPS twin of impactdem scene " + scene.path + " (written by impactdem export-lammps --deck;\n";
@@ -43,13 +66,7 @@ std::string lammps_impact_deck(const Scene& scene, const LammpsDeckInputs& in) {
   d += "group           grains type 1\ngroup           projectile type 2\n";
   d += "neighbor        " + g17(scene.bed ? scene.bed->skin : 0.2e-3) + " bin\n";
   d += "neigh_modify    delay 0 every 1 check yes\n";
-  d += "pair_style      granular\n";
-  d += "pair_coeff      1 1 " + hooke_model(p, 0.5 * mg) + "\n";          // m* = m/2
-  d += "pair_coeff      1 2 " + hooke_model(p, mg * mp / (mg + mp)) + "\n";  // m* = m m_p/(m + m_p)
-  d += "pair_coeff      2 2 " + hooke_model(p, 0.5 * mp) + "\n";
-  // the floor z = 0: a wall is infinitely heavy, m* = m of the body
-  d += "fix             floor grains wall/gran granular " + hooke_model(p, mg) + " zplane 0.0 NULL\n";
-  d += "fix             floor_p projectile wall/gran granular " + hooke_model(p, mp) + " zplane 0.0 NULL\n";
+  d += law;
   if (g > 0.0)
     d += "fix             gravity all gravity " + g17(g) + " vector " + g17(scene.gravity.x() / g) + " " +
          g17(scene.gravity.y() / g) + " " + g17(scene.gravity.z() / g) + "\n";

@@ -12,8 +12,12 @@
 //
 // η_n0 = c/m* = 2ζ√(k_n/m*) with ζ of the restitution (physics/law_spring_dashpot.hpp):
 // LAMMPS's mass_velocity damping is η_n0 m*, the dashpot c of the law for
-// that pair's m* — exact for one grain mass. Only model = "spring_dashpot"
-// has a LAMMPS twin here; another model is refused by name.
+// that pair's m* — exact for one grain mass. The paper law (model = "paper")
+// has the project's own styles (lammps/src, docs/lammps.md), for a LAMMPS
+// built with them:
+//   pair_style impactdem/paper k_n k_s γ_n μ, pair_coeff * *
+//   fix wall/impactdem/paper k_n k_s γ_n μ zplane 0 NULL
+// Another model is refused by name.
 #include <cstdint>
 #include <string>
 

@@ -1,17 +1,33 @@
 #!/usr/bin/env python3
 """The bed-scale cross-run against LAMMPS (docs/validation.md, "Same law, two
-engines"): the spring_dashpot law's quick bed of the study across laws
-(sweeps/quick-laws.toml) and the quick reference projectile, started in both
-engines from one LAMMPS data file and run 4000 steps (20 ms).
+engines"): a law's quick bed of the study across laws (sweeps/quick-laws.toml)
+and the quick reference projectile, started in both engines from one LAMMPS
+data file and run 4000 steps (20 ms).
 Checks: after 200 steps the largest grain position difference is below
 1e-9 m; up to 20 ms the projectile's depth agrees within 1 % (wherever the
 depth is at least 1 mm). Prints how the difference grows.
-usage: lammps_crossrun.py IMPACTDEM LMP SOURCE_DIR WORK_DIR"""
+With REST_STEPS > 0 both engines then go on from the same start for that
+many steps (impactdem stops at rest, docs/impact.md), and the final depths
+must agree within the seed spread of D at this scale. The engines' runs are
+two realisations of the impact after ≈ 1000 steps (their difference grows
+from round-off to the grains' scale by then), so D_LAMMPS − D_impactdem has
+the sd √2 σ, σ = 0.107 cm the sd of D over 8 bed seeds of the paper law's
+quick reference impact (docs/validation.md, "Static friction at the
+projectile's size ratio"); the bound is 3 √2 σ = 0.45 cm.
+usage: lammps_crossrun.py IMPACTDEM LMP SOURCE_DIR WORK_DIR [LAW [RANKS [REST_STEPS]]]
+  LAW: spring_dashpot (LAMMPS's own pair granular; the default) or paper
+       (the project's styles, lammps/src: an LMP built by
+       scripts/lammps/build-lammps.sh); RANKS > 1 runs LMP under mpirun."""
 import csv, importlib.util, os, shutil, statistics, subprocess, sys
 
-LAW = 'contact={model="spring_dashpot", kn=745.73, kt=1000.0, restitution=0.5, mu=0.1}'
-BED = "spring_dashpot-rho0200-s2013"
+LAWS = {  # law: (its --set, its bed in sweeps/quick-laws.toml)
+    "spring_dashpot": (['--set', 'contact={model="spring_dashpot", kn=745.73, kt=1000.0, restitution=0.5, mu=0.1}'],
+                       "spring_dashpot-rho0200-s2013"),
+    "paper": ([], "rho0200-s2013"),
+}
 STEPS, DUMP_EVERY, DT = 4000, 200, 5e-6
+SEED_SD = 0.107e-2  # m: sd of D over 8 quick bed seeds, paper law (docs/validation.md)
+DEPTH_BOUND = 3.0 * 2.0 ** 0.5 * SEED_SD  # m: 3 sd of the difference of two realisations
 
 
 def run(cmd, cwd=None):
@@ -36,24 +52,54 @@ def lammps_projectile_z(log):
     return z
 
 
+def compare_final_depth(exe, work, start, law_set, rest_steps, lz):
+    """impactdem from the same start until rest (or rest_steps); LAMMPS's depth
+    at that step from its own z. Failures, if the two differ by more than
+    DEPTH_BOUND."""
+    with open(os.path.join(work, "rest.toml"), "w") as f:
+        f.write(start + f'[impact]\nsteps = {rest_steps}\nsplash_time = 0.02\n[output]\ninterval = {100 * DT}\n')
+    out = os.path.join(work, "rest")
+    run([exe, "run", os.path.join(work, "rest.toml"), "-o", out, *law_set, "--threads", "1", "--quiet"])
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    step = round(float(rows[-1]["t"]) / DT)
+    if step not in lz:
+        return [f"LAMMPS's log has no projectile z at step {step}"]
+    depth = float(rows[-1]["depth"])
+    # depth = h_s − (z − R_p): from the same surface, LAMMPS's depth is depth + (z_impactdem − z_LAMMPS)
+    lammps = depth + (float(rows[-1]["projectile_z"]) - lz[step])
+    print(f"final depth (step {step}, t = {step * DT:.4f} s): impactdem {depth * 100:.4f} cm, "
+          f"LAMMPS {lammps * 100:.4f} cm; bound {DEPTH_BOUND * 100:.3f} cm (3 √2 × the seed sd)")
+    if abs(depth - lammps) > DEPTH_BOUND:
+        return [f"final depths differ by {abs(depth - lammps) * 100:.4f} cm (bound {DEPTH_BOUND * 100:.3f} cm)"]
+    return []
+
+
 def main():
     exe, lmp, src, work = sys.argv[1:5]
+    law = sys.argv[5] if len(sys.argv) > 5 else "spring_dashpot"
+    ranks = int(sys.argv[6]) if len(sys.argv) > 6 else 1
+    rest_steps = int(sys.argv[7]) if len(sys.argv) > 7 else 0
+    law_set, bed = LAWS[law]
+    lmp_cmd = [lmp] if ranks == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), lmp]
     spec = importlib.util.spec_from_file_location("cmp", os.path.join(src, "scripts", "lammps-crossrun-compare.py"))
     cmp = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(cmp)
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    run([exe, "sweep", os.path.join(src, "sweeps", "quick-laws.toml"), "-o", work, "--bed", BED, "--quiet"])
-    sets = ["--set", LAW, "--set", f"impact.steps={STEPS}"]
-    run([exe, "export-lammps", os.path.join(work, "beds", BED), "-o", os.path.join(work, "start.data"), "--scene",
+    run([exe, "sweep", os.path.join(src, "sweeps", "quick-laws.toml"), "-o", work, "--bed", bed, "--quiet"])
+    sets = [*law_set, "--set", f"impact.steps={STEPS}"]
+    run([exe, "export-lammps", os.path.join(work, "beds", bed), "-o", os.path.join(work, "start.data"), "--scene",
          os.path.join(src, "scenes", "quick-impact.toml"), *sets, "--deck", os.path.join(work, "in.lmp"),
          "--dump-every", str(DUMP_EVERY)])
-    run([lmp, "-in", "in.lmp", "-log", "log.lammps", "-screen", "none"], cwd=work)
+    if rest_steps > STEPS:  # on, in the same LAMMPS run, without the dump
+        with open(os.path.join(work, "in.lmp"), "a") as f:
+            f.write(f"undump          atoms\nrun             {rest_steps - STEPS}\n")
+    run([*lmp_cmd, "-in", "in.lmp", "-log", "log.lammps", "-screen", "none"], cwd=work)
+    start = '[bed]\nfrom_lammps = "start.data"\nskin = 0.2e-3\n[growth]\nsteps = 0\n[settle]\nsteps = 0\n[projectile]\n'
     with open(os.path.join(work, "from.toml"), "w") as f:
-        f.write('[bed]\nfrom_lammps = "start.data"\nskin = 0.2e-3\n[growth]\nsteps = 0\n[settle]\nsteps = 0\n'
-                f'[projectile]\n[impact]\nsteps = {STEPS}\nsplash_time = 0.02\n'
+        f.write(start + f'[impact]\nsteps = {STEPS}\nsplash_time = 0.02\n'
                 f'[output]\ninterval = {DUMP_EVERY * DT}\nvtk_every = {DUMP_EVERY}\n')
-    run([exe, "run", os.path.join(work, "from.toml"), "-o", os.path.join(work, "from"), "--set", LAW,
+    run([exe, "run", os.path.join(work, "from.toml"), "-o", os.path.join(work, "from"), *law_set,
          "--threads", "1", "--quiet"])
 
     (lx, ly), failures = cmp.box_size(os.path.join(work, "start.data")), []
@@ -69,7 +115,7 @@ def main():
         step = round(float(row["t"]) / DT)
         if step in lz:
             depth, dz = float(row["depth"]), float(row["projectile_z"]) - lz[step]
-            last = (step, depth, depth - dz)  # LAMMPS's depth: the same surface, its own z
+            last = (step, depth, depth + dz)  # LAMMPS's depth: the same surface, its own z
             if depth >= 1e-3:
                 worst = max(worst, abs(dz) / depth)
     if last is None or last[0] != STEPS:
@@ -79,6 +125,8 @@ def main():
               f"LAMMPS {last[2] * 100:.4f} cm; largest |Δz|/depth up to then {worst:.3g}")
     if not worst <= 0.01:
         failures.append(f"the projectile's depth differs by {worst:.3g} of itself (bound 0.01)")
+    if rest_steps > STEPS:
+        failures += compare_final_depth(exe, work, start, law_set, rest_steps, lz)
     for f in failures:
         print("FAIL:", f)
     sys.exit(1 if failures else 0)
