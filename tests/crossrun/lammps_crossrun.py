@@ -7,8 +7,9 @@ Checks: after 200 steps the largest grain position difference is below
 1e-9 m; up to 20 ms the projectile's depth agrees within 1 % (wherever the
 depth is at least 1 mm). Prints how the difference grows.
 With REST_STEPS > 0 both engines then go on from the same start for that
-many steps (impactdem stops at rest, docs/impact.md), and the final depths
-must agree within the seed spread of D at this scale. The engines' runs are
+many steps (impactdem stops at rest, docs/impact.md), and their depths at
+impactdem's time to rest (its D) must agree within the seed spread of D at
+this scale. The engines' runs are
 two realisations of the impact after ≈ 1000 steps (their difference grows
 from round-off to the grains' scale by then), so D_LAMMPS − D_impactdem has
 the sd √2 σ, σ = 0.107 cm the sd of D over 8 bed seeds of the paper law's
@@ -18,7 +19,7 @@ usage: lammps_crossrun.py IMPACTDEM LMP SOURCE_DIR WORK_DIR [LAW [RANKS [REST_ST
   LAW: spring_dashpot (LAMMPS's own pair granular; the default) or paper
        (the project's styles, lammps/src: an LMP built by
        scripts/lammps/build-lammps.sh); RANKS > 1 runs LMP under mpirun."""
-import csv, importlib.util, os, shutil, statistics, subprocess, sys
+import csv, importlib.util, json, os, shutil, statistics, subprocess, sys
 
 LAWS = {  # law: (its --set, its bed in sweeps/quick-laws.toml)
     "spring_dashpot": (['--set', 'contact={model="spring_dashpot", kn=745.73, kt=1000.0, restitution=0.5, mu=0.1}'],
@@ -53,22 +54,26 @@ def lammps_projectile_z(log):
 
 
 def compare_final_depth(exe, work, start, law_set, rest_steps, lz):
-    """impactdem from the same start until rest (or rest_steps); LAMMPS's depth
-    at that step from its own z. Failures, if the two differ by more than
-    DEPTH_BOUND."""
+    """impactdem from the same start until rest (or rest_steps): its D, the
+    depth at its time to rest t_r (docs/impact.md, "Rest"), or at its last
+    step if it never rests; LAMMPS's depth at the step of t_r, from its own z
+    and the same surface. Failures, if the two differ by more than DEPTH_BOUND."""
     with open(os.path.join(work, "rest.toml"), "w") as f:
         f.write(start + f'[impact]\nsteps = {rest_steps}\nsplash_time = 0.02\n[output]\ninterval = {100 * DT}\n')
     out = os.path.join(work, "rest")
     run([exe, "run", os.path.join(work, "rest.toml"), "-o", out, *law_set, "--threads", "1", "--quiet"])
-    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
-    step = round(float(rows[-1]["t"]) / DT)
-    if step not in lz:
-        return [f"LAMMPS's log has no projectile z at step {step}"]
-    depth = float(rows[-1]["depth"])
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    rows = {round(float(r["t"]) / DT): r for r in csv.DictReader(open(os.path.join(out, "series.csv")))}
+    t_rest = summary["time_to_rest"]
+    step = round(t_rest / DT) if t_rest is not None else max(rows)
+    if step not in lz or step not in rows:
+        return [f"no projectile z of both engines at step {step}"]
+    depth = float(rows[step]["depth"])
     # depth = h_s − (z − R_p): from the same surface, LAMMPS's depth is depth + (z_impactdem − z_LAMMPS)
-    lammps = depth + (float(rows[-1]["projectile_z"]) - lz[step])
-    print(f"final depth (step {step}, t = {step * DT:.4f} s): impactdem {depth * 100:.4f} cm, "
-          f"LAMMPS {lammps * 100:.4f} cm; bound {DEPTH_BOUND * 100:.3f} cm (3 √2 × the seed sd)")
+    lammps = depth + (float(rows[step]["projectile_z"]) - lz[step])
+    print(f"final depth (step {step}, t = {step * DT:.4f} s{'' if t_rest is not None else ', NOT at rest'}): "
+          f"impactdem {depth * 100:.4f} cm (summary {summary['final_depth'] * 100:.4f}), LAMMPS {lammps * 100:.4f} cm; "
+          f"bound {DEPTH_BOUND * 100:.3f} cm (3 √2 × the seed sd)")
     if abs(depth - lammps) > DEPTH_BOUND:
         return [f"final depths differ by {abs(depth - lammps) * 100:.4f} cm (bound {DEPTH_BOUND * 100:.3f} cm)"]
     return []
