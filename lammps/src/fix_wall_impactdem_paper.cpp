@@ -40,6 +40,9 @@ FixWallImpactdemPaper::FixWallImpactdemPaper(LAMMPS *lmp, int narg, char **arg) 
 {
   if (narg != 10 || std::strcmp(arg[7], "zplane") != 0 || std::strcmp(arg[9], "NULL") != 0)
     error->all(FLERR, "Illegal fix wall/impactdem/paper command: k_n k_s gamma_n mu zplane lo NULL");
+  // its own style name, not the "wall/gran" its storage was built with
+  delete[] style;
+  style = utils::strdup(arg[2]);
   gamma_hyst = utils::numeric(FLERR, arg[5], false, lmp);
   if (gamma_hyst < 0.0 || gamma_hyst >= 1.0)
     error->all(FLERR, "Illegal fix wall/impactdem/paper: need 0 <= gamma_n < 1");

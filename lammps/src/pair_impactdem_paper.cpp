@@ -2,6 +2,7 @@
 #include "pair_impactdem_paper.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -48,6 +49,21 @@ void PairImpactdemPaper::settings(int narg, char **arg)
   limit_damping = 0;
   if (kn < 0.0 || kt < 0.0 || gamma_hyst < 0.0 || gamma_hyst >= 1.0 || xmu < 0.0)
     error->all(FLERR, "Illegal pair_style impactdem/paper: need k_n, k_s, mu >= 0 and 0 <= gamma_n < 1");
+}
+
+// A restart file keeps the parent's settings and γ_n after them; read_restart
+// rebuilds the style without its pair_style line, so γ_n must come from there.
+void PairImpactdemPaper::write_restart_settings(FILE *fp)
+{
+  PairGranHookeHistory::write_restart_settings(fp);
+  fwrite(&gamma_hyst, sizeof(double), 1, fp);
+}
+
+void PairImpactdemPaper::read_restart_settings(FILE *fp)
+{
+  PairGranHookeHistory::read_restart_settings(fp);
+  if (comm->me == 0) utils::sfread(FLERR, &gamma_hyst, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&gamma_hyst, 1, MPI_DOUBLE, 0, world);
 }
 
 void PairImpactdemPaper::compute(int eflag, int vflag)

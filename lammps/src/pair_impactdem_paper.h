@@ -33,6 +33,8 @@ class PairImpactdemPaper : public PairGranHookeHistory {
   PairImpactdemPaper(class LAMMPS *);
   void compute(int, int) override;
   void settings(int, char **) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
 
  protected:
   double gamma_hyst;  // gamma_n of the paper law (dimensionless)
