@@ -1,6 +1,8 @@
 // The paper law's floor as a LAMMPS fix: fix_wall_impactdem_paper.h.
 #include "fix_wall_impactdem_paper.h"
 
+#include "impactdem_paper_law.h"
+
 #include "atom.h"
 #include "error.h"
 #include "update.h"
@@ -66,25 +68,14 @@ void FixWallImpactdemPaper::post_force(int /*vflag*/)
       continue;
     }
     // F_n = k_n xi_n (1 + gamma_n sgn dxi_n/dt), xi_n = R - gap, dxi_n/dt = -v_z
-    const double overlap = radius[i] - gap;
-    const double rate = -v[i][2];
-    const double sgn = rate > 0.0 ? 1.0 : (rate < 0.0 ? -1.0 : 0.0);
-    const double fn = kn * overlap * (1.0 + gamma_hyst * sgn);
+    const double fn = impactdem_paper::normal_force(kn, gamma_hyst, radius[i] - gap, -v[i][2]);
     // v_c = v_i - R w_i x n with n = +z: (v_x - R w_y, v_y + R w_x, .); v_s its x, y part
     const double vs[3] = {v[i][0] - radius[i] * omega[i][1], v[i][1] + radius[i] * omega[i][0], 0.0};
     // xi_s <- xi_s + v_s dt (n does not turn); F_s = -k_s xi_s, cut to mu |F_n|
     if (advance)
       for (int d = 0; d < 2; ++d) spring[d] += vs[d] * dt;
-    double fs[3] = {-kt * spring[0], -kt * spring[1], 0.0};
-    const double cap = xmu * std::fabs(fn);
-    const double fs2 = fs[0] * fs[0] + fs[1] * fs[1];
-    if (fs2 > cap * cap) {
-      const double scale = cap / std::sqrt(fs2);
-      for (int d = 0; d < 2; ++d) {
-        fs[d] *= scale;
-        if (advance) spring[d] *= scale;
-      }
-    }
+    double fs[2];
+    impactdem_paper::capped_spring_force(kt, xmu, fn, spring, fs, 2, advance);
     f[i][0] += fs[0];
     f[i][1] += fs[1];
     f[i][2] += fn;

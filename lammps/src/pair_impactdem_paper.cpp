@@ -1,6 +1,8 @@
 // The paper law as a LAMMPS pair style: pair_impactdem_paper.h.
 #include "pair_impactdem_paper.h"
 
+#include "impactdem_paper_law.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -100,10 +102,8 @@ void PairImpactdemPaper::compute(int eflag, int vflag)
       const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
 
       // F_n = k_n xi_n (1 + gamma_n sgn dxi_n/dt), dxi_n/dt = -(v_i - v_j).n
-      const double overlap = radsum - r;
       const double rate = -(vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2]);
-      const double sgn = rate > 0.0 ? 1.0 : (rate < 0.0 ? -1.0 : 0.0);
-      const double fn = kn * overlap * (1.0 + gamma_hyst * sgn);
+      const double fn = impactdem_paper::normal_force(kn, gamma_hyst, radsum - r, rate);
 
       // v_c = (v_i - v_j) - (R_i w_i + R_j w_j) x n, v_s its tangential part
       const double w[3] = {radius[i] * omega[i][0] + radius[j] * omega[j][0],
@@ -119,16 +119,8 @@ void PairImpactdemPaper::compute(int eflag, int vflag)
         rotate_into_plane(spring, n);
         for (int d = 0; d < 3; ++d) spring[d] += vc[d] * dt;
       }
-      double fs[3] = {-kt * spring[0], -kt * spring[1], -kt * spring[2]};
-      const double cap = xmu * std::fabs(fn);
-      const double fs2 = fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2];
-      if (fs2 > cap * cap) {
-        const double scale = cap / std::sqrt(fs2);
-        for (int d = 0; d < 3; ++d) {
-          fs[d] *= scale;
-          if (advance) spring[d] *= scale;
-        }
-      }
+      double fs[3];
+      impactdem_paper::capped_spring_force(kt, xmu, fn, spring, fs, 3, advance);
 
       const double fx = fn * n[0] + fs[0], fy = fn * n[1] + fs[1], fz = fn * n[2] + fs[2];
       // tau_i = -R_i u, tau_j = -R_j u, u = n x F_s

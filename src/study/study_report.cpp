@@ -212,14 +212,12 @@ void write_splash_figure(ReportWriter& out, const ReportInputs& in) {
   const OutputDir& dir = out.dir;
   std::ostringstream& md = out.md;
   const std::filesystem::path splash = in.splash_run / "splash.csv";
+  std::string header;  // the first line, for the copy's metadata
   write_file_atomic(dir.file("splash.csv"), [&](std::ostream& o) {
     std::ifstream from(splash, std::ios::binary);
-    if (!from) throw std::runtime_error("cannot read " + splash.string());
-    o << from.rdbuf();
+    if (!from || !std::getline(from, header)) throw std::runtime_error("cannot read " + splash.string());
+    o << header << '\n' << from.rdbuf();
   });
-  std::ifstream header_of(splash);
-  std::string header;
-  std::getline(header_of, header);
   dir.write_json(csv_metadata_name("splash.csv"), csv_metadata("splash.csv", header));
   md << "## Fig. 2 — splash (side view, the y < y_projectile half cut away, coloured by speed)\n\n"
      << "Snapshot from " << in.splash_run.filename().string() << " (splash.csv: x, y, z, radius, speed, kind).\n\n";
